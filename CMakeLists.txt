@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.22)
+# C is needed because PCL's config pulls VTK, whose MPI target requires the C language.
+project(doorsim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(DOORSIM_BUILD_TESTS "Build the GoogleTest suites and benchmarks" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# Source-tree data (URDF, scene catalog, sensor profiles) is found through this path unless the
+# DOORSIM_DATA_DIR environment variable overrides it at run time.
+set(DOORSIM_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(TBB REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(mujoco REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs ml objdetect)
+find_package(PCL 1.10 REQUIRED COMPONENTS common io)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+include(cmake/DoorsimModule.cmake)
+
+add_subdirectory(core)
+add_subdirectory(robot_model)
+add_subdirectory(scenes)
+add_subdirectory(sim)
+add_subdirectory(perception)
+add_subdirectory(ensemble)
+add_subdirectory(scenarios)
+add_subdirectory(tools)
+
+if(DOORSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

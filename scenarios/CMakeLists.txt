@@ -1,0 +1,1 @@
+doorsim_module(scenarios)

@@ -1,0 +1,19 @@
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+# doorsim_test(NAME SOURCES ... LIBS ... LABELS ...): one GoogleTest executable, one ctest test.
+# Label the fast ones `quick` so `ctest --preset quick` is the inner loop.
+function(doorsim_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE DOORSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    DOORSIM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+doorsim_test(core_test SOURCES core/yaml_node_test.cpp core/atomic_write_test.cpp
+  LIBS doorsim::core LABELS quick)
+doorsim_test(robot_model_test SOURCES robot_model/reem_model_test.cpp robot_model/look_at_test.cpp
+  robot_model/camera_intrinsics_test.cpp LIBS doorsim::robot_model LABELS quick)

@@ -1,1 +1,4 @@
-
+doorsim_module(scenes
+  SOURCES src/semantic_class.cpp src/scene_spec.cpp src/fixture_kinds.cpp src/scene_builder.cpp
+          src/mjcf_writer.cpp src/catalog.cpp
+  DEPS doorsim::core Eigen3::Eigen)

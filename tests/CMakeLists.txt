@@ -17,3 +17,4 @@ doorsim_test(core_test SOURCES core/yaml_node_test.cpp core/atomic_write_test.cp
   LIBS doorsim::core LABELS quick)
 doorsim_test(robot_model_test SOURCES robot_model/reem_model_test.cpp robot_model/look_at_test.cpp
   robot_model/camera_intrinsics_test.cpp LIBS doorsim::robot_model LABELS quick)
+doorsim_test(scenes_test SOURCES scenes/scene_spec_test.cpp LIBS doorsim::scenes LABELS quick)

@@ -1,0 +1,19 @@
+# doorsim scene: dark hotel room door with card reader
+name: hotel_lever_chrome
+family: hotel_room
+description: dark hotel room door with card reader
+wall:
+  color: [0.75, 0.68, 0.58]
+door:
+  width: 0.9
+  color: [0.35, 0.25, 0.2]
+  hinge_side: right
+frame:
+  width: 0.08
+  depth: 0.018
+  color: [0.3, 0.22, 0.18]
+fixtures:
+- {kind: lever, material: chrome, height: 1.0}
+- {kind: deadbolt_thumbturn, height: 1.16}
+- {kind: card_reader, mount: wall, y: -0.613, height: 1.1}
+- {kind: sign, height: 1.55, width: 0.12}

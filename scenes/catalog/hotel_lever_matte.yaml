@@ -1,0 +1,17 @@
+# doorsim scene: dark hotel room door with card reader
+name: hotel_lever_matte
+family: hotel_room
+description: dark hotel room door with card reader
+wall:
+  color: [0.75, 0.68, 0.58]
+door:
+  width: 0.9
+  color: [0.35, 0.25, 0.2]
+  hinge_side: right
+frame:
+  width: 0.08
+  depth: 0.018
+  color: [0.3, 0.22, 0.18]
+fixtures:
+- {kind: lever, material: matte, height: 0.98}
+- {kind: coat_hook, height: 1.75, backset: 0.45}

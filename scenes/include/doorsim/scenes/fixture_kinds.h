@@ -1,0 +1,64 @@
+#pragma once
+// The fixture library: handles (thesis Types 1 and 2) and look-alike distractors (Type 0).
+// Each kind has a semantic class, allowed mounts, default placement and material, and a set of
+// named size parameters (m) with defaults and ranges. Its geometry is built in the fixture frame
+// F: origin at the mount point on the surface, x out of the surface towards the robot, y along
+// the surface (W's y when the door is closed), z up.
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "doorsim/scenes/scene_spec.h"
+
+namespace doorsim::scenes {
+
+enum class GeomShape { kBox, kSphere, kCapsule, kEllipsoid, kCylinder };
+
+/// A primitive in MuJoCo's size conventions: box half-sizes; sphere radius; capsule and cylinder
+/// radius and half-length along local z; ellipsoid radii.
+struct LocalGeom {
+  std::string part;  ///< "rose", "neck", "bar", …
+  GeomShape shape = GeomShape::kBox;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
+  Eigen::Isometry3d X_FG = Eigen::Isometry3d::Identity();
+};
+
+struct FixtureGeometry {
+  std::vector<LocalGeom> geoms;
+  /// Handles only: where a gripper closes (p_FG) and the grip's axis (bar direction for levers
+  /// and bars, the spindle direction for knobs).
+  std::optional<Eigen::Vector3d> p_FG;
+  Eigen::Vector3d axis_F = Eigen::Vector3d::UnitX();
+};
+
+struct ParamDef {
+  std::string name;
+  double fallback = 0.0;
+  double lo = 0.0;
+  double hi = 0.0;
+};
+
+struct FixtureKind {
+  std::string name;
+  SemanticClass cls = SemanticClass::kNone;
+  std::vector<Mount> mounts;  ///< first is the default
+  double default_height_m = 1.0;
+  double default_backset_m = 0.065;  ///< NaN: centred on the door
+  Material default_material = Material::kMatte;
+  std::vector<ParamDef> params;
+  /// Allowed centre heights (handles: 0.85–1.10 m).
+  double min_height_m = 0.02;
+  double max_height_m = 2.5;
+};
+
+const std::vector<FixtureKind>& fixture_kinds();
+const FixtureKind* find_fixture_kind(const std::string& name);
+
+/// Builds the fixture's primitives in F. `door_width_m` sizes door-wide fixtures (kick plates).
+FixtureGeometry build_fixture_geometry(const FixtureSpec& fixture, double door_width_m);
+
+/// Default colour for a material when the spec gives none.
+Eigen::Vector4d default_rgba(Material material);
+
+}  // namespace doorsim::scenes

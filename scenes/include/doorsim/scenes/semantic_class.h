@@ -1,0 +1,51 @@
+#pragma once
+// Semantic classes of scene geometry, as stored (one byte per pixel) in rendered label images,
+// and the surface materials the sensor model distinguishes.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace doorsim::scenes {
+
+/// Label image values. 0 means the pixel's ray hit nothing.
+enum class SemanticClass : std::uint8_t {
+  kNone = 0,
+  kFloor = 1,
+  kWall = 2,
+  kDoor = 3,
+  kFrame = 4,
+  // Handles (thesis Type 1 = round knob, Type 2 = lever or horizontal bar).
+  kKnob = 10,
+  kLever = 11,
+  kPullBar = 12,
+  // Look-alike distractors (thesis Type 0).
+  kDeadboltThumbturn = 20,
+  kKeyCylinder = 21,
+  kLightSwitch = 22,
+  kCardReader = 23,
+  kSign = 24,
+  kPushPlate = 25,
+  kKickPlate = 26,
+  kHinge = 27,
+  kDoorStop = 28,
+  kCoatHook = 29,
+};
+
+/// Snake-case name ("knob", "light_switch", "wall", …).
+std::string to_string(SemanticClass c);
+/// Every class with its label value, for documentation and label legends.
+const std::vector<SemanticClass>& all_semantic_classes();
+bool is_handle(SemanticClass c);
+bool is_distractor(SemanticClass c);
+/// Thesis type of a class: 1 knob, 2 lever or bar, 0 anything else.
+int thesis_type(SemanticClass c);
+
+/// Surface finish. Chrome reflects the projector's pattern away (the sensor returns nothing
+/// except near the mirror direction); brushed metal drops out partly.
+enum class Material : std::uint8_t { kMatte = 0, kPainted = 1, kBrushed = 2, kChrome = 3 };
+std::string to_string(Material m);
+std::optional<Material> material_from_string(const std::string& s);
+const std::vector<std::string>& material_names();
+
+}  // namespace doorsim::scenes

@@ -1,1 +1,6 @@
-# Empty for now
+doorsim_module(sim
+  SOURCES src/scene_model.cpp src/renderer.cpp src/frame_source.cpp src/frame_io.cpp
+  DEPS doorsim::robot_model doorsim::scenes opencv_core Eigen3::Eigen
+  PRIVATE_DEPS mujoco::mujoco PkgConfig::OSMESA ${PCL_LIBRARIES} opencv_imgcodecs nlohmann_json::nlohmann_json)
+target_include_directories(doorsim_sim SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(doorsim_sim PRIVATE ${PCL_DEFINITIONS})

@@ -1,5 +1,7 @@
 #include "doorsim/core/atomic_write.h"
 
+#include "doorsim/core/input_error.h"
+
 #include <unistd.h>
 
 #include <atomic>
@@ -16,7 +18,7 @@ void write_atomically(const std::filesystem::path& path,
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error(path.string() + ": cannot create folder: " + ec.message());
+  if (ec) throw InputError(path.string(), "", "", "cannot create its folder: " + ec.message());
   const fs::path tmp = dir / (".tmp-" + std::to_string(::getpid()) + "-" +
                               std::to_string(counter.fetch_add(1)) + "-" +
                               path.filename().string());
@@ -26,7 +28,7 @@ void write_atomically(const std::filesystem::path& path,
     fs::rename(tmp, path);
   } catch (const std::exception& e) {
     fs::remove(tmp, ec);
-    throw std::runtime_error(path.string() + ": cannot write: " + e.what());
+    throw InputError(path.string(), "", "", std::string("cannot write: ") + e.what());
   }
 }
 

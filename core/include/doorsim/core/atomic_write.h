@@ -10,7 +10,8 @@ namespace doorsim {
 /// Calls `write(tmp_path)` to produce the file at a temporary path in the same folder (with the
 /// same extension, so extension-driven writers such as cv::imwrite still work), then renames it
 /// to `path`. Creates missing parent folders. On any failure the temporary file is removed and
-/// std::runtime_error is thrown naming `path`.
+/// an InputError is thrown naming `path` (an unwritable output
+/// location is bad input).
 void write_atomically(const std::filesystem::path& path,
                       const std::function<void(const std::filesystem::path& tmp_path)>& write);
 

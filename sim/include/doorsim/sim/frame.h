@@ -1,0 +1,45 @@
+#pragma once
+// A Frame: everything one view of a scene produces, in the conventions a real robot's driver
+// uses (OpenNI/ROS), so that perception code cannot tell it from a recorded frame.
+#include <Eigen/Geometry>
+#include <memory>
+#include <opencv2/core.hpp>
+
+#include "doorsim/robot_model/camera_intrinsics.h"
+#include "doorsim/robot_model/reem_model.h"
+#include "doorsim/scenes/scene_truth.h"
+
+// Forward declarations keep PCL's heavy headers out of everything that includes a Frame.
+namespace pcl {
+struct PointXYZRGBA;
+template <typename PointT>
+class PointCloud;
+}  // namespace pcl
+
+namespace doorsim::sim {
+
+using CloudXYZRGBA = pcl::PointCloud<pcl::PointXYZRGBA>;
+
+struct Frame {
+  robot_model::CameraIntrinsics intrinsics;
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< robot base on the floor
+  robot_model::JointValues joints;                         ///< head chain joint values, rad
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  ///< camera optical frame in W
+  Eigen::Isometry3d X_BC = Eigen::Isometry3d::Identity();  ///< the same in the robot base
+
+  /// Organized width×height cloud in C (z forward, x right, y down), metres. NaN x/y/z where
+  /// there is no return; is_dense = false. Colour from `bgr` when rendered, else mid grey.
+  std::shared_ptr<CloudXYZRGBA> cloud_C;
+  /// CV_32FC1 depth along the optical axis, m; NaN = no return.
+  cv::Mat depth_m;
+  /// CV_8UC1 scenes::SemanticClass per pixel (ideal, before any sensor effect); 0 = nothing hit.
+  cv::Mat labels;
+  /// CV_32SC1 MuJoCo geom id per pixel (ideal); -1 = nothing hit.
+  cv::Mat geom_id;
+  /// CV_8UC3 BGR colour image; empty when not rendered.
+  cv::Mat bgr;
+
+  std::shared_ptr<const scenes::SceneTruth> truth;
+};
+
+}  // namespace doorsim::sim

@@ -1,0 +1,24 @@
+#pragma once
+// Writing a Frame to a folder, each file atomically:
+//   cloud.pcd   organized 640×480 XYZRGBA cloud in C (binary PCD; NaN = no return)
+//   depth.png   16-bit depth along the optical axis in mm; 0 = no return
+//   labels.png  8-bit scenes::SemanticClass per pixel; 0 = nothing hit
+//   rgb.png     8-bit colour (only when rendered)
+//   truth.json  camera, poses, joints and per-handle truth (schema: README.md)
+#include <filesystem>
+#include <nlohmann/json_fwd.hpp>
+
+#include "doorsim/sim/frame.h"
+
+namespace doorsim::sim {
+
+/// The truth.json document of a frame.
+nlohmann::json truth_json(const Frame& frame);
+
+/// Writes the files above into `dir` (created if missing).
+void write_frame(const std::filesystem::path& dir, const Frame& frame);
+
+/// Depth image in the OpenNI PNG convention: CV_16UC1 millimetres, 0 = no return.
+cv::Mat depth_to_mm16(const cv::Mat& depth_m);
+
+}  // namespace doorsim::sim

@@ -1,0 +1,54 @@
+#pragma once
+// FrameSource: one worker's rendering pipeline for one scene — a Renderer plus the robot model —
+// turning a robot pose into a Frame. Create one per thread; they share the SceneModel.
+#include <memory>
+
+#include "doorsim/robot_model/reem_model.h"
+#include "doorsim/sim/frame.h"
+#include "doorsim/sim/renderer.h"
+
+namespace doorsim::sim {
+
+/// How the head is aimed for a view.
+enum class HeadAim {
+  kJoints,           ///< use the given head joint values
+  kLookAtHandle,     ///< aim at the first handle's grasp point (door centre when there is none)
+  kLookAtDoorCentre, ///< aim at the centre of the door leaf's face (wall centre at 1 m without a door)
+};
+
+struct ViewRequest {
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  robot_model::JointValues joints;  ///< torso always; head too with HeadAim::kJoints
+  HeadAim aim = HeadAim::kJoints;
+  bool with_rgb = false;
+};
+
+/// Point the head aims at for kLookAtHandle / kLookAtDoorCentre.
+Eigen::Vector3d aim_point(const scenes::SceneTruth& truth, HeadAim aim);
+
+/// Joint values for a view: the head solved by look-at where asked (clamped to its limits).
+robot_model::JointValues resolve_joints(const robot_model::ReemModel& robot,
+                                        const scenes::SceneTruth& truth, const ViewRequest& view);
+
+class FrameSource {
+ public:
+  FrameSource(std::shared_ptr<const SceneModel> scene, std::shared_ptr<const robot_model::ReemModel> robot);
+
+  /// Renders the view and assembles the Frame. Joint values outside limits are an InputError.
+  Frame render(const ViewRequest& view);
+
+  const SceneModel& scene() const { return *scene_; }
+  Renderer& renderer() { return renderer_; }
+
+ private:
+  std::shared_ptr<const SceneModel> scene_;
+  std::shared_ptr<const robot_model::ReemModel> robot_;
+  std::shared_ptr<const scenes::SceneTruth> truth_;
+  Renderer renderer_;
+};
+
+/// Builds the organized cloud in C from a depth image (NaN = no return) and optional BGR colour.
+std::shared_ptr<CloudXYZRGBA> make_cloud(const cv::Mat& depth_m, const cv::Mat& bgr,
+                                         const robot_model::CameraIntrinsics& intrinsics);
+
+}  // namespace doorsim::sim

@@ -1,0 +1,56 @@
+#pragma once
+// Headless rendering of a compiled scene through OSMesa + MuJoCo.
+//
+// Each Renderer owns one OSMesa context, one mjvScene/mjrContext and one mjData; the mjModel is
+// shared read-only. A Renderer must be used by one thread at a time, and several may run at once
+// in different threads (it makes its context current on the calling thread at every call).
+#include <Eigen/Geometry>
+#include <memory>
+#include <opencv2/core.hpp>
+
+#include "doorsim/sim/scene_model.h"
+
+namespace doorsim::sim {
+
+/// Images of one view, all width×height of the scene's intrinsics, registered pixel to pixel
+/// (row 0 is the top of the image, as the camera sees it).
+struct RenderImages {
+  /// CV_32FC1: depth along the optical axis (z of C), m. NaN where the ray hit nothing before
+  /// the far plane.
+  cv::Mat depth_m;
+  /// CV_32SC1: MuJoCo geom id seen at each pixel, -1 where nothing was hit.
+  cv::Mat geom_id;
+  /// CV_8UC3, BGR (OpenCV's order): the lit colour image; empty unless asked for.
+  cv::Mat bgr;
+};
+
+struct RenderClipping {
+  double near_m = 0.05;  ///< nothing closer than this is drawn
+  double far_m = 20.0;   ///< nor farther
+};
+
+class Renderer {
+ public:
+  /// Creates the OpenGL context. Failure (no OSMesa, buffer too small) throws std::runtime_error.
+  explicit Renderer(std::shared_ptr<const SceneModel> scene, RenderClipping clipping = {});
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Renders depth and geom ids (one unlit segmentation pass), plus a lit colour pass without
+  /// shadows or reflections when `with_rgb`. X_WC is the optical frame (z forward, x right,
+  /// y down) in the world.
+  RenderImages render(const Eigen::Isometry3d& X_WC, bool with_rgb);
+
+  /// Depth only, into a caller-owned CV_32FC1 image (used for the projector's view).
+  void render_depth(const Eigen::Isometry3d& X_WC, cv::Mat& depth_m);
+
+  const SceneModel& scene() const { return *scene_; }
+
+ private:
+  struct Impl;
+  std::shared_ptr<const SceneModel> scene_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace doorsim::sim

@@ -1,0 +1,156 @@
+// End-to-end tests of the doorsim command line, as a user runs it.
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string out;  // stdout and stderr
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(DOORSIM_EXE) + " " + args + " 2>&1";
+  Result r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) r.out += buf.data();
+  const int raw = pclose(pipe);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("doorsim_cli_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+int line_count(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+TEST(Cli, HelpExplainsEverySubcommand) {
+  const Result r = run("--help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* sub : {"demo", "scenes", "render"}) EXPECT_NE(r.out.find(sub), std::string::npos) << sub;
+  for (const char* sub : {"demo", "scenes", "render", "scenes list", "scenes export"}) {
+    const Result h = run(std::string(sub) + " --help");
+    EXPECT_EQ(h.status, 0) << sub;
+    EXPECT_NE(h.out.find("Usage"), std::string::npos) << sub;
+  }
+}
+
+TEST(Cli, RenderWritesARegisteredFrame) {
+  const fs::path out = temp_dir("render");
+  const Result r = run("render --scene oak_lever_matte --approach \"1.0 0.1 10\" --look-at-handle --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* f : {"cloud.pcd", "depth.png", "rgb.png", "labels.png", "truth.json"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  const cv::Mat depth = cv::imread((out / "depth.png").string(), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(depth.type(), CV_16UC1);
+  ASSERT_EQ(depth.cols, 640);
+  ASSERT_EQ(depth.rows, 480);
+  const cv::Mat labels = cv::imread((out / "labels.png").string(), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(labels.type(), CV_8UC1);
+  std::ifstream jf(out / "truth.json");
+  const nlohmann::json truth = nlohmann::json::parse(jf);
+  EXPECT_EQ(truth["scene"], "oak_lever_matte");
+  ASSERT_EQ(truth["handles"].size(), 1u);
+  const auto& h = truth["handles"][0];
+  EXPECT_EQ(h["type"], 2);
+  // Looking at the handle: its grasp point is at the image centre, on pixels labelled lever (11),
+  // whose depth is a little nearer than the grasp point.
+  const double u = h["pixel"][0], v = h["pixel"][1];
+  EXPECT_NEAR(u, 319.5, 1.0);
+  EXPECT_NEAR(v, 239.5, 1.0);
+  EXPECT_EQ(labels.at<unsigned char>(static_cast<int>(v), static_cast<int>(u)), 11);
+  const double z_mm = depth.at<std::uint16_t>(static_cast<int>(v), static_cast<int>(u));
+  const double p_CG_z = h["p_CG"][2];
+  EXPECT_GT(z_mm, 1000 * p_CG_z - 40);
+  EXPECT_LT(z_mm, 1000 * p_CG_z);
+  // The cloud is organized 640×480 and agrees with the depth image.
+  pcl::PointCloud<pcl::PointXYZRGBA> cloud;
+  ASSERT_EQ(pcl::io::loadPCDFile((out / "cloud.pcd").string(), cloud), 0);
+  EXPECT_EQ(cloud.width, 640u);
+  EXPECT_EQ(cloud.height, 480u);
+  EXPECT_NEAR(cloud.at(static_cast<int>(u), static_cast<int>(v)).z * 1000, z_mm, 0.6);
+  // truth.json's camera pose has a unit quaternion.
+  const auto& q = truth["X_WC"]["quaternion_xyzw"];
+  EXPECT_NEAR(double(q[0]) * double(q[0]) + double(q[1]) * double(q[1]) + double(q[2]) * double(q[2]) +
+                  double(q[3]) * double(q[3]),
+              1.0, 1e-9);
+  fs::remove_all(out);
+}
+
+TEST(Cli, BadInputIsOneLineAndExitTwo) {
+  const fs::path out = temp_dir("bad");
+  const fs::path spec = fs::temp_directory_path() / "doorsim_cli_bad_spec.yaml";
+  std::ofstream(spec) << "family: t\ndoor: {width: 0.9}\nfixtures:\n  - {kind: lever, backset: 2.0}\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"render --scene no_such_scene --out " + out.string(), "no_such_scene"},
+      {"render --scene oak_lever_matte --approach \"1 0\" --out " + out.string(), "--approach"},
+      {"render --scene oak_lever_matte --approach \"1 0 x\" --out " + out.string(), "'x'"},
+      {"render --scene oak_lever_matte --head \"0 80\" --out " + out.string(), "head_2_joint"},
+      {"render --scene " + spec.string() + " --out " + out.string(), "fixtures[0].backset"},
+      {"render --scene /nonexistent/spec.yaml --out " + out.string(), "/nonexistent/spec.yaml"},
+      {"render --scene oak_lever_matte --bogus-option --out " + out.string(), "bogus"},
+      {"scenes export no_such_scene --out " + out.string() + "/x.xml", "no_such_scene"},
+      {"demo --set /nonexistent/set.yaml --out " + out.string(), "set.yaml"},
+  };
+  for (const auto& [args, needle] : cases) {
+    const Result r = run(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.out;
+    EXPECT_EQ(line_count(r.out), 1) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find(needle), std::string::npos) << args << "\n" << r.out;
+  }
+  EXPECT_FALSE(fs::exists(out / "cloud.pcd"));
+  fs::remove(spec);
+}
+
+TEST(Cli, ScenesListAndExport) {
+  const Result list = run("scenes list");
+  ASSERT_EQ(list.status, 0) << list.out;
+  EXPECT_GE(line_count(list.out), 42);
+  EXPECT_NE(list.out.find("hotel_lever_chrome"), std::string::npos);
+  const fs::path out = temp_dir("export");
+  const Result exp = run("scenes export walnut_knob_chrome --out " + (out / "walnut.xml").string());
+  ASSERT_EQ(exp.status, 0) << exp.out;
+  char error[1000] = "";
+  mjModel* m = mj_loadXML((out / "walnut.xml").string().c_str(), nullptr, error, sizeof error);
+  ASSERT_NE(m, nullptr) << error;
+  EXPECT_GE(mj_name2id(m, mjOBJ_GEOM, "f0_knob_knob"), 0);
+  mj_deleteModel(m);
+  fs::remove_all(out);
+}
+
+TEST(Cli, DemoRendersTheDemoSet) {
+  const fs::path out = temp_dir("demo");
+  const Result r = run("demo --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(fs::exists(out / "overview.png"));
+  int frames = 0;
+  for (const auto& e : fs::directory_iterator(out)) {
+    if (e.is_directory()) {
+      ++frames;
+      EXPECT_TRUE(fs::exists(e.path() / "truth.json")) << e.path();
+    }
+  }
+  EXPECT_GE(frames, 8);
+  EXPECT_NE(r.out.find(out.string()), std::string::npos);
+  fs::remove_all(out);
+}
+
+}  // namespace

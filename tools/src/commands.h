@@ -1,0 +1,15 @@
+#pragma once
+// The doorsim subcommands. Each registers its options on the CLI11 app and returns the function
+// that runs it (exit status: 0 ok, 1 a failed gate, 2 bad input).
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace doorsim::tools {
+
+using Runner = std::function<int()>;
+
+void add_scenes_command(CLI::App& app, Runner& run);
+void add_render_command(CLI::App& app, Runner& run);
+void add_demo_command(CLI::App& app, Runner& run);
+
+}  // namespace doorsim::tools

@@ -1,0 +1,45 @@
+// doorsim: headless simulated-robot test harness for door-handle perception.
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "commands.h"
+#include "doorsim/core/input_error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "doorsim: renders MuJoCo door scenes from REEM's head camera, for door-handle perception "
+      "tests.\nRun `doorsim SUBCOMMAND --help` for each subcommand."};
+  app.set_version_flag("--version", std::string("doorsim ") + DOORSIM_VERSION);
+  app.require_subcommand(1);
+  bool verbose = false;
+  app.add_flag("-v,--verbose", verbose, "Log progress details to stderr");
+  doorsim::tools::Runner run;
+  doorsim::tools::add_demo_command(app, run);
+  doorsim::tools::add_scenes_command(app, run);
+  doorsim::tools::add_render_command(app, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "doorsim: error: " << e.what() << " (see --help)\n";
+    return 2;
+  }
+  spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info);
+  spdlog::set_pattern("doorsim: %v");
+  try {
+    return run ? run() : 0;
+  } catch (const doorsim::InputError& e) {
+    std::cerr << "doorsim: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "doorsim: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}

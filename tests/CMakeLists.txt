@@ -25,3 +25,4 @@ doorsim_test(cli_test SOURCES tools/cli_test.cpp
 target_include_directories(cli_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(cli_test PRIVATE DOORSIM_EXE="$<TARGET_FILE:doorsim>")
 add_dependencies(cli_test doorsim)
+add_subdirectory(bench)

@@ -1,0 +1,11 @@
+# Google Benchmark programs. They are built with the tests; each also runs once, very briefly, as a
+# ctest smoke test (label `bench`) so a broken benchmark is caught. Figures: docs/PERFORMANCE.md.
+function(doorsim_bench name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark)
+  add_test(NAME ${name}_smoke COMMAND ${name} --benchmark_min_time=0.001)
+  set_tests_properties(${name}_smoke PROPERTIES LABELS "bench")
+endfunction()
+
+doorsim_bench(render_bench SOURCES render_bench.cpp LIBS doorsim::sim)

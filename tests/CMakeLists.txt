@@ -18,7 +18,7 @@ doorsim_test(core_test SOURCES core/yaml_node_test.cpp core/atomic_write_test.cp
 doorsim_test(robot_model_test SOURCES robot_model/reem_model_test.cpp robot_model/look_at_test.cpp
   robot_model/camera_intrinsics_test.cpp LIBS doorsim::robot_model LABELS quick)
 doorsim_test(scenes_test SOURCES scenes/scene_spec_test.cpp LIBS doorsim::scenes LABELS quick)
-doorsim_test(sim_test SOURCES sim/render_test.cpp LIBS doorsim::sim mujoco::mujoco LABELS quick)
+doorsim_test(sim_test SOURCES sim/render_test.cpp sim/sensor_test.cpp LIBS doorsim::sim mujoco::mujoco LABELS quick)
 target_include_directories(sim_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 doorsim_test(cli_test SOURCES tools/cli_test.cpp
   LIBS mujoco::mujoco ${PCL_LIBRARIES} opencv_imgcodecs nlohmann_json::nlohmann_json LABELS quick)
@@ -26,3 +26,5 @@ target_include_directories(cli_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(cli_test PRIVATE DOORSIM_EXE="$<TARGET_FILE:doorsim>")
 add_dependencies(cli_test doorsim)
 add_subdirectory(bench)
+# The sensor model against the published figures (renders ~100 calibration views: not `quick`).
+doorsim_test(sensor_check_test SOURCES sim/sensor_check_test.cpp LIBS doorsim::sim LABELS sensor)

@@ -46,6 +46,7 @@ nlohmann::json truth_json(const Frame& f) {
   j["format"] = "doorsim.truth/1";
   const scenes::SceneTruth& t = *f.truth;
   j["scene"] = t.scene;
+  j["sensor"] = {{"profile", f.sensor}, {"seed", f.sensor_seed}};
   j["family"] = t.family;
   const auto& k = f.intrinsics;
   j["camera"] = {{"width", k.width}, {"height", k.height}, {"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy}};
@@ -98,6 +99,7 @@ void write_frame(const std::filesystem::path& dir, const Frame& f) {
   });
   write_png(dir / "depth.png", depth_to_mm16(f.depth_m));
   write_png(dir / "labels.png", f.labels);
+  write_png(dir / "dropout.png", f.dropout);
   if (!f.bgr.empty()) write_png(dir / "rgb.png", f.bgr);
   write_text_atomically(dir / "truth.json", truth_json(f).dump(2) + "\n");
 }

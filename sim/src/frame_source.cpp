@@ -26,11 +26,12 @@ robot_model::JointValues resolve_joints(const robot_model::ReemModel& robot,
 }
 
 FrameSource::FrameSource(std::shared_ptr<const SceneModel> scene,
-                         std::shared_ptr<const robot_model::ReemModel> robot)
+                         std::shared_ptr<const robot_model::ReemModel> robot, SensorProfile sensor)
     : scene_(scene),
       robot_(std::move(robot)),
       truth_(std::make_shared<scenes::SceneTruth>(scene->truth())),
-      renderer_(scene) {}
+      renderer_(scene),
+      sensor_(std::move(sensor)) {}
 
 Frame FrameSource::render(const ViewRequest& view) {
   Frame f;
@@ -40,8 +41,22 @@ Frame FrameSource::render(const ViewRequest& view) {
   f.X_BC = robot_->X_BC(f.joints);  // checks the limits
   f.X_WC = f.X_WB * f.X_BC;
   RenderImages images = renderer_.render(f.X_WC, view.with_rgb);
-  f.depth_m = images.depth_m;
+  f.ideal_depth_m = images.depth_m;
   f.geom_id = images.geom_id;
+  f.sensor = sensor_.profile().name;
+  f.sensor_seed = view.sensor_seed;
+  if (sensor_.is_ideal()) {
+    f.depth_m = images.depth_m;
+    f.dropout = cv::Mat(images.depth_m.size(), CV_8UC1);
+    for (int r = 0; r < f.dropout.rows; ++r)
+      for (int c = 0; c < f.dropout.cols; ++c)
+        f.dropout.at<unsigned char>(r, c) = static_cast<unsigned char>(
+            std::isfinite(images.depth_m.at<float>(r, c)) ? Dropout::kReturn : Dropout::kNoHit);
+  } else {
+    SensorOutput sensed = sensor_.apply(images, f.X_WC, renderer_, view.sensor_seed);
+    f.depth_m = sensed.depth_m;
+    f.dropout = sensed.dropout;
+  }
   f.bgr = images.bgr;
   f.labels.create(f.geom_id.size(), CV_8UC1);
   for (int r = 0; r < f.geom_id.rows; ++r) {

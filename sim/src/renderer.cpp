@@ -91,12 +91,12 @@ struct Renderer::Impl {
     return static_cast<float>(2.0 * f * n / (f + n - z_ndc * (f - n)));
   }
 
-  void read_depth(cv::Mat& depth_m) {
-    depth_m.create(height, width, CV_32FC1);
+  void read_depth(cv::Mat& depth_m, int w) {
+    depth_m.create(height, w, CV_32FC1);
     for (int r = 0; r < height; ++r) {
-      const float* src = depth_rows.data() + static_cast<std::size_t>(height - 1 - r) * width;
+      const float* src = depth_rows.data() + static_cast<std::size_t>(height - 1 - r) * w;
       float* dst = depth_m.ptr<float>(r);
-      for (int c = 0; c < width; ++c) dst[c] = linear_depth(src[c]);
+      for (int c = 0; c < w; ++c) dst[c] = linear_depth(src[c]);
     }
   }
 };
@@ -126,7 +126,8 @@ Renderer::Renderer(std::shared_ptr<const SceneModel> scene, RenderClipping clipp
     mjr_makeContext(m, &s.con, mjFONTSCALE_100);
   }
   mjr_setBuffer(mjFB_OFFSCREEN, &s.con);
-  if (s.con.currentBuffer != mjFB_OFFSCREEN || s.con.offWidth < s.width || s.con.offHeight < s.height) {
+  if (s.con.currentBuffer != mjFB_OFFSCREEN || s.con.offWidth < s.width + 2 * kProjectorMarginPx ||
+      s.con.offHeight < s.height) {
     throw std::runtime_error("MuJoCo offscreen buffer unavailable or smaller than the image");
   }
   s.rgb_rows.resize(static_cast<std::size_t>(s.width) * s.height * 3);
@@ -154,8 +155,9 @@ RenderImages Renderer::render(const Eigen::Isometry3d& X_WC, bool with_rgb) {
   s.update_scene(m, X_WC);
   s.set_segmentation(true);
   mjr_render(viewport, &s.scn, &s.con);
+  s.depth_rows.resize(static_cast<std::size_t>(s.width) * s.height);
   mjr_readPixels(s.rgb_rows.data(), s.depth_rows.data(), viewport, &s.con);
-  s.read_depth(out.depth_m);
+  s.read_depth(out.depth_m, s.width);
   out.geom_id.create(s.height, s.width, CV_32SC1);
   const int nseg = static_cast<int>(s.segid_to_geom.size());
   for (int r = 0; r < s.height; ++r) {
@@ -185,15 +187,19 @@ RenderImages Renderer::render(const Eigen::Isometry3d& X_WC, bool with_rgb) {
   return out;
 }
 
-void Renderer::render_depth(const Eigen::Isometry3d& X_WC, cv::Mat& depth_m) {
+void Renderer::render_depth(const Eigen::Isometry3d& X_WC, int margin_px, cv::Mat& depth_m) {
   Impl& s = *impl_;
+  if (margin_px < 0 || margin_px > kProjectorMarginPx) throw std::invalid_argument("render_depth: bad margin");
   s.make_current();
-  const mjrRect viewport{0, 0, s.width, s.height};
+  const int w = s.width + 2 * margin_px;
+  // MuJoCo widens the frustum to the viewport's aspect ratio, so the focal length stays fy.
+  const mjrRect viewport{0, 0, w, s.height};
   s.update_scene(scene_->model(), X_WC);
   s.set_segmentation(true);  // unlit: the cheapest pass
   mjr_render(viewport, &s.scn, &s.con);
+  s.depth_rows.resize(static_cast<std::size_t>(w) * s.height);
   mjr_readPixels(nullptr, s.depth_rows.data(), viewport, &s.con);
-  s.read_depth(depth_m);
+  s.read_depth(depth_m, w);
 }
 
 }  // namespace doorsim::sim

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "doorsim/core/input_error.h"
+#include "doorsim/sim/renderer.h"
 
 namespace doorsim::sim {
 
@@ -14,7 +15,8 @@ std::shared_ptr<const SceneModel> SceneModel::compile(const scenes::SceneBuild& 
   std::shared_ptr<SceneModel> scene(new SceneModel());
   scene->build_ = build;
   scene->intrinsics_ = intrinsics;
-  scene->mjcf_ = scenes::to_mjcf(build, {intrinsics.width, intrinsics.height});
+  // The offscreen buffer is wider than the image: the projector's depth view needs a margin.
+  scene->mjcf_ = scenes::to_mjcf(build, {intrinsics.width + 2 * Renderer::kProjectorMarginPx, intrinsics.height});
 
   // mjVFS is about 2 MB: keep it off the (worker thread) stack.
   auto vfs_holder = std::make_unique<mjVFS>();
@@ -42,11 +44,6 @@ std::shared_ptr<const SceneModel> SceneModel::compile(const scenes::SceneBuild& 
 
 SceneModel::~SceneModel() {
   if (model_ != nullptr) mj_deleteModel(model_);
-}
-
-int SceneModel::truth_index(int geom_id) const {
-  if (geom_id < 0 || geom_id >= static_cast<int>(truth_index_.size())) return -1;
-  return truth_index_[geom_id];
 }
 
 scenes::SemanticClass SceneModel::geom_class(int geom_id) const {

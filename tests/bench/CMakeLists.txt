@@ -9,3 +9,4 @@ function(doorsim_bench name)
 endfunction()
 
 doorsim_bench(render_bench SOURCES render_bench.cpp LIBS doorsim::sim)
+doorsim_bench(sensor_bench SOURCES sensor_bench.cpp LIBS doorsim::sim)

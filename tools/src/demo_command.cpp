@@ -26,6 +26,7 @@ void add_demo_command(CLI::App& app, Runner& run) {
   cmd->callback([&run, out, set] {
     run = [out, set] {
       const YamlNode root = YamlNode::load_file(*set);
+      const sim::SensorProfile sensor = sim::load_sensor_profile("xtion");
       root.allow_only({"views"});
       const YamlNode views = root["views"];
       std::vector<cv::Mat> rows;
@@ -38,7 +39,8 @@ void add_demo_command(CLI::App& app, Runner& run) {
         view.X_WB = robot_model::base_pose({a[0], a[1], a[2] * M_PI / 180.0});
         view.aim = sim::HeadAim::kLookAtHandle;
         view.with_rgb = true;
-        const sim::Frame frame = render_view(spec, view);
+        view.sensor_seed = i;
+        const sim::Frame frame = render_view(spec, view, sensor);
         const std::filesystem::path dir = std::filesystem::path(*out) / fmt::format("{:02d}_{}", i, spec.name);
         sim::write_frame(dir, frame);
         std::cout << fmt::format("{}  (approach {:.2f} m, {:+.2f} m, {:+.0f} deg)\n", dir.string(), a[0], a[1], a[2]);

@@ -11,7 +11,8 @@ namespace doorsim::tools {
 
 namespace {
 struct RenderArgs {
-  std::string scene, approach, base, head, out;
+  std::string scene, approach, base, head, out, sensor = "xtion";
+  std::uint64_t seed = 0;
   bool look_at_handle = false, look_at_door = false, no_rgb = false;
 };
 }  // namespace
@@ -20,8 +21,8 @@ void add_render_command(CLI::App& app, Runner& run) {
   auto a = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand(
       "render",
-      "Render one view of a scene from REEM's head camera: cloud.pcd, depth.png, rgb.png, labels.png, "
-      "truth.json");
+      "Render one view of a scene from REEM's head camera through the depth sensor model: cloud.pcd, "
+      "depth.png, rgb.png, labels.png, dropout.png, truth.json");
   cmd->add_option("--scene", a->scene, "Catalog scene name or path to a scene spec YAML")->required();
   auto* approach = cmd->add_option("--approach", a->approach,
                                    "Robot pose relative to the door: \"distance_m lateral_m yaw_deg\" "
@@ -35,10 +36,14 @@ void add_render_command(CLI::App& app, Runner& run) {
   head->excludes(lah)->excludes(lad);
   lah->excludes(lad);
   cmd->add_flag("--no-rgb", a->no_rgb, "Skip the lit colour pass (depth and labels only)");
+  cmd->add_option("--sensor", a->sensor, "Sensor profile: xtion, kinect_v1, ideal, or a profile YAML")
+      ->capture_default_str();
+  cmd->add_option("--seed", a->seed, "Sensor noise seed")->capture_default_str();
   cmd->add_option("--out", a->out, "Output folder")->required();
   cmd->callback([&run, a] {
     run = [a] {
       const scenes::SceneSpec spec = scenes::resolve_scene(a->scene);
+      const sim::SensorProfile sensor = sim::load_sensor_profile(a->sensor);
       sim::ViewRequest view;
       if (!a->base.empty()) {
         view.X_WB = parse_base("--base", a->base);
@@ -52,7 +57,8 @@ void add_render_command(CLI::App& app, Runner& run) {
         view.aim = a->look_at_door ? sim::HeadAim::kLookAtDoorCentre : sim::HeadAim::kLookAtHandle;
       }
       view.with_rgb = !a->no_rgb;
-      const sim::Frame frame = render_view(spec, view);
+      view.sensor_seed = a->seed;
+      const sim::Frame frame = render_view(spec, view, sensor);
       sim::write_frame(a->out, frame);
       std::cout << "rendered " << spec.name << " into " << a->out << "/\n";
       print_frame_summary(std::cout, frame);

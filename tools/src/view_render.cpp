@@ -9,10 +9,11 @@
 
 namespace doorsim::tools {
 
-sim::Frame render_view(const scenes::SceneSpec& spec, const sim::ViewRequest& view) {
+sim::Frame render_view(const scenes::SceneSpec& spec, const sim::ViewRequest& view,
+                       const sim::SensorProfile& sensor) {
   auto scene = sim::SceneModel::compile(scenes::build_scene(spec), robot_model::CameraIntrinsics::xtion());
   auto robot = std::make_shared<robot_model::ReemModel>(robot_model::ReemModel::load_default());
-  sim::FrameSource source(scene, robot);
+  sim::FrameSource source(scene, robot, sensor);
   return source.render(view);
 }
 
@@ -22,9 +23,9 @@ void print_frame_summary(std::ostream& out, const sim::Frame& f) {
   for (int r = 0; r < f.depth_m.rows; ++r)
     for (int c = 0; c < f.depth_m.cols; ++c) returns += std::isfinite(f.depth_m.at<float>(r, c)) ? 1 : 0;
   out << fmt::format("  camera at ({:.3f}, {:.3f}, {:.3f}) m in W; head pan {:.1f} deg, tilt {:.1f} deg; "
-                     "{:.1f}% of pixels have depth\n",
+                     "{:.1f}% of pixels have depth ({} sensor, seed {})\n",
                      p.x(), p.y(), p.z(), f.joints.head_1 * 180 / M_PI, f.joints.head_2 * 180 / M_PI,
-                     100.0 * returns / (f.depth_m.rows * f.depth_m.cols));
+                     100.0 * returns / (f.depth_m.rows * f.depth_m.cols), f.sensor, f.sensor_seed);
   if (f.truth->handles.empty()) out << "  no handle in this scene\n";
   for (const auto& h : f.truth->handles) {
     const Eigen::Vector3d p_CG = f.X_WC.inverse() * h.p_WG;

@@ -8,8 +8,9 @@
 
 namespace doorsim::tools {
 
-/// Compiles the scene (640×480 Xtion intrinsics) and renders the view into a Frame.
-sim::Frame render_view(const scenes::SceneSpec& spec, const sim::ViewRequest& view);
+/// Compiles the scene (640×480 Xtion intrinsics) and renders the view through the sensor model.
+sim::Frame render_view(const scenes::SceneSpec& spec, const sim::ViewRequest& view,
+                       const sim::SensorProfile& sensor);
 
 /// One line per handle: kind, type, side, and where its grasp point is in C and in the image.
 void print_frame_summary(std::ostream& out, const sim::Frame& frame);

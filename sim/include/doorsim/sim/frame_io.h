@@ -2,7 +2,9 @@
 // Writing a Frame to a folder, each file atomically:
 //   cloud.pcd   organized 640×480 XYZRGBA cloud in C (binary PCD; NaN = no return)
 //   depth.png   16-bit depth along the optical axis in mm; 0 = no return
-//   labels.png  8-bit scenes::SemanticClass per pixel; 0 = nothing hit
+//   labels.png  8-bit scenes::SemanticClass per pixel (ideal); 0 = nothing hit
+//   dropout.png 8-bit sim::Dropout per pixel: 0 return, 1 no hit, 2 range, 3 grazing, 4 thin,
+//               5 projector shadow, 6 specular, 7 edge jitter
 //   rgb.png     8-bit colour (only when rendered)
 //   truth.json  camera, poses, joints and per-handle truth (schema: README.md)
 #include <filesystem>

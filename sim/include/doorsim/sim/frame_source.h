@@ -6,6 +6,7 @@
 #include "doorsim/robot_model/reem_model.h"
 #include "doorsim/sim/frame.h"
 #include "doorsim/sim/renderer.h"
+#include "doorsim/sim/sensor_model.h"
 
 namespace doorsim::sim {
 
@@ -21,6 +22,7 @@ struct ViewRequest {
   robot_model::JointValues joints;  ///< torso always; head too with HeadAim::kJoints
   HeadAim aim = HeadAim::kJoints;
   bool with_rgb = false;
+  std::uint64_t sensor_seed = 0;  ///< seeds every random draw of the sensor model
 };
 
 /// Point the head aims at for kLookAtHandle / kLookAtDoorCentre.
@@ -32,9 +34,12 @@ robot_model::JointValues resolve_joints(const robot_model::ReemModel& robot,
 
 class FrameSource {
  public:
-  FrameSource(std::shared_ptr<const SceneModel> scene, std::shared_ptr<const robot_model::ReemModel> robot);
+  /// `sensor` turns ideal renders into sensor frames (the ideal profile leaves them unchanged).
+  FrameSource(std::shared_ptr<const SceneModel> scene, std::shared_ptr<const robot_model::ReemModel> robot,
+              SensorProfile sensor = {});
 
-  /// Renders the view and assembles the Frame. Joint values outside limits are an InputError.
+  /// Renders the view, applies the sensor model and assembles the Frame (truth, labels and
+  /// ideal_depth_m stay ideal). Joint values outside limits are an InputError.
   Frame render(const ViewRequest& view);
 
   const SceneModel& scene() const { return *scene_; }
@@ -45,6 +50,7 @@ class FrameSource {
   std::shared_ptr<const robot_model::ReemModel> robot_;
   std::shared_ptr<const scenes::SceneTruth> truth_;
   Renderer renderer_;
+  SensorModel sensor_;
 };
 
 /// Builds the organized cloud in C from a depth image (NaN = no return) and optional BGR colour.

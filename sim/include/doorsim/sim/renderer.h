@@ -42,8 +42,13 @@ class Renderer {
   /// y down) in the world.
   RenderImages render(const Eigen::Isometry3d& X_WC, bool with_rgb);
 
-  /// Depth only, into a caller-owned CV_32FC1 image (used for the projector's view).
-  void render_depth(const Eigen::Isometry3d& X_WC, cv::Mat& depth_m);
+  /// Depth only, for the projector's view: the same focal length, but `margin_px` wider on each
+  /// side (width + 2·margin_px columns, principal point cx + margin_px), so a projector offset
+  /// from the camera still covers the whole camera image. margin_px ≤ kProjectorMarginPx.
+  void render_depth(const Eigen::Isometry3d& X_WC, int margin_px, cv::Mat& depth_m);
+
+  /// Extra offscreen-buffer columns on each side reserved for render_depth.
+  static constexpr int kProjectorMarginPx = 128;
 
   const SceneModel& scene() const { return *scene_; }
 

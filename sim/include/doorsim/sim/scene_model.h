@@ -31,7 +31,9 @@ class SceneModel {
 
   int geom_count() const { return static_cast<int>(truth_index_.size()); }
   /// Index into truth().geoms of a MuJoCo geom id, or -1.
-  int truth_index(int geom_id) const;
+  int truth_index(int geom_id) const {
+    return (geom_id < 0 || geom_id >= static_cast<int>(truth_index_.size())) ? -1 : truth_index_[geom_id];
+  }
   scenes::SemanticClass geom_class(int geom_id) const;
   scenes::Material geom_material(int geom_id) const;
 

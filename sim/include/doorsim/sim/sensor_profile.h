@@ -1,0 +1,59 @@
+#pragma once
+// Parameters of the structured-light depth sensor model (see sim/profiles/*.yaml for the shipped
+// profiles and the published figures each number comes from). Lengths in m, angles in rad.
+#include <filesystem>
+#include <string>
+
+namespace doorsim::sim {
+
+struct SensorProfile {
+  std::string name = "ideal";
+
+  bool range = false;
+  double min_range_m = 0.5;  ///< no return nearer than this (depth along the optical axis)
+  double max_range_m = 3.5;  ///< nor farther
+
+  bool projector_shadow = false;
+  double baseline_m = 0.075;  ///< projector P sits at +baseline along x of C
+
+  bool specular = false;
+  double chrome_cone_rad = 0.105;        ///< chrome returns only within this angle of the mirror direction
+  double brushed_dropout_at_0 = 0.05;    ///< brushed metal dropout probability seen head-on
+  double brushed_dropout_at_90 = 0.9;    ///< … and at grazing incidence (quadratic in between)
+
+  bool grazing = false;
+  double max_incidence_rad = 1.396;  ///< no return beyond this angle between normal and ray
+
+  bool thin = false;
+  int min_size_px = 2;  ///< parts narrower than this in the image return nothing
+
+  bool axial_noise = false;
+  double axial_a_m = 0.0012;        ///< σz = a + b (z − z0)² …
+  double axial_b_per_m = 0.0019;
+  double axial_z0_m = 0.4;
+  double axial_grazing_m = 0.0001;  ///< … + g/√z · θ²/(π/2 − θ)² beyond grazing_from
+  double axial_grazing_from_rad = 1.047;
+
+  bool lateral_noise = false;
+  double lateral_sigma0_px = 0.8;  ///< σL = s0 + s1 θ/(π/2 − θ), px, at depth edges
+  double lateral_slope_px = 0.035;
+  double edge_jump_m = 0.02;       ///< a depth step bigger than this between neighbours is an edge
+
+  bool quantization = false;
+  int disparity_subpixel = 8;  ///< disparity resolved to 1/subpixel px
+
+  /// Published total axial standard deviation σz(z, θ), m (Nguyen et al. 2012).
+  double sigma_z(double z_m, double theta_rad) const;
+  /// Published lateral standard deviation σL(θ), px.
+  double sigma_lateral_px(double theta_rad) const;
+  /// Depth step between adjacent disparity levels at depth z: z² / (subpixel · f · b), m.
+  double depth_step(double z_m, double focal_px) const;
+};
+
+/// A shipped profile by name (xtion, kinect_v1, ideal) or a path to a profile YAML. Unknown names,
+/// unknown keys and out-of-range values are InputErrors naming the file and key.
+SensorProfile load_sensor_profile(const std::string& name_or_file);
+/// Parses a profile YAML file.
+SensorProfile load_sensor_profile_file(const std::filesystem::path& file);
+
+}  // namespace doorsim::sim

@@ -1,0 +1,181 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <thread>
+
+#include "doorsim/core/input_error.h"
+#include "doorsim/robot_model/base_pose.h"
+#include "doorsim/scenes/catalog.h"
+#include "doorsim/sim/frame_source.h"
+#include "doorsim/sim/sensor_check.h"
+#include "doorsim/sim/sensor_model.h"
+
+namespace doorsim::sim {
+namespace {
+
+bool same_depth(const cv::Mat& a, const cv::Mat& b) {
+  if (a.size() != b.size()) return false;
+  for (int r = 0; r < a.rows; ++r)
+    for (int c = 0; c < a.cols; ++c) {
+      const float x = a.at<float>(r, c), y = b.at<float>(r, c);
+      if (!((std::isnan(x) && std::isnan(y)) || x == y)) return false;
+    }
+  return true;
+}
+
+struct Fixture {
+  std::shared_ptr<const SceneModel> scene;
+  std::shared_ptr<const robot_model::ReemModel> robot;
+  ViewRequest view;
+  explicit Fixture(const std::string& name) {
+    scene = SceneModel::compile(scenes::build_scene(scenes::load_catalog_scene(name)),
+                                robot_model::CameraIntrinsics::xtion());
+    robot = std::make_shared<robot_model::ReemModel>(robot_model::ReemModel::load_default());
+    view.X_WB = robot_model::base_pose({1.0, 0.1, 0.2});
+    view.aim = HeadAim::kLookAtHandle;
+  }
+};
+
+TEST(SensorModel, IdealEqualsThePlainRenderExactly) {
+  Fixture fx("oak_lever_chrome");
+  FrameSource source(fx.scene, fx.robot, load_sensor_profile("ideal"));
+  const Frame f = source.render(fx.view);
+  Renderer plain(fx.scene);
+  const RenderImages img = plain.render(f.X_WC, false);
+  EXPECT_TRUE(same_depth(f.depth_m, img.depth_m));
+  EXPECT_TRUE(same_depth(f.depth_m, f.ideal_depth_m));
+  // And applying the ideal profile's model explicitly changes nothing either.
+  SensorModel ideal_model(load_sensor_profile("ideal"));
+  const SensorOutput out = ideal_model.apply(img, f.X_WC, plain, 99);
+  EXPECT_TRUE(same_depth(out.depth_m, img.depth_m));
+}
+
+TEST(SensorModel, SameSeedIdenticalDifferentSeedsDiffer) {
+  Fixture fx("walnut_knob_chrome");
+  FrameSource a(fx.scene, fx.robot, load_sensor_profile("xtion"));
+  FrameSource b(fx.scene, fx.robot, load_sensor_profile("xtion"));
+  fx.view.sensor_seed = 5;
+  const Frame f1 = a.render(fx.view);
+  const Frame f2 = b.render(fx.view);
+  EXPECT_TRUE(same_depth(f1.depth_m, f2.depth_m));
+  EXPECT_EQ(cv::norm(f1.dropout, f2.dropout, cv::NORM_INF), 0.0);
+  fx.view.sensor_seed = 6;
+  const Frame f3 = a.render(fx.view);
+  EXPECT_FALSE(same_depth(f1.depth_m, f3.depth_m));
+  // Noise never moves the truth.
+  EXPECT_TRUE(same_depth(f1.ideal_depth_m, f3.ideal_depth_m));
+}
+
+TEST(SensorModel, DeterministicAcrossThreads) {
+  Fixture fx("hotel_lever_chrome");
+  fx.view.sensor_seed = 42;
+  Frame serial = FrameSource(fx.scene, fx.robot, load_sensor_profile("xtion")).render(fx.view);
+  Frame t1, t2;
+  std::thread a([&] { t1 = FrameSource(fx.scene, fx.robot, load_sensor_profile("xtion")).render(fx.view); });
+  std::thread b([&] { t2 = FrameSource(fx.scene, fx.robot, load_sensor_profile("xtion")).render(fx.view); });
+  a.join();
+  b.join();
+  EXPECT_TRUE(same_depth(serial.depth_m, t1.depth_m));
+  EXPECT_TRUE(same_depth(serial.depth_m, t2.depth_m));
+}
+
+TEST(SensorModel, ChromeHandleLeavesAHoleMatteHandleDoesNot) {
+  for (const auto& [scene, chrome] : std::vector<std::pair<std::string, bool>>{{"oak_lever_chrome", true},
+                                                                                {"oak_lever_matte", false}}) {
+    Fixture fx(scene);
+    const Frame f = FrameSource(fx.scene, fx.robot, load_sensor_profile("xtion")).render(fx.view);
+    int handle = 0, returned = 0;
+    for (int r = 0; r < f.labels.rows; ++r)
+      for (int c = 0; c < f.labels.cols; ++c) {
+        if (!scenes::is_handle(static_cast<scenes::SemanticClass>(f.labels.at<unsigned char>(r, c)))) continue;
+        ++handle;
+        const float zs = f.depth_m.at<float>(r, c), zi = f.ideal_depth_m.at<float>(r, c);
+        returned += (std::isfinite(zs) && std::abs(zs - zi) < 0.02f) ? 1 : 0;
+      }
+    ASSERT_GT(handle, 200) << scene;
+    if (chrome) {
+      EXPECT_LT(returned, handle / 4) << scene;
+    } else {
+      EXPECT_GT(returned, handle * 3 / 4) << scene;
+    }
+  }
+}
+
+TEST(SensorModel, ThinPartsVanish) {
+  // A 1 px wide part (a thin sign edge-on is too hard to set up; use geom ids directly).
+  Fixture fx("wall_plain");
+  Renderer renderer(fx.scene);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() << 0, 0, -1, 1, 0, 0, 0, -1, 0;
+  X.translation() = Eigen::Vector3d(1.5, 0, 1.5);
+  RenderImages img = renderer.render(X, false);
+  const int wall = img.geom_id.at<int>(240, 320);
+  // Paint a one-pixel line and a three-pixel bar of "another geom" (the floor's id) on the wall.
+  int other = -1;
+  for (int id = 0; id < fx.scene->geom_count(); ++id) {
+    if (fx.scene->geom_class(id) == scenes::SemanticClass::kFloor) other = id;
+  }
+  ASSERT_GE(other, 0);
+  ASSERT_NE(other, wall);
+  for (int r = 100; r < 200; ++r) {
+    img.geom_id.at<int>(r, 300) = other;
+    for (int c = 400; c < 403; ++c) img.geom_id.at<int>(r, c) = other;
+  }
+  SensorProfile p = load_sensor_profile("ideal");
+  p.thin = true;
+  p.min_size_px = 2;
+  SensorModel model(p);
+    const SensorOutput out = model.apply(img, X, renderer, 1);
+  EXPECT_EQ(out.dropout.at<unsigned char>(150, 300), static_cast<unsigned char>(Dropout::kThin));
+  EXPECT_EQ(out.dropout.at<unsigned char>(150, 401), static_cast<unsigned char>(Dropout::kReturn));
+  EXPECT_EQ(out.dropout.at<unsigned char>(150, 250), static_cast<unsigned char>(Dropout::kReturn));
+}
+
+TEST(SensorModel, RangeLimits) {
+  Fixture fx("wall_plain");
+  Renderer renderer(fx.scene);
+  SensorProfile p = load_sensor_profile("ideal");
+  p.range = true;
+  p.min_range_m = 0.5;
+  p.max_range_m = 3.5;
+  for (const auto& [d, expect_return] : std::vector<std::pair<double, bool>>{{0.4, false}, {1.0, true}, {3.8, false}}) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() << 0, 0, -1, 1, 0, 0, 0, -1, 0;
+    X.translation() = Eigen::Vector3d(d, 0, 1.5);
+    const RenderImages img = renderer.render(X, false);
+    SensorModel model(p);
+    const SensorOutput out = model.apply(img, X, renderer, 1);
+    EXPECT_EQ(std::isfinite(out.depth_m.at<float>(240, 320)), expect_return) << d;
+  }
+}
+
+TEST(SensorProfile, ShippedProfilesAndBadFiles) {
+  const SensorProfile x = load_sensor_profile("xtion");
+  EXPECT_TRUE(x.projector_shadow && x.specular && x.grazing && x.thin && x.axial_noise && x.lateral_noise &&
+              x.quantization && x.range);
+  EXPECT_NEAR(x.baseline_m, 0.075, 1e-12);
+  EXPECT_NEAR(x.depth_step(1.0, 577.3), 0.00289, 2e-5);  // DESIGN.md: about 3 mm at 1 m
+  EXPECT_NEAR(x.depth_step(3.0, 580.0), 0.0259, 3e-4);   // and 2.6 cm at 3 m for f = 580
+  EXPECT_NEAR(x.sigma_z(1.0, 0.0), 0.0012 + 0.0019 * 0.36, 1e-12);
+  EXPECT_GT(x.sigma_z(1.0, 1.3), x.sigma_z(1.0, 0.5));
+  EXPECT_THROW(load_sensor_profile("no_such_profile"), InputError);
+  const auto path = std::filesystem::temp_directory_path() / "doorsim_bad_profile.yaml";
+  std::ofstream(path) << "name: bad\nrange: {enabled: true, min_m: 2.0, max_m: 1.0}\n";
+  EXPECT_THROW(load_sensor_profile(path.string()), InputError);
+  std::ofstream(path) << "name: bad\nshadows: {enabled: true}\n";
+  try {
+    load_sensor_profile(path.string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("shadows"), std::string::npos);
+  }
+  std::ofstream(path) << "name: bad\ngrazing: {max_angle_deg: 120}\n";
+  EXPECT_THROW(load_sensor_profile(path.string()), InputError);
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace doorsim::sim

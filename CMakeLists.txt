@@ -32,7 +32,7 @@ find_package(TBB REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs ml objdetect)
-find_package(PCL 1.10 REQUIRED COMPONENTS common io)
+find_package(PCL 1.10 REQUIRED COMPONENTS common io filters sample_consensus segmentation surface search kdtree)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 

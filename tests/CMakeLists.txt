@@ -28,3 +28,6 @@ add_dependencies(cli_test doorsim)
 add_subdirectory(bench)
 # The sensor model against the published figures (renders ~100 calibration views: not `quick`).
 doorsim_test(sensor_check_test SOURCES sim/sensor_check_test.cpp LIBS doorsim::sim LABELS sensor)
+# The detector over the approach envelope on rendered catalog scenes (~250 views: not `quick`).
+doorsim_test(detector_accuracy_test SOURCES integration/detector_accuracy_test.cpp
+  LIBS doorsim::perception doorsim::sim LABELS integration)

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   doorsim::tools::add_scenes_command(app, run);
   doorsim::tools::add_render_command(app, run);
   doorsim::tools::add_sensor_check_command(app, run);
+  doorsim::tools::add_detect_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

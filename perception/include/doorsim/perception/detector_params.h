@@ -1,0 +1,63 @@
+#pragma once
+// Every parameter of the handle detector, in one struct, with the defaults the accuracy tests
+// were run with. Lengths in m, angles in rad. Loadable from YAML (keys as the field names, angles
+// with a _deg suffix); unknown keys and out-of-range values are InputErrors.
+#include <filesystem>
+
+namespace doorsim::perception {
+
+struct DetectorParams {
+  // Height band (thesis 5.2.2): keep points this high above the floor, m. Changeable at run time.
+  double min_height_m = 0.70;
+  double max_height_m = 1.10;
+  // Down-sampling (thesis 5.2.2): voxel grid leaf.
+  double voxel_m = 0.01;
+
+  // Door plane (thesis 5.2.3): RANSAC for the dominant plane whose normal is horizontal.
+  double plane_distance_m = 0.012;       ///< inlier distance
+  double plane_max_tilt_rad = 0.1745;    ///< normal within 10° of horizontal
+  int plane_min_inliers = 150;           ///< voxels; fewer: no door plane
+  int plane_max_iterations = 500;
+  int max_planes = 3;  ///< the door and the walls beside it
+
+  // Non-specular handles (thesis 5.2.4): points in a prism over the plane hull, clustered.
+  double prism_min_height_m = 0.018;  ///< above the plane (clears noise, roses and flat plates)
+  double prism_max_height_m = 0.15;
+  double cluster_tolerance_m = 0.02;
+  int cluster_min_points = 6;
+  int cluster_max_points = 3000;
+  double cluster_min_extent_m = 0.02;  ///< largest side of the cluster's box, m
+  double cluster_max_extent_m = 0.50;
+  double cluster_max_vertical_m = 0.30;  ///< taller clusters are door casings and jambs
+  double grip_band_m = 0.02;  ///< grasp point from the points within this of the cluster's top
+  double grip_radius_m = 0.01;  ///< … set this far back from their mean height (bar radius)
+
+  // Specular handles (thesis 5.2.5): holes in the door plane's image.
+  bool detect_specular = true;
+  int hole_min_pixels = 12;
+  double hole_min_extent_m = 0.02;
+  double hole_max_extent_m = 0.45;
+  double hole_ring_plane_fraction = 0.5;  ///< of the pixels around the hole that must be door plane
+  double grasp_offset_m = 0.06;           ///< grasp plane in front of the door (thesis: 6 cm)
+  double merge_distance_m = 0.06;         ///< a hole this close to a solid candidate is its shadow
+  int merge_margin_px = 6;                ///< … as is a hole whose box touches a solid candidate's
+
+  // Handle side (thesis 5.2.6): Canny + Hough on the image of plane residuals.
+  double side_canny_low = 40.0;
+  double side_canny_high = 100.0;
+  int side_hough_threshold = 25;
+  double side_min_line_m = 0.12;          ///< shortest door-edge segment, m
+  double side_max_line_tilt_rad = 0.2618; ///< from vertical, 15°
+  double side_max_edge_distance_m = 0.40; ///< farthest a handle sits from its door edge
+
+  // Shadow image (thesis 5.2.7, final solution).
+  int image_size_px = 150;
+  double image_scale_m_per_px = 0.0025;  ///< 150 px = 37.5 cm
+  double image_plane_band_m = 0.015;     ///< points this close to the plane are door (black)
+  bool extra_images = false;             ///< also the depth-height and hole images
+};
+
+/// Reads parameters from YAML on top of the defaults.
+DetectorParams load_detector_params(const std::filesystem::path& file);
+
+}  // namespace doorsim::perception

@@ -1,0 +1,126 @@
+#pragma once
+// The detector's stages, each a function that can be tested alone (thesis chapter 5). This header
+// pulls in PCL: include it only where the stages are used (perception sources and its tests).
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <vector>
+
+#include "doorsim/perception/candidate.h"
+#include "doorsim/perception/detector_params.h"
+#include "doorsim/robot_model/camera_intrinsics.h"
+
+namespace doorsim::perception {
+
+using PointB = pcl::PointXYZ;
+using CloudB = pcl::PointCloud<PointB>;
+
+/// Stages 1–2: the points of the cloud whose height in B lies in [min, max], transformed to B
+/// (only the kept points are transformed). `source_index[i]` is the index of points_B[i] in the
+/// input cloud (its pixel, for an organized cloud).
+struct HeightBand {
+  CloudB::Ptr points_B;
+  std::vector<int> source_index;
+};
+HeightBand height_band(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud_C, const Eigen::Isometry3d& X_BC,
+                       double min_height_m, double max_height_m);
+
+/// Stage 3: voxel-grid down-sampling (centroid per voxel).
+CloudB::Ptr voxel_downsample(const CloudB& points, double leaf_m);
+
+/// Stage 4: the dominant plane whose normal is horizontal (within plane_max_tilt_rad), by RANSAC;
+/// its normal is oriented towards `p_B_viewpoint` (the camera). `inliers` indexes `voxels`.
+DoorPlane find_door_plane(const CloudB& voxels, const Eigen::Vector3d& p_B_viewpoint, const DetectorParams& params,
+                          std::vector<int>* inliers = nullptr);
+
+/// Stage 4, repeated: up to max_planes vertical planes, each found among the points the previous
+/// ones did not take (the door, then the wall beside it, …). inliers[i] indexes `voxels`.
+std::vector<DoorPlane> find_door_planes(const CloudB& voxels, const Eigen::Vector3d& p_B_viewpoint,
+                                        const DetectorParams& params, std::vector<std::vector<int>>& inliers);
+
+/// Stage 5: clusters standing on the plane towards the robot (convex hull of the plane's inliers,
+/// polygonal prism, minus the plane, Euclidean clustering, size filter).
+struct SolidCluster {
+  CloudB::Ptr points_B;
+  std::vector<int> voxel_indices;  ///< into the voxel cloud
+  int support = 0;  ///< plane inliers behind the cluster (see plane_support)
+  Eigen::Vector3d p_BG = Eigen::Vector3d::Zero();
+  Eigen::Vector3d extent_m = Eigen::Vector3d::Zero();  ///< in-plane width, height; depth off the plane
+  double top_m = 0.0;                                  ///< highest point above the plane
+};
+std::vector<SolidCluster> find_solid_handles(const CloudB& voxels, const std::vector<int>& plane_inliers,
+                                             const DoorPlane& plane, const Eigen::Vector3d& p_B_viewpoint,
+                                             const DetectorParams& params);
+
+/// How many of a plane's inlier voxels lie within `radius_m` (along the plane) of the foot of p_B:
+/// a handle stands on the plane that is actually behind it.
+int plane_support(const CloudB& voxels, const std::vector<int>& plane_inliers, const DoorPlane& plane,
+                  const Eigen::Vector3d& p_B, double radius_m);
+
+/// Image geometry shared by the image stages: the organized cloud's pixels and their points in B.
+struct ImageView {
+  const pcl::PointCloud<pcl::PointXYZRGBA>* cloud_C = nullptr;
+  robot_model::CameraIntrinsics intrinsics;
+  Eigen::Isometry3d X_BC = Eigen::Isometry3d::Identity();
+  bool valid(int u, int v) const;
+  /// Point of pixel (u, v) in B (the pixel must be valid).
+  Eigen::Vector3d point_B(int u, int v) const;
+  /// Where the camera ray through (u, v) meets the plane n·p + d = offset, in B; nullopt if it
+  /// does not (parallel, or behind the camera).
+  std::optional<Eigen::Vector3d> ray_plane_B(double u, double v, const DoorPlane& plane, double offset_m) const;
+  /// Pixel of a point in B; nullopt behind the camera.
+  std::optional<Eigen::Vector2d> pixel_of(const Eigen::Vector3d& p_B) const;
+};
+
+/// Stage 6: holes in a door plane — pixels without returns, mostly ringed by pixels of one plane —
+/// of handle size; the grasp point is where the ray through the hole's hull centroid meets the
+/// plane grasp_offset_m in front of that plane.
+struct HoleCluster {
+  std::vector<cv::Point> pixels;
+  cv::Rect box;
+  Eigen::Vector3d p_BG = Eigen::Vector3d::Zero();
+  Eigen::Vector3d extent_m = Eigen::Vector3d::Zero();
+  int plane_index = 0;
+};
+/// `plane_labels` (CV_8UC1, i + 1 = a pixel of planes[i], 0 = none) is produced on the way.
+std::vector<HoleCluster> find_specular_handles(const ImageView& view, const std::vector<DoorPlane>& planes,
+                                               const DetectorParams& params, cv::Mat& plane_labels);
+
+/// Stage 7: door edges as near-vertical Hough lines in the image of plane residuals; the side of
+/// each candidate is the side of the door edge nearest to it.
+class SideEstimator {
+ public:
+  SideEstimator(const ImageView& view, const DoorPlane& plane, const DetectorParams& params);
+  HandleSide side_of(const Eigen::Vector3d& p_BG) const;
+  /// The door-edge lines found, in pixels (for the overlay).
+  const std::vector<cv::Vec4i>& edge_lines() const { return lines_; }
+
+ private:
+  std::vector<cv::Vec4i> lines_;
+  std::vector<double> edge_offsets_m_;  ///< each line's in-plane horizontal position (+ = robot's right)
+  std::vector<std::pair<double, double>> edge_heights_m_;
+  DoorPlane plane_;
+  Eigen::Vector3d right_B_ = Eigen::Vector3d::Zero();
+  const DetectorParams& params_;
+};
+
+/// The door-plane frame of a candidate: origin on the plane below the grasp point, x to the
+/// robot's right along the plane, y down, z into the door (−n).
+Eigen::Isometry3d plane_frame(const DoorPlane& plane, const Eigen::Vector3d& p_BG);
+
+/// Stage 8: the shadow image (and, when asked, the depth-height and hole images) of a candidate
+/// from the points of the unmodified cloud.
+struct CandidateImages {
+  cv::Mat shadow, height, hole;
+};
+CandidateImages candidate_images(const ImageView* view, const CloudB* unorganized_B, const DoorPlane& plane,
+                                 const Eigen::Vector3d& p_BG, double top_m, const DetectorParams& params);
+
+/// The image geometry of an organized cloud, fitted from its points (u = fx·x/z + cx, v = fy·y/z + cy);
+/// nullopt when the cloud is not organized or too few points fit a pinhole model within 1 px.
+std::optional<robot_model::CameraIntrinsics> estimate_intrinsics(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud_C);
+
+}  // namespace doorsim::perception

@@ -1,0 +1,179 @@
+#include "doorsim/perception/handle_detector.h"
+
+#include <chrono>
+
+#include "doorsim/perception/stages.h"
+
+namespace doorsim::perception {
+namespace {
+
+class Stopwatch {
+ public:
+  double lap_ms() {
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
+    last_ = now;
+    return ms;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+std::string to_string(CandidateKind kind) { return kind == CandidateKind::kSolid ? "solid" : "specular"; }
+std::string to_string(HandleSide side) {
+  return side == HandleSide::kLeft ? "left" : (side == HandleSide::kRight ? "right" : "unknown");
+}
+
+HandleDetector::HandleDetector(DetectorParams params) : params_(params) {}
+
+void HandleDetector::set_height_band(double min_height_m, double max_height_m) {
+  params_.min_height_m = min_height_m;
+  params_.max_height_m = max_height_m;
+}
+
+Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d& X_BC,
+                                 const std::optional<robot_model::CameraIntrinsics>& intrinsics) const {
+  const DetectorParams& p = params_;
+  Detection det;
+  Stopwatch clock;
+  const Stopwatch total;
+  det.organized = cloud_C.height > 1 && cloud_C.size() == static_cast<std::size_t>(cloud_C.width) * cloud_C.height;
+
+  const HeightBand band = height_band(cloud_C, X_BC, p.min_height_m, p.max_height_m);
+  det.times.transform_filter = clock.lap_ms();
+  const CloudB::Ptr voxels = voxel_downsample(*band.points_B, p.voxel_m);
+  det.times.voxel = clock.lap_ms();
+  const Eigen::Vector3d p_BC = X_BC.translation();
+  std::vector<std::vector<int>> inliers;
+  det.planes = find_door_planes(*voxels, p_BC, p, inliers);
+  det.times.plane = clock.lap_ms();
+  if (det.planes.empty()) {
+    det.notes.push_back("no vertical plane with enough points in the height band: no door, no candidates");
+    det.times.total = Stopwatch(total).lap_ms();
+    return det;
+  }
+  det.plane = det.planes.front();
+
+  // Solid candidates over each plane. A cluster found over two planes (a handle over both the
+  // door and a wall whose hull spans the door) is kept once, with the plane that is actually
+  // behind it: the one with the most inliers around its foot.
+  // Greedy by support: a cluster sharing voxels with (or standing within merge_distance_m of) a
+  // better-supported one is the same object seen over another plane.
+  std::vector<std::pair<SolidCluster, int>> found;
+  for (std::size_t k = 0; k < det.planes.size(); ++k) {
+    for (SolidCluster& s : find_solid_handles(*voxels, inliers[k], det.planes[k], p_BC, p)) {
+      if (s.support >= p.cluster_min_points) found.emplace_back(std::move(s), static_cast<int>(k));
+    }
+  }
+  std::stable_sort(found.begin(), found.end(),
+                   [](const auto& a, const auto& b) { return a.first.support > b.first.support; });
+  std::vector<std::pair<SolidCluster, int>> solids;
+  std::vector<bool> claimed(voxels->size(), false);
+  for (auto& [s, k] : found) {
+    bool duplicate = false;
+    for (int i : s.voxel_indices) duplicate = duplicate || claimed[i];
+    for (const auto& [other, other_plane] : solids) duplicate = duplicate || (other.p_BG - s.p_BG).norm() < p.merge_distance_m;
+    if (duplicate) continue;
+    for (int i : s.voxel_indices) claimed[i] = true;
+    solids.emplace_back(std::move(s), k);
+  }
+  det.times.solid = clock.lap_ms();
+
+  std::optional<ImageView> view;
+  if (det.organized) {
+    std::optional<robot_model::CameraIntrinsics> k = intrinsics;
+    if (!k) k = estimate_intrinsics(cloud_C);
+    if (k && k->width == static_cast<int>(cloud_C.width) && k->height == static_cast<int>(cloud_C.height)) {
+      view = ImageView{&cloud_C, *k, X_BC};
+    } else {
+      det.notes.push_back("organized cloud without a pinhole image geometry: specular detection and side estimation skipped");
+    }
+  } else {
+    det.notes.push_back("unorganized cloud: specular detection and side estimation need an organized cloud, skipped");
+  }
+
+  for (const auto& [s, plane_index] : solids) {
+    Candidate c;
+    c.kind = CandidateKind::kSolid;
+    c.p_BG = s.p_BG;
+    c.point_count = static_cast<int>(s.points_B->size());
+    c.height_above_plane_m = s.top_m;
+    c.extent_m = s.extent_m;
+    c.plane = det.planes[plane_index];
+    c.plane_index = plane_index;
+    if (view) {
+      cv::Rect box;
+      for (const auto& q : *s.points_B) {
+        const auto px = view->pixel_of(q.getVector3fMap().cast<double>());
+        if (!px) continue;
+        const cv::Rect one(static_cast<int>(px->x()), static_cast<int>(px->y()), 1, 1);
+        box = box.empty() ? one : (box | one);
+      }
+      c.pixel_box = box & cv::Rect(0, 0, view->intrinsics.width, view->intrinsics.height);
+    }
+    det.candidates.push_back(std::move(c));
+  }
+
+  cv::Mat plane_labels;
+  if (view && p.detect_specular) {
+    for (HoleCluster& h : find_specular_handles(*view, det.planes, p, plane_labels)) {
+      // A hole next to a solid candidate is that handle's own shadow or dropout.
+      bool near_solid = false;
+      for (const Candidate& s : det.candidates) {
+        const cv::Rect grown = s.pixel_box + cv::Size(2 * p.merge_margin_px, 2 * p.merge_margin_px) -
+                               cv::Point(p.merge_margin_px, p.merge_margin_px);
+        near_solid = near_solid || (s.p_BG - h.p_BG).norm() < p.merge_distance_m || !(grown & h.box).empty();
+      }
+      if (near_solid) continue;
+      Candidate c;
+      c.kind = CandidateKind::kSpecular;
+      c.p_BG = h.p_BG;
+      c.pixel_box = h.box;
+      c.pixel_count = static_cast<int>(h.pixels.size());
+      c.height_above_plane_m = p.grasp_offset_m;
+      c.extent_m = h.extent_m;
+      c.plane = det.planes[h.plane_index];
+      c.plane_index = h.plane_index;
+      det.candidates.push_back(std::move(c));
+    }
+  } else {
+    det.specular_skipped = true;
+  }
+  det.times.specular = clock.lap_ms();
+
+  if (view && !det.candidates.empty()) {
+    std::vector<std::optional<SideEstimator>> sides(det.planes.size());
+    for (Candidate& c : det.candidates) {
+      auto& estimator = sides[c.plane_index];
+      if (!estimator) estimator.emplace(*view, c.plane, p);
+      c.side = estimator->side_of(c.p_BG);
+    }
+  }
+  det.times.side = clock.lap_ms();
+
+  // Images: from the unmodified cloud (all points, not only the height band).
+  CloudB::Ptr all_B;
+  if (!view && !det.candidates.empty()) {
+    all_B = std::make_shared<CloudB>();
+    for (const auto& q : cloud_C) {
+      if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) continue;
+      const Eigen::Vector3d b = X_BC * Eigen::Vector3d(q.x, q.y, q.z);
+      all_B->push_back(PointB(static_cast<float>(b.x()), static_cast<float>(b.y()), static_cast<float>(b.z())));
+    }
+  }
+  for (Candidate& c : det.candidates) {
+    CandidateImages img = candidate_images(view ? &*view : nullptr, all_B.get(), c.plane, c.p_BG,
+                                           c.height_above_plane_m, p);
+    c.shadow_image = img.shadow;
+    c.height_image = img.height;
+    c.hole_image = img.hole;
+  }
+  det.times.images = clock.lap_ms();
+  det.times.total = Stopwatch(total).lap_ms();
+  return det;
+}
+
+}  // namespace doorsim::perception

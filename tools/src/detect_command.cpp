@@ -1,0 +1,181 @@
+// doorsim detect: run the handle detector on a real cloud (PCD) or on a rendered sensor frame.
+#include <fmt/format.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <iostream>
+
+#include "cli_values.h"
+#include "commands.h"
+#include "doorsim/core/input_error.h"
+#include "doorsim/perception/cloud_io.h"
+#include "doorsim/perception/detection_io.h"
+#include "doorsim/scenes/catalog.h"
+#include "doorsim/sim/frame_io.h"
+#include "truth_match.h"
+#include "view_render.h"
+
+namespace doorsim::tools {
+namespace {
+
+struct DetectArgs {
+  std::string cloud, joints, camera_pose, scene, approach, base, head, sensor = "xtion", params, band, out;
+  bool auto_level = false, look_at_door = false, extra_images = false;
+  std::uint64_t seed = 0;
+};
+
+// --camera-pose "x y z roll pitch yaw" (m, deg): X_BC with R = Rz(yaw) Ry(pitch) Rx(roll) of the
+// camera's body axes (x forward, y left, z up), turned into the optical frame (z forward, x right).
+Eigen::Isometry3d parse_camera_pose(const std::string& text) {
+  const auto v = parse_numbers("--camera-pose", text, 6);
+  const double d = M_PI / 180.0;
+  Eigen::Matrix3d R_body = (Eigen::AngleAxisd(v[5] * d, Eigen::Vector3d::UnitZ()) *
+                            Eigen::AngleAxisd(v[4] * d, Eigen::Vector3d::UnitY()) *
+                            Eigen::AngleAxisd(v[3] * d, Eigen::Vector3d::UnitX()))
+                               .toRotationMatrix();
+  Eigen::Matrix3d body_to_optical;  // columns: optical x, y, z in body axes
+  body_to_optical << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = R_body * body_to_optical;
+  X.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
+  return X;
+}
+
+void print_detection(const perception::Detection& det, const Eigen::Isometry3d* X_WB) {
+  for (const auto& n : det.notes) std::cout << "  note: " << n << "\n";
+  if (det.plane.found) {
+    const auto& c = det.plane.coefficients_B;
+    std::cout << fmt::format("  door plane in B: {:.3f} x + {:.3f} y + {:.3f} z + {:.3f} = 0 ({} voxels)\n", c[0],
+                             c[1], c[2], c[3], det.plane.inliers);
+  }
+  std::cout << fmt::format("  {} candidate(s) in {:.1f} ms\n", det.candidates.size(), det.times.total);
+  for (std::size_t i = 0; i < det.candidates.size(); ++i) {
+    const auto& c = det.candidates[i];
+    std::cout << fmt::format("  #{} {:<8} p_BG = ({:.3f}, {:.3f}, {:.3f}) m, side {}", i, perception::to_string(c.kind),
+                             c.p_BG.x(), c.p_BG.y(), c.p_BG.z(), perception::to_string(c.side));
+    if (X_WB) {
+      const Eigen::Vector3d p_WG = *X_WB * c.p_BG;
+      std::cout << fmt::format(", p_WG = ({:.3f}, {:.3f}, {:.3f}) m", p_WG.x(), p_WG.y(), p_WG.z());
+    }
+    std::cout << "\n";
+  }
+}
+
+}  // namespace
+
+void add_detect_command(CLI::App& app, Runner& run) {
+  auto a = std::make_shared<DetectArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "detect", "Run the handle detector on a PCD cloud (--cloud) or on a rendered sensor frame (--scene): "
+                "candidates.json, overlay.png, shadow_NN.png");
+  auto* cloud = cmd->add_option("--cloud", a->cloud, "Organized or unorganized PCD file, points in the camera frame");
+  auto* scene = cmd->add_option("--scene", a->scene, "Catalog scene or scene spec YAML to render and detect in");
+  cloud->excludes(scene);
+  scene->excludes(cloud);
+  auto* joints = cmd->add_option("--joints", a->joints,
+                                 "With --cloud: REEM joints \"torso_1 torso_2 head_1 head_2\" in deg (camera pose "
+                                 "through robot_model)");
+  auto* pose = cmd->add_option("--camera-pose", a->camera_pose,
+                               "With --cloud: camera in the base frame \"x y z roll pitch yaw\" (m, deg; body axes "
+                               "x forward, y left, z up)");
+  auto* level = cmd->add_flag("--auto-level", a->auto_level,
+                              "With --cloud: estimate the camera height and tilt from the floor in the cloud");
+  joints->excludes(pose)->excludes(level);
+  pose->excludes(level);
+  auto* approach = cmd->add_option("--approach", a->approach, "With --scene: \"distance_m lateral_m yaw_deg\"");
+  auto* base = cmd->add_option("--base", a->base, "With --scene: base pose in W \"x_m y_m yaw_deg\"");
+  approach->excludes(base);
+  auto* head = cmd->add_option("--head", a->head, "With --scene: head \"pan_deg tilt_deg\" (default: look at the handle)");
+  auto* lad = cmd->add_flag("--look-at-door", a->look_at_door, "With --scene: aim the head at the door centre");
+  head->excludes(lad);
+  cmd->add_option("--sensor", a->sensor, "With --scene: sensor profile (xtion, kinect_v1, ideal, FILE.yaml)")
+      ->capture_default_str();
+  cmd->add_option("--seed", a->seed, "With --scene: sensor noise seed")->capture_default_str();
+  cmd->add_option("--params", a->params, "Detector parameters YAML (defaults: perception/detector_params.h)");
+  cmd->add_option("--height-band", a->band, "Height band \"min_m max_m\" (default 0.70 1.10)");
+  cmd->add_flag("--extra-images", a->extra_images, "Also write the depth-height and hole images");
+  cmd->add_option("--out", a->out, "Output folder")->required();
+  cmd->callback([&run, a] {
+    run = [a] {
+      if (a->cloud.empty() && a->scene.empty()) {
+        throw InputError("command line", "--cloud/--scene", "", "give a cloud to read or a scene to render");
+      }
+      perception::DetectorParams params;
+      if (!a->params.empty()) params = perception::load_detector_params(a->params);
+      if (!a->band.empty()) {
+        const auto b = parse_numbers("--height-band", a->band, 2);
+        if (!(b[0] >= 0 && b[1] > b[0] && b[1] < 3)) {
+          throw InputError("command line", "--height-band", "'" + a->band + "'", "need 0 <= min < max < 3 m");
+        }
+        params.min_height_m = b[0];
+        params.max_height_m = b[1];
+      }
+      params.extra_images = params.extra_images || a->extra_images;
+      const perception::HandleDetector detector(params);
+
+      if (!a->cloud.empty()) {
+        if (!a->approach.empty() || !a->base.empty() || !a->head.empty() || a->look_at_door) {
+          throw InputError("command line", "--approach/--base/--head", "", "only with --scene");
+        }
+        const perception::LoadedCloud loaded = perception::load_pcd(a->cloud);
+        Eigen::Isometry3d X_BC;
+        if (!a->joints.empty()) {
+          const auto q = parse_numbers("--joints", a->joints, 4);
+          robot_model::JointValues jv{q[0] * M_PI / 180, q[1] * M_PI / 180, q[2] * M_PI / 180, q[3] * M_PI / 180};
+          X_BC = robot_model::ReemModel::load_default().X_BC(jv);
+        } else if (!a->camera_pose.empty()) {
+          X_BC = parse_camera_pose(a->camera_pose);
+        } else if (a->auto_level) {
+          X_BC = perception::auto_level(*loaded.cloud_C, a->cloud);
+        } else {
+          throw InputError("command line", "--joints/--camera-pose/--auto-level", "",
+                           "a cloud needs its camera pose: give one of them");
+        }
+        const perception::Detection det = detector.detect(*loaded.cloud_C, X_BC);
+        perception::write_detection(a->out, *loaded.cloud_C, det, X_BC, loaded.has_colour,
+                                    {{"source", a->cloud}});
+        std::cout << fmt::format("detected in {} ({}x{}, {}) into {}/\n", a->cloud, loaded.cloud_C->width,
+                                 loaded.cloud_C->height, loaded.organized ? "organized" : "unorganized", a->out);
+        const Eigen::Vector3d p = X_BC.translation();
+        std::cout << fmt::format("  camera in B at ({:.3f}, {:.3f}, {:.3f}) m\n", p.x(), p.y(), p.z());
+        print_detection(det, nullptr);
+        return 0;
+      }
+
+      if (!a->joints.empty() || !a->camera_pose.empty() || a->auto_level) {
+        throw InputError("command line", "--joints/--camera-pose/--auto-level", "", "only with --cloud");
+      }
+      const scenes::SceneSpec spec = scenes::resolve_scene(a->scene);
+      const sim::SensorProfile sensor = sim::load_sensor_profile(a->sensor);
+      sim::ViewRequest view;
+      view.X_WB = !a->base.empty() ? parse_base("--base", a->base)
+                                   : robot_model::base_pose(parse_approach(
+                                         "--approach", a->approach.empty() ? "1.0 0 0" : a->approach));
+      if (!a->head.empty()) {
+        view.aim = sim::HeadAim::kJoints;
+        parse_head("--head", a->head, view.joints);
+      } else {
+        view.aim = a->look_at_door ? sim::HeadAim::kLookAtDoorCentre : sim::HeadAim::kLookAtHandle;
+      }
+      view.with_rgb = true;
+      view.sensor_seed = a->seed;
+      const sim::Frame frame = render_view(spec, view, sensor);
+      const perception::Detection det = detector.detect(*frame.cloud_C, frame.X_BC, frame.intrinsics);
+      const nlohmann::json truth = match_to_truth(det, frame);
+      sim::write_frame(a->out, frame);
+      perception::write_detection(a->out, *frame.cloud_C, det, frame.X_BC, true,
+                                  {{"source", spec.name}, {"truth", truth}});
+      std::cout << fmt::format("rendered {} ({} sensor, seed {}) and detected into {}/\n", spec.name, frame.sensor,
+                               frame.sensor_seed, a->out);
+      print_frame_summary(std::cout, frame);
+      print_detection(det, &frame.X_WB);
+      for (const auto& m : truth["candidates"]) {
+        std::cout << fmt::format("  #{}: {} ({:.3f} m from the nearest handle)\n", m["index"].get<int>(),
+                                 m["hit"].get<std::string>(), m["distance_m"].get<double>());
+      }
+      return 0;
+    };
+  });
+}
+
+}  // namespace doorsim::tools

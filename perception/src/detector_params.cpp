@@ -42,6 +42,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"side_min_line_m", &p.side_min_line_m, 0.01, 2.0, 1.0},
       {"side_max_line_tilt_deg", &p.side_max_line_tilt_rad, 0.5, 45.0, kDeg},
       {"side_max_edge_distance_m", &p.side_max_edge_distance_m, 0.02, 2.0, 1.0},
+      {"side_min_step_m", &p.side_min_step_m, 0.002, 0.2, 1.0},
       {"image_scale_m_per_px", &p.image_scale_m_per_px, 0.0005, 0.01, 1.0},
       {"image_plane_band_m", &p.image_plane_band_m, 0.001, 0.1, 1.0},
   };

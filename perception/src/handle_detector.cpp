@@ -120,14 +120,20 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
   cv::Mat plane_labels;
   if (view && p.detect_specular) {
     for (HoleCluster& h : find_specular_handles(*view, det.planes, p, plane_labels)) {
-      // A hole next to a solid candidate is that handle's own shadow or dropout.
+      // A hole next to a solid candidate is that handle's own shadow or dropout — unless the hole
+      // is bigger than the solid part: then the solid part is the highlight of a specular handle,
+      // and the hole describes the handle better.
       bool near_solid = false;
-      for (const Candidate& s : det.candidates) {
+      Candidate* replace = nullptr;
+      for (Candidate& s : det.candidates) {
+        if (s.kind != CandidateKind::kSolid) continue;
         const cv::Rect grown = s.pixel_box + cv::Size(2 * p.merge_margin_px, 2 * p.merge_margin_px) -
                                cv::Point(p.merge_margin_px, p.merge_margin_px);
-        near_solid = near_solid || (s.p_BG - h.p_BG).norm() < p.merge_distance_m || !(grown & h.box).empty();
+        if ((s.p_BG - h.p_BG).norm() >= p.merge_distance_m && (grown & h.box).empty()) continue;
+        near_solid = true;
+        if (static_cast<int>(h.pixels.size()) > s.pixel_box.area()) replace = &s;
       }
-      if (near_solid) continue;
+      if (near_solid && replace == nullptr) continue;
       Candidate c;
       c.kind = CandidateKind::kSpecular;
       c.p_BG = h.p_BG;
@@ -137,19 +143,23 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
       c.extent_m = h.extent_m;
       c.plane = det.planes[h.plane_index];
       c.plane_index = h.plane_index;
-      det.candidates.push_back(std::move(c));
+      if (replace != nullptr) {
+        *replace = std::move(c);
+      } else {
+        det.candidates.push_back(std::move(c));
+      }
     }
   } else {
     det.specular_skipped = true;
   }
   det.times.specular = clock.lap_ms();
 
-  if (view && !det.candidates.empty()) {
+  if (!det.candidates.empty()) {
     std::vector<std::optional<SideEstimator>> sides(det.planes.size());
     for (Candidate& c : det.candidates) {
       auto& estimator = sides[c.plane_index];
-      if (!estimator) estimator.emplace(*view, c.plane, p);
-      c.side = estimator->side_of(c.p_BG);
+      if (!estimator) estimator.emplace(view ? &*view : nullptr, *voxels, inliers[c.plane_index], c.plane, p);
+      c.side = estimator->side_of(c.p_BG, 0.5 * c.extent_m.x());
     }
   }
   det.times.side = clock.lap_ms();

@@ -9,10 +9,39 @@
 
 namespace doorsim::perception {
 
-SideEstimator::SideEstimator(const ImageView& view, const DoorPlane& plane, const DetectorParams& params)
+SideEstimator::SideEstimator(const ImageView* view_ptr, const CloudB& voxels, const std::vector<int>& plane_inliers,
+                             const DoorPlane& plane, const DetectorParams& params)
     : plane_(plane), params_(params) {
+  right_B_ = plane_frame(plane, Eigen::Vector3d::Zero()).linear().col(0);
+  // Voxels off this plane, on a 1 cm grid (horizontal position along `right`, height).
+  std::vector<char> is_inlier(voxels.size(), 0);
+  for (int i : plane_inliers) is_inlier[i] = 1;
+  std::vector<std::pair<int, int>> cells;
+  int hmin = 1 << 30, hmax = -(1 << 30), vmin = 1 << 30, vmax = -(1 << 30);
+  for (std::size_t i = 0; i < voxels.size(); ++i) {
+    if (is_inlier[i]) continue;
+    const Eigen::Vector3d p = voxels[i].getVector3fMap().cast<double>();
+    // A real step (a recess, a casing), well above the sensor's noise on a voxel.
+    if (std::abs(plane.signed_distance(p)) <= params.side_min_step_m) continue;
+    const int hc = static_cast<int>(std::floor(p.dot(right_B_) / 0.01));
+    const int vc = static_cast<int>(std::floor(p.z() / 0.01));
+    cells.emplace_back(hc, vc);
+    hmin = std::min(hmin, hc);
+    hmax = std::max(hmax, hc);
+    vmin = std::min(vmin, vc);
+    vmax = std::max(vmax, vc);
+  }
+  if (!cells.empty()) {
+    h0_ = hmin;
+    v0_ = vmin;
+    nh_ = hmax - hmin + 1;
+    nv_ = vmax - vmin + 1;
+    grid_.assign(static_cast<std::size_t>(nh_) * nv_, 0);
+    for (const auto& [hc, vc] : cells) grid_[static_cast<std::size_t>(vc - v0_) * nh_ + (hc - h0_)]++;
+  }
+  if (view_ptr == nullptr) return;
+  const ImageView& view = *view_ptr;
   const int w = static_cast<int>(view.cloud_C->width), h = static_cast<int>(view.cloud_C->height);
-  right_B_ = plane_frame(plane, view.X_BC.translation()).linear().col(0);
   cv::Mat residual(h, w, CV_8UC1, cv::Scalar(0));
   for (int v = 0; v < h; ++v) {
     unsigned char* r = residual.ptr<unsigned char>(v);
@@ -44,8 +73,36 @@ SideEstimator::SideEstimator(const ImageView& view, const DoorPlane& plane, cons
   }
 }
 
-HandleSide SideEstimator::side_of(const Eigen::Vector3d& p_BG) const {
+bool SideEstimator::other_structure(int hc, int vc) const {
+  const int i = hc - h0_, j = vc - v0_;
+  return i >= 0 && j >= 0 && i < nh_ && j < nv_ && grid_[static_cast<std::size_t>(j) * nh_ + i];
+}
+
+HandleSide SideEstimator::side_of(const Eigen::Vector3d& p_BG, double half_width_m) const {
   const double s = p_BG.dot(right_B_);
+  // 1. The nearest other surface along the plane, at the candidate's height (±4 cm), beyond the
+  //    candidate itself: three or more such cells in a 1 cm column make an edge.
+  if (!grid_.empty()) {
+    const int hs = static_cast<int>(std::floor(s / 0.01));
+    const int vs = static_cast<int>(std::floor(p_BG.z() / 0.01));
+    const int start = static_cast<int>(std::ceil((half_width_m + 0.01) / 0.01));
+    const int limit = static_cast<int>(params_.side_max_edge_distance_m / 0.01);
+    int best = limit + 1;
+    HandleSide side = HandleSide::kUnknown;
+    for (int dir : {+1, -1}) {
+      for (int step = start; step < best; ++step) {
+        int hits = 0;
+        for (int dv = -4; dv <= 4; ++dv) hits += other_structure(hs + dir * step, vs + dv) ? 1 : 0;
+        if (hits >= 3) {
+          best = step;
+          side = dir > 0 ? HandleSide::kRight : HandleSide::kLeft;
+          break;
+        }
+      }
+    }
+    if (side != HandleSide::kUnknown) return side;
+  }
+  // 2. The nearest near-vertical image line.
   double best = params_.side_max_edge_distance_m;
   HandleSide side = HandleSide::kUnknown;
   for (std::size_t i = 0; i < edge_offsets_m_.size(); ++i) {

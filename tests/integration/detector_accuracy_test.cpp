@@ -39,7 +39,7 @@ TEST(DetectorAccuracy, RecallGraspErrorAndSideOverTheEnvelope) {
   std::vector<double> errors;
   int side_ok = 0, side_total = 0, views = 0;
   std::map<std::string, int> other_candidates;  // what non-handle candidates hit
-  std::vector<std::string> misses;
+  std::vector<std::string> misses, side_misses;
   const int views_per_scene = 8;
   for (const std::string& name : scenes::catalog_names()) {
     const scenes::SceneBuild build = scenes::build_scene(scenes::load_catalog_scene(name));
@@ -79,6 +79,8 @@ TEST(DetectorAccuracy, RecallGraspErrorAndSideOverTheEnvelope) {
         if (side != perception::HandleSide::kUnknown &&
             (side == perception::HandleSide::kLeft) == (h.side == scenes::Side::kLeft)) {
           ++side_ok;
+        } else {
+          side_misses.push_back(name + ": truth " + scenes::to_string(h.side) + ", said " + perception::to_string(side));
         }
       }
       for (std::size_t c = 0; c < det.candidates.size(); ++c) {
@@ -111,6 +113,7 @@ TEST(DetectorAccuracy, RecallGraspErrorAndSideOverTheEnvelope) {
   for (const auto& [hit, count] : other_candidates) std::printf(" %s %d,", hit.c_str(), count);
   std::printf("\n");
   for (std::size_t i = 0; i < std::min<std::size_t>(misses.size(), 10); ++i) std::printf("  missed: %s\n", misses[i].c_str());
+  for (std::size_t i = 0; i < std::min<std::size_t>(side_misses.size(), 30); ++i) std::printf("  side: %s\n", side_misses[i].c_str());
 
   EXPECT_GE(views, 200);
   ASSERT_GT(matte_views, 0);

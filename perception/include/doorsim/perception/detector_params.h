@@ -14,7 +14,7 @@ struct DetectorParams {
   double voxel_m = 0.01;
 
   // Door plane (thesis 5.2.3): RANSAC for the dominant plane whose normal is horizontal.
-  double plane_distance_m = 0.012;       ///< inlier distance
+  double plane_distance_m = 0.008;       ///< inlier distance
   double plane_max_tilt_rad = 0.1745;    ///< normal within 10° of horizontal
   int plane_min_inliers = 150;           ///< voxels; fewer: no door plane
   int plane_max_iterations = 500;
@@ -49,6 +49,7 @@ struct DetectorParams {
   double side_min_line_m = 0.12;          ///< shortest door-edge segment, m
   double side_max_line_tilt_rad = 0.2618; ///< from vertical, 15°
   double side_max_edge_distance_m = 0.40; ///< farthest a handle sits from its door edge
+  double side_min_step_m = 0.015;         ///< another surface stands this far off the door plane
 
   // Shadow image (thesis 5.2.7, final solution).
   int image_size_px = 150;

@@ -89,12 +89,19 @@ struct HoleCluster {
 std::vector<HoleCluster> find_specular_handles(const ImageView& view, const std::vector<DoorPlane>& planes,
                                                const DetectorParams& params, cv::Mat& plane_labels);
 
-/// Stage 7: door edges as near-vertical Hough lines in the image of plane residuals; the side of
-/// each candidate is the side of the door edge nearest to it.
+/// Stage 7: which side of the door a candidate is on: the side of the door edge nearest to it.
+/// Door edges come from two sources. First, walking along the plane from the candidate, the first
+/// place where another surface appears at the candidate's height (the wall a door is recessed
+/// from, its casing, the jamb): a door edge is where the door meets something that is not door.
+/// Occluded or unseen stretches hold no points at all, so they are never mistaken for an edge.
+/// Second, where that finds nothing (a flush door), near-vertical Canny + Hough lines in the
+/// image of distances to the plane (the thesis's method; needs an organized cloud).
 class SideEstimator {
  public:
-  SideEstimator(const ImageView& view, const DoorPlane& plane, const DetectorParams& params);
-  HandleSide side_of(const Eigen::Vector3d& p_BG) const;
+  SideEstimator(const ImageView* view, const CloudB& voxels, const std::vector<int>& plane_inliers,
+                const DoorPlane& plane, const DetectorParams& params);
+  /// `half_width_m`: the candidate's own half extent along the plane (what it occludes).
+  HandleSide side_of(const Eigen::Vector3d& p_BG, double half_width_m) const;
   /// The door-edge lines found, in pixels (for the overlay).
   const std::vector<cv::Vec4i>& edge_lines() const { return lines_; }
 
@@ -105,6 +112,12 @@ class SideEstimator {
   DoorPlane plane_;
   Eigen::Vector3d right_B_ = Eigen::Vector3d::Zero();
   const DetectorParams& params_;
+  // Plane inliers on a 1 cm grid in plane coordinates (horizontal = right, vertical = z).
+  // Voxels that are not this plane (walls, casing, jambs) on a 1 cm grid in plane coordinates
+  // (horizontal = right, vertical = z).
+  bool other_structure(int h, int v) const;
+  std::vector<char> grid_;
+  int h0_ = 0, v0_ = 0, nh_ = 0, nv_ = 0;
 };
 
 /// The door-plane frame of a candidate: origin on the plane below the grasp point, x to the

@@ -21,7 +21,7 @@ doorsim_test(scenes_test SOURCES scenes/scene_spec_test.cpp LIBS doorsim::scenes
 doorsim_test(sim_test SOURCES sim/render_test.cpp sim/sensor_test.cpp LIBS doorsim::sim mujoco::mujoco LABELS quick)
 target_include_directories(sim_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 doorsim_test(cli_test SOURCES tools/cli_test.cpp
-  LIBS mujoco::mujoco ${PCL_LIBRARIES} opencv_imgcodecs nlohmann_json::nlohmann_json LABELS quick)
+  LIBS mujoco::mujoco ${PCL_LIBRARIES} opencv_imgcodecs nlohmann_json::nlohmann_json LABELS cli)
 target_include_directories(cli_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(cli_test PRIVATE DOORSIM_EXE="$<TARGET_FILE:doorsim>")
 add_dependencies(cli_test doorsim)
@@ -31,3 +31,5 @@ doorsim_test(sensor_check_test SOURCES sim/sensor_check_test.cpp LIBS doorsim::s
 # The detector over the approach envelope on rendered catalog scenes (~250 views: not `quick`).
 doorsim_test(detector_accuracy_test SOURCES integration/detector_accuracy_test.cpp
   LIBS doorsim::perception doorsim::sim LABELS integration)
+doorsim_test(perception_test SOURCES perception/detector_stages_test.cpp perception/cloud_io_test.cpp
+  LIBS doorsim::perception LABELS quick)

@@ -1,7 +1,8 @@
-// Stage 7: which side of the door the handle is on (thesis 5.2.6): door edges as near-vertical
-// lines, found by Canny + Hough on an image of each pixel's distance to the door plane. That
-// image shows the door's edges (the step to the recessed or protruding wall and casing, the gap)
-// whatever the colours, and also works on clouds without colour.
+// Stage 7: which side of the door the handle is on (thesis 5.2.6). The door edge nearest the
+// handle tells: walking along the plane, the first other surface (the wall a door is recessed
+// from, its casing) at the handle's height; failing that, near-vertical lines found by Canny + Hough
+// on an image of each pixel's distance to the door plane (which shows the door's edges whatever the
+// colours, and works on clouds without colour).
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -39,8 +40,15 @@ SideEstimator::SideEstimator(const ImageView* view_ptr, const CloudB& voxels, co
     grid_.assign(static_cast<std::size_t>(nh_) * nv_, 0);
     for (const auto& [hc, vc] : cells) grid_[static_cast<std::size_t>(vc - v0_) * nh_ + (hc - h0_)]++;
   }
-  if (view_ptr == nullptr) return;
-  const ImageView& view = *view_ptr;
+  if (view_ptr != nullptr) view_ = *view_ptr;
+}
+
+void SideEstimator::find_lines() const {
+  lines_done_ = true;
+  if (!view_) return;
+  const ImageView& view = *view_;
+  const DoorPlane& plane = plane_;
+  const DetectorParams& params = params_;
   const int w = static_cast<int>(view.cloud_C->width), h = static_cast<int>(view.cloud_C->height);
   cv::Mat residual(h, w, CV_8UC1, cv::Scalar(0));
   for (int v = 0; v < h; ++v) {
@@ -67,7 +75,6 @@ SideEstimator::SideEstimator(const ImageView* view_ptr, const CloudB& voxels, co
     const Eigen::Vector3d d = *b - *a;
     const double len = d.norm();
     if (len < params.side_min_line_m || std::abs(d.z()) < cos_tilt * len) continue;
-    lines_.push_back(s);
     edge_offsets_m_.push_back(0.5 * (*a + *b).dot(right_B_));
     edge_heights_m_.emplace_back(std::min(a->z(), b->z()), std::max(a->z(), b->z()));
   }
@@ -103,6 +110,7 @@ HandleSide SideEstimator::side_of(const Eigen::Vector3d& p_BG, double half_width
     if (side != HandleSide::kUnknown) return side;
   }
   // 2. The nearest near-vertical image line.
+  if (!lines_done_) find_lines();
   double best = params_.side_max_edge_distance_m;
   HandleSide side = HandleSide::kUnknown;
   for (std::size_t i = 0; i < edge_offsets_m_.size(); ++i) {

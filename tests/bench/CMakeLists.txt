@@ -10,3 +10,4 @@ endfunction()
 
 doorsim_bench(render_bench SOURCES render_bench.cpp LIBS doorsim::sim)
 doorsim_bench(sensor_bench SOURCES sensor_bench.cpp LIBS doorsim::sim)
+doorsim_bench(detector_bench SOURCES detector_bench.cpp LIBS doorsim::perception doorsim::sim)

@@ -44,8 +44,10 @@ int line_count(const std::string& s) { return static_cast<int>(std::count(s.begi
 TEST(Cli, HelpExplainsEverySubcommand) {
   const Result r = run("--help");
   EXPECT_EQ(r.status, 0);
-  for (const char* sub : {"demo", "scenes", "render"}) EXPECT_NE(r.out.find(sub), std::string::npos) << sub;
-  for (const char* sub : {"demo", "scenes", "render", "scenes list", "scenes export"}) {
+  for (const char* sub : {"demo", "scenes", "render", "detect", "sensor-check"}) {
+    EXPECT_NE(r.out.find(sub), std::string::npos) << sub;
+  }
+  for (const char* sub : {"demo", "scenes", "render", "scenes list", "scenes export", "detect", "sensor-check"}) {
     const Result h = run(std::string(sub) + " --help");
     EXPECT_EQ(h.status, 0) << sub;
     EXPECT_NE(h.out.find("Usage"), std::string::npos) << sub;
@@ -118,6 +120,58 @@ TEST(Cli, BadInputIsOneLineAndExitTwo) {
   }
   EXPECT_FALSE(fs::exists(out / "cloud.pcd"));
   fs::remove(spec);
+}
+
+TEST(Cli, DetectOnARenderedSceneFindsTheHandle) {
+  const fs::path out = temp_dir("detect_scene");
+  const Result r = run("detect --scene oak_lever_chrome --approach \"1.0 0.1 10\" --seed 3 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* f : {"candidates.json", "overlay.png", "shadow_00.png", "cloud.pcd", "truth.json"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  std::ifstream jf(out / "candidates.json");
+  const nlohmann::json j = nlohmann::json::parse(jf);
+  EXPECT_EQ(j["format"], "doorsim.candidates/1");
+  bool found = false;
+  for (const auto& h : j["truth"]["handles"]) found = found || h["found"].get<bool>();
+  EXPECT_TRUE(found) << j.dump(1);
+  const cv::Mat shadow = cv::imread((out / "shadow_00.png").string(), cv::IMREAD_UNCHANGED);
+  EXPECT_EQ(shadow.rows, 150);
+  EXPECT_EQ(shadow.type(), CV_8UC1);
+  fs::remove_all(out);
+}
+
+TEST(Cli, DetectOnTheRealKinectCloud) {
+  const fs::path out = temp_dir("detect_kinect");
+  const std::string pcd = std::string(DOORSIM_SHARED_DIR) + "/reference/real-kinect/floor_laptop_box.pcd";
+  const Result r = run("detect --cloud " + pcd + " --auto-level --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::ifstream jf(out / "candidates.json");
+  const nlohmann::json j = nlohmann::json::parse(jf);
+  EXPECT_TRUE(j["candidates"].empty());
+  EXPECT_TRUE(fs::exists(out / "overlay.png"));
+  // Bad real-cloud input: one line, exit 2.
+  const fs::path cut = fs::temp_directory_path() / "doorsim_cli_cut.pcd";
+  fs::copy_file(pcd, cut, fs::copy_options::overwrite_existing);
+  fs::resize_file(cut, fs::file_size(cut) / 3);
+  for (const std::string& args : {"detect --cloud " + cut.string() + " --auto-level --out " + out.string(),
+                                  "detect --cloud " + pcd + " --out " + out.string(),
+                                  "detect --cloud " + pcd + " --joints \"0 0 0 90\" --out " + out.string(),
+                                  "detect --cloud " + pcd + " --camera-pose \"0 0 1\" --out " + out.string()}) {
+    const Result bad = run(args);
+    EXPECT_EQ(bad.status, 2) << args << "\n" << bad.out;
+    EXPECT_EQ(line_count(bad.out), 1) << args << "\n" << bad.out;
+  }
+  fs::remove(cut);
+  fs::remove_all(out);
+}
+
+TEST(Cli, SensorCheckPassesOnXtion) {
+  const Result r = run("sensor-check --sensor xtion --seed 2");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("14 of 14 checks within tolerance"), std::string::npos) << r.out;
+  const Result ideal = run("sensor-check --sensor ideal");
+  EXPECT_EQ(ideal.status, 1) << ideal.out;  // a perfect sensor is not an Xtion
 }
 
 TEST(Cli, ScenesListAndExport) {

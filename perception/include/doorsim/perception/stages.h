@@ -102,13 +102,14 @@ class SideEstimator {
                 const DoorPlane& plane, const DetectorParams& params);
   /// `half_width_m`: the candidate's own half extent along the plane (what it occludes).
   HandleSide side_of(const Eigen::Vector3d& p_BG, double half_width_m) const;
-  /// The door-edge lines found, in pixels (for the overlay).
-  const std::vector<cv::Vec4i>& edge_lines() const { return lines_; }
 
  private:
-  std::vector<cv::Vec4i> lines_;
-  std::vector<double> edge_offsets_m_;  ///< each line's in-plane horizontal position (+ = robot's right)
-  std::vector<std::pair<double, double>> edge_heights_m_;
+  /// Canny + Hough, run only the first time a candidate needs it.
+  void find_lines() const;
+  std::optional<ImageView> view_;
+  mutable bool lines_done_ = false;
+  mutable std::vector<double> edge_offsets_m_;  ///< each line's in-plane horizontal position (+ = robot's right)
+  mutable std::vector<std::pair<double, double>> edge_heights_m_;
   DoorPlane plane_;
   Eigen::Vector3d right_B_ = Eigen::Vector3d::Zero();
   const DetectorParams& params_;

@@ -1,0 +1,241 @@
+// The detector's stages on synthetic clouds (no simulator): each stage alone, then the whole.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "doorsim/core/input_error.h"
+#include "doorsim/perception/handle_detector.h"
+#include "doorsim/perception/stages.h"
+#include "synthetic_cloud.h"
+
+namespace doorsim::perception {
+namespace {
+
+using testing::Box;
+using testing::SyntheticScene;
+
+// A 13 × 2 cm grip standing 6 cm out of the door, right of the image centre, near the door's edge.
+SyntheticScene lever_scene() {
+  SyntheticScene s;
+  s.boxes.push_back({{0.94, -0.20, 0.99}, {1.0, -0.07, 1.01}});
+  s.edge_y = -0.28;
+  return s;
+}
+
+TEST(HeightBand, KeepsOnlyTheBandAndTransformsToBase) {
+  const SyntheticScene s = lever_scene();
+  const auto cloud = s.cloud();
+  const HeightBand band = height_band(cloud, s.X_BC, 0.9, 1.1);
+  ASSERT_GT(band.points_B->size(), 1000u);
+  for (std::size_t i = 0; i < band.points_B->size(); ++i) {
+    const auto& p = (*band.points_B)[i];
+    EXPECT_GE(p.z, 0.9f);
+    EXPECT_LE(p.z, 1.1f);
+    // The point is the source pixel's point, in B.
+    const auto& q = cloud[band.source_index[i]];
+    const Eigen::Vector3d b = s.X_BC * Eigen::Vector3d(q.x, q.y, q.z);
+    EXPECT_NEAR(b.x(), p.x, 1e-5);
+    EXPECT_NEAR(b.z(), p.z, 1e-5);
+  }
+  const auto voxels = voxel_downsample(*band.points_B, 0.01);
+  EXPECT_LT(voxels->size(), band.points_B->size());
+  EXPECT_GT(voxels->size(), 500u);
+}
+
+TEST(DoorPlane, FindsTheVerticalPlaneFacingTheCamera) {
+  const SyntheticScene s = lever_scene();
+  const auto band = height_band(s.cloud(), s.X_BC, 0.7, 1.1);
+  const auto voxels = voxel_downsample(*band.points_B, 0.01);
+  std::vector<int> inliers;
+  const DoorPlane plane = find_door_plane(*voxels, s.X_BC.translation(), DetectorParams{}, &inliers);
+  ASSERT_TRUE(plane.found);
+  EXPECT_NEAR(plane.normal().x(), -1.0, 1e-3);  // towards the camera
+  EXPECT_NEAR(plane.normal().z(), 0.0, 1e-12);  // exactly horizontal
+  EXPECT_NEAR(plane.signed_distance({1.0, 0.0, 1.0}), 0.0, 2e-3);
+  EXPECT_GT(plane.signed_distance(s.X_BC.translation()), 0.9);
+  EXPECT_EQ(plane.inliers, static_cast<int>(inliers.size()));
+}
+
+TEST(DoorPlane, NoVerticalPlaneInAFloorOnlyCloud) {
+  CloudB floor;
+  for (int i = 0; i < 60; ++i)
+    for (int j = 0; j < 60; ++j) floor.push_back(PointB(0.5f + i * 0.01f, -0.3f + j * 0.01f, 0.8f));
+  EXPECT_FALSE(find_door_plane(floor, {0, 0, 1.5}, DetectorParams{}).found);
+  EXPECT_FALSE(find_door_plane(CloudB(), {0, 0, 1.5}, DetectorParams{}).found);
+}
+
+TEST(SolidHandles, ClusterOnThePlaneWithItsGraspPoint) {
+  const SyntheticScene s = lever_scene();
+  const auto band = height_band(s.cloud(), s.X_BC, 0.7, 1.1);
+  const auto voxels = voxel_downsample(*band.points_B, 0.01);
+  std::vector<std::vector<int>> inliers;
+  const DetectorParams p;
+  const auto planes = find_door_planes(*voxels, s.X_BC.translation(), p, inliers);
+  ASSERT_GE(planes.size(), 1u);
+  const auto clusters = find_solid_handles(*voxels, inliers[0], planes[0], s.X_BC.translation(), p);
+  ASSERT_EQ(clusters.size(), 1u);
+  const SolidCluster& c = clusters[0];
+  EXPECT_NEAR(c.p_BG.y(), -0.135, 0.01);
+  EXPECT_NEAR(c.p_BG.z(), 1.0, 0.01);
+  EXPECT_NEAR(c.top_m, 0.06, 0.006);
+  EXPECT_NEAR(c.extent_m.x(), 0.13, 0.02);
+  EXPECT_GT(c.support, 20);
+}
+
+TEST(SolidHandles, SizeFilterRejectsSpecksAndTallStrips) {
+  SyntheticScene s;
+  s.boxes.push_back({{0.95, 0.10, 1.00}, {1.0, 0.108, 1.008}});  // a speck, under 1 cm
+  s.boxes.push_back({{0.95, -0.30, 0.62}, {1.0, -0.25, 1.15}});  // a strip taller than the band
+  const auto band = height_band(s.cloud(), s.X_BC, 0.7, 1.1);
+  const auto voxels = voxel_downsample(*band.points_B, 0.01);
+  std::vector<int> inliers;
+  const DetectorParams p;
+  const DoorPlane plane = find_door_plane(*voxels, s.X_BC.translation(), p, &inliers);
+  EXPECT_TRUE(find_solid_handles(*voxels, inliers, plane, s.X_BC.translation(), p).empty());
+}
+
+TEST(SpecularHandles, HoleInThePlaneGivesAGraspPointInFrontOfIt) {
+  SyntheticScene s;
+  s.holes.push_back({{-1, 0.05, 0.97}, {2, 0.17, 1.03}});  // 12 × 6 cm without returns
+  const auto cloud = s.cloud();
+  const auto band = height_band(cloud, s.X_BC, 0.7, 1.1);
+  const auto voxels = voxel_downsample(*band.points_B, 0.01);
+  std::vector<int> inliers;
+  const DetectorParams p;
+  const DoorPlane plane = find_door_plane(*voxels, s.X_BC.translation(), p, &inliers);
+  ImageView view{&cloud, s.k, s.X_BC};
+  cv::Mat labels;
+  const auto holes = find_specular_handles(view, {plane}, p, labels);
+  ASSERT_EQ(holes.size(), 1u);
+  // The ray through the hole's centre meets the plane 6 cm in front of the door.
+  EXPECT_NEAR(holes[0].p_BG.x(), 1.0 - 0.06, 1e-3);
+  EXPECT_NEAR(holes[0].p_BG.y(), 0.11 * 0.94, 0.01);
+  EXPECT_NEAR(holes[0].p_BG.z(), 1.0, 0.01);
+  EXPECT_NEAR(holes[0].extent_m.x(), 0.12, 0.01);
+}
+
+TEST(SpecularHandles, HolesTouchingTheBorderOrTooThinAreNot) {
+  SyntheticScene s;
+  s.holes.push_back({{-1, 0.30, 0.90}, {2, 2.0, 1.05}});    // runs off the image
+  s.holes.push_back({{-1, -0.1, 0.80}, {2, -0.097, 1.1}});  // a 3 mm gap
+  const auto cloud = s.cloud();
+  const auto band = height_band(cloud, s.X_BC, 0.7, 1.1);
+  const auto voxels = voxel_downsample(*band.points_B, 0.01);
+  const DetectorParams p;
+  const DoorPlane plane = find_door_plane(*voxels, s.X_BC.translation(), p);
+  cv::Mat labels;
+  EXPECT_TRUE(find_specular_handles(ImageView{&cloud, s.k, s.X_BC}, {plane}, p, labels).empty());
+}
+
+TEST(Detector, WholePipelineOnASyntheticDoor) {
+  const SyntheticScene s = lever_scene();
+  const auto cloud = s.cloud();
+  const Detection d = HandleDetector().detect(cloud, s.X_BC);  // intrinsics estimated from the cloud
+  ASSERT_TRUE(d.plane.found);
+  ASSERT_EQ(d.candidates.size(), 1u);
+  const Candidate& c = d.candidates[0];
+  EXPECT_EQ(c.kind, CandidateKind::kSolid);
+  EXPECT_NEAR(c.p_BG.y(), -0.135, 0.01);
+  // The door ends 8 cm right of the grip, where a wall 2 cm nearer begins: the handle is on the right.
+  EXPECT_EQ(c.side, HandleSide::kRight);
+  EXPECT_FALSE(c.pixel_box.empty());
+  // Shadow image: the removed grip is white, the door around it black.
+  ASSERT_EQ(c.shadow_image.rows, 150);
+  ASSERT_EQ(c.shadow_image.cols, 150);
+  EXPECT_EQ(c.shadow_image.at<unsigned char>(75, 75), 255);
+  EXPECT_EQ(c.shadow_image.at<unsigned char>(75 - 20, 75), 0);
+  EXPECT_EQ(c.shadow_image.at<unsigned char>(75 + 20, 75), 0);
+}
+
+TEST(Detector, MirroredDoorGivesTheOtherSide) {
+  SyntheticScene s;
+  s.boxes.push_back({{0.94, 0.07, 0.99}, {1.0, 0.20, 1.01}});
+  // Door on y <= 0.28 this time: the wall is on the camera's left.
+  s.edge_y = -10;
+  SyntheticScene mirrored = s;
+  const auto cloud = [&] {
+    auto c = s.cloud();
+    // Bring the wall in on the left (y > 0.28 in B): re-create the points there 2 cm nearer.
+    for (int v = 0; v < s.k.height; ++v)
+      for (int u = 0; u < s.k.width; ++u) {
+        auto& pt = c.at(u, v);
+        const Eigen::Vector3d b = s.X_BC * Eigen::Vector3d(pt.x, pt.y, pt.z);
+        if (b.y() > 0.28 && b.x() > 0.99) {
+          const Eigen::Vector3d n = s.X_BC.inverse() * (b * ((0.98 - 0) / b.x()) + Eigen::Vector3d(0, 0, 1.0 - (0.98 / b.x())));
+          pt.x = static_cast<float>(n.x());
+          pt.y = static_cast<float>(n.y());
+          pt.z = static_cast<float>(n.z());
+        }
+      }
+    return c;
+  }();
+  const Detection d = HandleDetector().detect(cloud, s.X_BC, s.k);
+  ASSERT_EQ(d.candidates.size(), 1u);
+  EXPECT_EQ(d.candidates[0].side, HandleSide::kLeft);
+}
+
+TEST(Detector, UnorganizedCloudSkipsSpecularAndSaysSo) {
+  const SyntheticScene s = lever_scene();
+  auto cloud = s.cloud();
+  cloud.width = cloud.width * cloud.height;
+  cloud.height = 1;
+  const Detection d = HandleDetector().detect(cloud, s.X_BC);
+  EXPECT_FALSE(d.organized);
+  EXPECT_TRUE(d.specular_skipped);
+  ASSERT_FALSE(d.notes.empty());
+  EXPECT_NE(d.notes[0].find("unorganized"), std::string::npos);
+  ASSERT_EQ(d.candidates.size(), 1u);  // the solid path still works
+  EXPECT_TRUE(d.candidates[0].pixel_box.empty());
+  EXPECT_EQ(d.candidates[0].shadow_image.at<unsigned char>(75, 75), 255);
+  EXPECT_EQ(d.candidates[0].shadow_image.at<unsigned char>(30, 75), 0);
+}
+
+TEST(Detector, EmptyAndAllNaNCloudsGiveNoCandidates) {
+  const SyntheticScene s;
+  pcl::PointCloud<pcl::PointXYZRGBA> empty;
+  EXPECT_TRUE(HandleDetector().detect(empty, s.X_BC).candidates.empty());
+  pcl::PointCloud<pcl::PointXYZRGBA> nan_cloud(640, 480);
+  for (auto& p : nan_cloud) p.x = p.y = p.z = std::numeric_limits<float>::quiet_NaN();
+  const Detection d = HandleDetector().detect(nan_cloud, s.X_BC);
+  EXPECT_TRUE(d.candidates.empty());
+  EXPECT_FALSE(d.plane.found);
+}
+
+TEST(Detector, HeightBandIsChangeableAtRunTime) {
+  const SyntheticScene s = lever_scene();
+  const auto cloud = s.cloud();
+  HandleDetector detector;
+  EXPECT_EQ(detector.detect(cloud, s.X_BC).candidates.size(), 1u);
+  detector.set_height_band(1.05, 1.4);  // the grip at 1.0 m is now outside
+  EXPECT_TRUE(detector.detect(cloud, s.X_BC).candidates.empty());
+}
+
+TEST(Intrinsics, EstimatedFromAnOrganizedCloud) {
+  const SyntheticScene s;
+  const auto k = estimate_intrinsics(s.cloud());
+  ASSERT_TRUE(k.has_value());
+  EXPECT_NEAR(k->fx, s.k.fx, 0.05);
+  EXPECT_NEAR(k->cx, s.k.cx, 0.05);
+  EXPECT_NEAR(k->cy, s.k.cy, 0.05);
+  pcl::PointCloud<pcl::PointXYZRGBA> scrambled = s.cloud();
+  std::reverse(scrambled.points.begin(), scrambled.points.begin() + scrambled.size() / 2);
+  EXPECT_FALSE(estimate_intrinsics(scrambled).has_value());
+}
+
+TEST(DetectorParams, YamlOverridesAndBadKeys) {
+  const auto path = std::filesystem::temp_directory_path() / "doorsim_params.yaml";
+  std::ofstream(path) << "min_height_m: 0.8\nplane_max_tilt_deg: 5\nextra_images: true\n";
+  const DetectorParams p = load_detector_params(path);
+  EXPECT_DOUBLE_EQ(p.min_height_m, 0.8);
+  EXPECT_NEAR(p.plane_max_tilt_rad, 5 * M_PI / 180, 1e-12);
+  EXPECT_TRUE(p.extra_images);
+  std::ofstream(path) << "min_hieght_m: 0.8\n";
+  EXPECT_THROW(load_detector_params(path), InputError);
+  std::ofstream(path) << "min_height_m: 1.2\nmax_height_m: 1.0\n";
+  EXPECT_THROW(load_detector_params(path), InputError);
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace doorsim::perception

@@ -15,7 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kKinect = fs::path(DOORSIM_SHARED_DIR) / "reference" / "real-kinect" / "floor_laptop_box.pcd";
+// A copy of ../shared/reference/real-kinect/ ships in tests/data so a clone anywhere can run the tests.
+const fs::path kKinect = fs::path(DOORSIM_TEST_DATA_DIR) / "real-kinect" / "floor_laptop_box.pcd";
 
 fs::path tmp(const std::string& name) { return fs::temp_directory_path() / ("doorsim_pcd_" + name); }
 

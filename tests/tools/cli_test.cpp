@@ -143,7 +143,7 @@ TEST(Cli, DetectOnARenderedSceneFindsTheHandle) {
 
 TEST(Cli, DetectOnTheRealKinectCloud) {
   const fs::path out = temp_dir("detect_kinect");
-  const std::string pcd = std::string(DOORSIM_SHARED_DIR) + "/reference/real-kinect/floor_laptop_box.pcd";
+  const std::string pcd = std::string(DOORSIM_TEST_DATA_DIR) + "/real-kinect/floor_laptop_box.pcd";
   const Result r = run("detect --cloud " + pcd + " --auto-level --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.out;
   std::ifstream jf(out / "candidates.json");

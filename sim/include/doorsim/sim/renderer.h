@@ -47,8 +47,9 @@ class Renderer {
   /// from the camera still covers the whole camera image. margin_px ≤ kProjectorMarginPx.
   void render_depth(const Eigen::Isometry3d& X_WC, int margin_px, cv::Mat& depth_m);
 
-  /// Extra offscreen-buffer columns on each side reserved for render_depth.
-  static constexpr int kProjectorMarginPx = 128;
+  /// Extra offscreen-buffer columns on each side reserved for render_depth: 96 px covers the
+  /// projector-camera shift f·b/z (87 px at the sensor's 0.5 m minimum range).
+  static constexpr int kProjectorMarginPx = 96;
 
   const SceneModel& scene() const { return *scene_; }
 

@@ -1,1 +1,4 @@
-doorsim_module(ensemble)
+doorsim_module(ensemble
+  SOURCES src/features.cpp src/metrics.cpp src/pca_reduction.cpp
+  DEPS doorsim::core opencv_core opencv_ml
+  PRIVATE_DEPS opencv_imgproc opencv_objdetect)

@@ -1,0 +1,33 @@
+#pragma once
+// Feature reduction, fitted on training rows only: z-score normalization per feature, then PCA
+// (cv::PCA) keeping a fraction of the variance (thesis 6.2.2: 75%, 85%, 99%; 100% = no PCA).
+#include <opencv2/core.hpp>
+#include <vector>
+
+namespace doorsim::ensemble {
+
+/// The number of leading components whose eigenvalues (descending) hold at least `fraction` of
+/// their sum; all of them for fraction >= 1.
+int retained_components(const std::vector<double>& eigenvalues, double fraction);
+
+class FeatureReduction {
+ public:
+  /// `train` is N×D CV_32F, one sample per row.
+  static FeatureReduction fit(const cv::Mat& train, double retained_variance);
+  /// Rows of D features → rows of output_dim() values (CV_32F).
+  cv::Mat apply(const cv::Mat& rows) const;
+  int input_dim() const { return mean_.cols; }
+  int output_dim() const;
+  double retained_variance() const { return retained_; }
+
+  void write(cv::FileStorage& fs, const std::string& name) const;
+  static FeatureReduction read(const cv::FileNode& node);
+
+ private:
+  cv::Mat mean_, inv_std_;  // 1×D CV_32F
+  cv::PCA pca_;
+  bool use_pca_ = false;
+  double retained_ = 1.0;
+};
+
+}  // namespace doorsim::ensemble

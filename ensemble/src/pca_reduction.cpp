@@ -1,0 +1,89 @@
+#include "doorsim/ensemble/pca_reduction.h"
+
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace doorsim::ensemble {
+
+int retained_components(const std::vector<double>& eigenvalues, double fraction) {
+  const int n = static_cast<int>(eigenvalues.size());
+  if (fraction >= 1.0 || n == 0) return n;
+  const double total = std::accumulate(eigenvalues.begin(), eigenvalues.end(), 0.0);
+  if (!(total > 0)) return std::min(n, 1);
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    sum += eigenvalues[i];
+    if (sum >= fraction * total * (1.0 - 1e-12)) return i + 1;
+  }
+  return n;
+}
+
+FeatureReduction FeatureReduction::fit(const cv::Mat& train, double retained_variance) {
+  CV_Assert(train.type() == CV_32F && train.rows >= 2);
+  FeatureReduction r;
+  r.retained_ = retained_variance;
+  cv::Mat mean, stddev;
+  r.mean_.create(1, train.cols, CV_32F);
+  r.inv_std_.create(1, train.cols, CV_32F);
+  for (int j = 0; j < train.cols; ++j) {
+    cv::meanStdDev(train.col(j), mean, stddev);
+    const double s = stddev.at<double>(0);
+    r.mean_.at<float>(j) = static_cast<float>(mean.at<double>(0));
+    r.inv_std_.at<float>(j) = s > 1e-9 ? static_cast<float>(1.0 / s) : 1.0f;  // constant features stay 0
+  }
+  if (retained_variance < 1.0) {
+    cv::Mat z(train.size(), CV_32F);
+    for (int i = 0; i < train.rows; ++i) z.row(i) = (train.row(i) - r.mean_).mul(r.inv_std_);
+    // All components first, then keep as many as the spectrum says.
+    cv::PCA full(z, cv::noArray(), cv::PCA::DATA_AS_ROW);
+    std::vector<double> eig(full.eigenvalues.rows);
+    for (int i = 0; i < full.eigenvalues.rows; ++i) eig[i] = full.eigenvalues.at<float>(i);
+    const int k = std::max(1, retained_components(eig, retained_variance));
+    r.pca_.mean = full.mean;
+    r.pca_.eigenvectors = full.eigenvectors.rowRange(0, k).clone();
+    r.pca_.eigenvalues = full.eigenvalues.rowRange(0, k).clone();
+    r.use_pca_ = true;
+  }
+  return r;
+}
+
+cv::Mat FeatureReduction::apply(const cv::Mat& rows) const {
+  if (rows.cols != mean_.cols) throw std::invalid_argument("FeatureReduction: wrong feature length");
+  cv::Mat z(rows.size(), CV_32F);
+  for (int i = 0; i < rows.rows; ++i) z.row(i) = (rows.row(i) - mean_).mul(inv_std_);
+  if (!use_pca_) return z;
+  return pca_.project(z);
+}
+
+int FeatureReduction::output_dim() const { return use_pca_ ? pca_.eigenvectors.rows : mean_.cols; }
+
+void FeatureReduction::write(cv::FileStorage& fs, const std::string& name) const {
+  fs << name << "{";
+  fs << "retained_variance" << retained_ << "use_pca" << static_cast<int>(use_pca_) << "mean" << mean_
+     << "inv_std" << inv_std_;
+  if (use_pca_) fs << "pca_mean" << pca_.mean << "pca_eigenvectors" << pca_.eigenvectors << "pca_eigenvalues" << pca_.eigenvalues;
+  fs << "}";
+}
+
+FeatureReduction FeatureReduction::read(const cv::FileNode& node) {
+  FeatureReduction r;
+  node["retained_variance"] >> r.retained_;
+  int use = 0;
+  node["use_pca"] >> use;
+  r.use_pca_ = use != 0;
+  node["mean"] >> r.mean_;
+  node["inv_std"] >> r.inv_std_;
+  if (r.use_pca_) {
+    node["pca_mean"] >> r.pca_.mean;
+    node["pca_eigenvectors"] >> r.pca_.eigenvectors;
+    node["pca_eigenvalues"] >> r.pca_.eigenvalues;
+  }
+  if (r.mean_.empty() || r.mean_.size() != r.inv_std_.size() ||
+      (r.use_pca_ && r.pca_.eigenvectors.cols != r.mean_.cols)) {
+    throw std::runtime_error("feature reduction block is incomplete or inconsistent");
+  }
+  return r;
+}
+
+}  // namespace doorsim::ensemble

@@ -13,5 +13,6 @@ void add_render_command(CLI::App& app, Runner& run);
 void add_demo_command(CLI::App& app, Runner& run);
 void add_sensor_check_command(CLI::App& app, Runner& run);
 void add_detect_command(CLI::App& app, Runner& run);
+void add_dataset_command(CLI::App& app, Runner& run);
 
 }  // namespace doorsim::tools

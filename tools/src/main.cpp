@@ -1,4 +1,5 @@
 // doorsim: headless simulated-robot test harness for door-handle perception.
+#include <pcl/console/print.h>
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   doorsim::tools::add_render_command(app, run);
   doorsim::tools::add_sensor_check_command(app, run);
   doorsim::tools::add_detect_command(app, run);
+  doorsim::tools::add_dataset_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -34,6 +36,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info);
+  // PCL reports degenerate RANSAC samples and the like on stderr; doorsim says what matters itself.
+  pcl::console::setVerbosityLevel(verbose ? pcl::console::L_WARN : pcl::console::L_ALWAYS);
   spdlog::set_pattern("doorsim: %v");
   try {
     return run ? run() : 0;

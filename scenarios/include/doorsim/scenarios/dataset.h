@@ -1,0 +1,52 @@
+#pragma once
+// Synthetic training data (thesis 6.2, 7.1): render catalog scenes through the sensor model from
+// poses over an approach envelope, run the detector, label every candidate from scene truth
+// (Type 1 or 2 within 5 cm of a handle of that type, Type 0 otherwise) and write its shadow image
+// into OUT/{train,val,test}/{type0,type1,type2}/, with a manifest row per image.
+//
+// Deterministic from the config's seed whatever the thread count (every view's draws come from
+// a hash of seed, scene, variant and view), resumable (each finished view leaves a record; a
+// rerun skips those), and the manifest is assembled in view order at the end.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace doorsim::scenarios {
+
+struct DatasetConfig {
+  std::string source_file;
+  std::uint64_t seed = 2014;
+  std::string sensor = "xtion";
+  int variants_per_scene = 3;
+  std::map<std::string, int> views_per_variant = {{"train", 8}, {"val", 4}, {"test", 4}};
+  double distance_min_m = 0.7, distance_max_m = 1.5;
+  double lateral_min_m = -0.3, lateral_max_m = 0.3;
+  double yaw_min_deg = -40, yaw_max_deg = 40;
+  double head_jitter_deg = 4;
+  std::map<std::string, std::string> split_of_family;  ///< family → train / val / test
+  std::vector<std::string> scenes;                     ///< empty: every catalog scene of a listed family
+};
+
+/// Reads a dataset config; unknown keys, bad ranges, a family in two splits or a scene of no
+/// split are InputErrors naming the file and key.
+DatasetConfig load_dataset_config(const std::filesystem::path& file);
+std::filesystem::path default_dataset_config();
+
+struct DatasetSummary {
+  int views = 0;           ///< views in the dataset
+  int views_resumed = 0;   ///< already done by an earlier run
+  int images = 0;
+  std::map<std::string, std::map<std::string, int>> counts;  ///< split → label → images
+  double seconds = 0.0;
+};
+
+/// Progress: views done of views total.
+using Progress = std::function<void(int done, int total)>;
+
+DatasetSummary generate_dataset(const DatasetConfig& config, const std::filesystem::path& out, int jobs,
+                                const Progress& progress = {});
+
+}  // namespace doorsim::scenarios

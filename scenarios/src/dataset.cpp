@@ -1,0 +1,264 @@
+#include "doorsim/scenarios/dataset.h"
+
+#include <fmt/format.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include "doorsim/core/atomic_write.h"
+#include "doorsim/core/data_dir.h"
+#include "doorsim/core/input_error.h"
+#include "doorsim/core/yaml_node.h"
+#include "doorsim/perception/handle_detector.h"
+#include "doorsim/robot_model/base_pose.h"
+#include "doorsim/robot_model/look_at.h"
+#include "doorsim/scenes/catalog.h"
+#include "doorsim/sim/frame_source.h"
+
+namespace doorsim::scenarios {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr double kMatchRadiusM = 0.05;
+
+std::uint64_t mix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+std::uint64_t hash_of(std::uint64_t a, std::uint64_t b, std::uint64_t c, std::uint64_t d = 0) {
+  return mix64(mix64(mix64(mix64(a) ^ b) ^ c) ^ d);
+}
+
+// Uniform in [lo, hi) from a 64-bit engine, independent of the standard library's distributions.
+double uniform(std::mt19937_64& rng, double lo, double hi) {
+  return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
+
+std::pair<double, double> range_of(const YamlNode& n, const std::string& key, std::pair<double, double> fallback,
+                                   double lo, double hi) {
+  const auto v = n.numbers_or(key, {fallback.first, fallback.second}, lo, hi);
+  if (v[1] < v[0]) n.fail_key(key, "the range's end is below its start");
+  return {v[0], v[1]};
+}
+
+// A variant of the scene: door width, colours, handle heights and backsets jittered within the
+// family. Variant 0 is the catalog scene; a jitter that no longer fits falls back to it.
+scenes::SceneBuild scene_variant(const scenes::SceneSpec& base, int variant, std::uint64_t seed) {
+  if (variant == 0) return scenes::build_scene(base);
+  std::mt19937_64 rng(seed);
+  scenes::SceneSpec s = base;
+  s.name = base.name + "_v" + std::to_string(variant);
+  if (s.door.present) {
+    s.door.width_m = std::clamp(s.door.width_m + uniform(rng, -0.03, 0.03), 0.7, 1.0);
+    for (int c = 0; c < 3; ++c) s.door.rgba[c] = std::clamp(s.door.rgba[c] + uniform(rng, -0.05, 0.05), 0.0, 1.0);
+  }
+  for (auto& f : s.fixtures) {
+    const bool handle = f.kind == "knob" || f.kind == "lever" || f.kind == "pull_bar";
+    if (handle) {
+      f.height_m = std::clamp(f.height_m + uniform(rng, -0.04, 0.04), 0.85, 1.10);
+      if (!std::isnan(f.backset_m)) f.backset_m = std::max(0.05, f.backset_m + uniform(rng, -0.01, 0.01));
+    }
+  }
+  try {
+    return scenes::build_scene(s);
+  } catch (const InputError&) {
+    return scenes::build_scene(base);
+  }
+}
+
+struct Task {
+  std::string scene;
+  std::string family;
+  std::string split;
+  int scene_index = 0;
+  int variant = 0;
+  int first_view = 0;  ///< global view index of its first view
+  int views = 0;
+};
+
+std::string view_record(const fs::path& out, int view) { return (out / ".views" / fmt::format("{:06d}.csv", view)).string(); }
+
+const char* kManifestHeader =
+    "image,split,label,scene,family,variant,view,candidate,kind,distance_m,lateral_m,yaw_deg,sensor_seed,"
+    "nearest_handle_m";
+
+}  // namespace
+
+fs::path default_dataset_config() { return data_dir() / "scenarios" / "datasets" / "default.yaml"; }
+
+DatasetConfig load_dataset_config(const fs::path& file) {
+  const YamlNode root = YamlNode::load_file(file);
+  if (!root.is_map()) root.fail("a dataset config must be a YAML map");
+  root.allow_only({"seed", "sensor", "variants_per_scene", "views_per_variant", "envelope", "splits", "scenes"});
+  DatasetConfig c;
+  c.source_file = file.string();
+  c.seed = static_cast<std::uint64_t>(root.number_or("seed", static_cast<double>(c.seed), 0, 9.0e15));
+  c.sensor = root.string_or("sensor", c.sensor);
+  c.variants_per_scene = root.integer_or("variants_per_scene", c.variants_per_scene, 1, 100);
+  if (root.has("views_per_variant")) {
+    const YamlNode v = root["views_per_variant"];
+    v.allow_only({"train", "val", "test"});
+    for (const char* split : {"train", "val", "test"}) c.views_per_variant[split] = v.integer_or(split, c.views_per_variant[split], 0, 10000);
+  }
+  if (root.has("envelope")) {
+    const YamlNode e = root["envelope"];
+    e.allow_only({"distance_m", "lateral_m", "yaw_deg", "head_jitter_deg"});
+    std::tie(c.distance_min_m, c.distance_max_m) = range_of(e, "distance_m", {c.distance_min_m, c.distance_max_m}, 0.5, 4.0);
+    std::tie(c.lateral_min_m, c.lateral_max_m) = range_of(e, "lateral_m", {c.lateral_min_m, c.lateral_max_m}, -2.0, 2.0);
+    std::tie(c.yaw_min_deg, c.yaw_max_deg) = range_of(e, "yaw_deg", {c.yaw_min_deg, c.yaw_max_deg}, -80, 80);
+    c.head_jitter_deg = e.number_or("head_jitter_deg", c.head_jitter_deg, 0, 20);
+  }
+  const YamlNode splits = root["splits"];
+  splits.allow_only({"train", "val", "test"});
+  for (const char* split : {"train", "val", "test"}) {
+    if (!splits.has(split)) continue;
+    const YamlNode list = splits[split];
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string family = list.at(i).raw().as<std::string>();
+      if (c.split_of_family.count(family)) list.at(i).fail("family already in the " + c.split_of_family[family] + " split");
+      c.split_of_family[family] = split;
+    }
+  }
+  if (root.has("scenes")) {
+    const YamlNode list = root["scenes"];
+    for (std::size_t i = 0; i < list.size(); ++i) c.scenes.push_back(list.at(i).raw().as<std::string>());
+  }
+  // Every listed scene must exist and belong to a split.
+  for (std::size_t i = 0; i < c.scenes.size(); ++i) {
+    const scenes::SceneSpec s = scenes::resolve_scene(c.scenes[i]);
+    if (!c.split_of_family.count(s.family)) {
+      root["scenes"].at(i).fail("its family '" + s.family + "' is in no split");
+    }
+  }
+  return c;
+}
+
+DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out, int jobs, const Progress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  const sim::SensorProfile sensor = sim::load_sensor_profile(config.sensor);
+  std::vector<std::string> names = config.scenes;
+  if (names.empty()) {
+    for (const auto& n : scenes::catalog_names()) {
+      if (config.split_of_family.count(scenes::load_catalog_scene(n).family)) names.push_back(n);
+    }
+  }
+  std::sort(names.begin(), names.end());
+  std::vector<Task> tasks;
+  std::vector<scenes::SceneSpec> specs;
+  int view = 0;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    specs.push_back(scenes::resolve_scene(names[i]));
+    const std::string split = config.split_of_family.at(specs.back().family);
+    for (int v = 0; v < config.variants_per_scene; ++v) {
+      Task t{names[i], specs.back().family, split, static_cast<int>(i), v, view, config.views_per_variant.at(split)};
+      view += t.views;
+      if (t.views > 0) tasks.push_back(t);
+    }
+  }
+  const int total_views = view;
+  fs::create_directories(out / ".views");
+  for (const char* split : {"train", "val", "test"})
+    for (const char* label : {"type0", "type1", "type2"}) fs::create_directories(out / split / label);
+
+  DatasetSummary summary;
+  summary.views = total_views;
+  std::atomic<int> done{0}, resumed{0};
+  auto robot = std::make_shared<robot_model::ReemModel>(robot_model::ReemModel::load_default());
+  const perception::HandleDetector detector;
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::max(1, jobs));
+  tbb::parallel_for(std::size_t{0}, tasks.size(), [&](std::size_t ti) {
+    const Task& t = tasks[ti];
+    // Views this task still owes (a resumed run skips finished ones, and the GL context too).
+    std::vector<int> todo;
+    for (int k = 0; k < t.views; ++k) {
+      if (fs::exists(view_record(out, t.first_view + k))) {
+        ++resumed;
+        if (progress) progress(++done, total_views);
+      } else {
+        todo.push_back(k);
+      }
+    }
+    if (todo.empty()) return;
+    const std::uint64_t task_seed = hash_of(config.seed, static_cast<std::uint64_t>(t.scene_index), t.variant);
+    const scenes::SceneBuild build = scene_variant(specs[t.scene_index], t.variant, task_seed);
+    auto scene = sim::SceneModel::compile(build, robot_model::CameraIntrinsics::xtion());
+    sim::FrameSource source(scene, robot, sensor);
+    for (int k : todo) {
+      const int view_index = t.first_view + k;
+      std::mt19937_64 rng(hash_of(task_seed, static_cast<std::uint64_t>(k), 0x5eed));
+      const double d = uniform(rng, config.distance_min_m, config.distance_max_m);
+      const double l = uniform(rng, config.lateral_min_m, config.lateral_max_m);
+      const double yaw = uniform(rng, config.yaw_min_deg, config.yaw_max_deg);
+      sim::ViewRequest req;
+      req.X_WB = robot_model::base_pose({d, l, yaw * M_PI / 180.0});
+      req.aim = sim::HeadAim::kLookAtHandle;
+      robot_model::JointValues q = sim::resolve_joints(*robot, build.truth, req);
+      const double jitter = config.head_jitter_deg * M_PI / 180.0;
+      q.head_1 = std::clamp(q.head_1 + uniform(rng, -jitter, jitter), robot->head_1_limit().lower, robot->head_1_limit().upper);
+      q.head_2 = std::clamp(q.head_2 + uniform(rng, -jitter, jitter), robot->head_2_limit().lower, robot->head_2_limit().upper);
+      req.aim = sim::HeadAim::kJoints;
+      req.joints = q;
+      req.sensor_seed = rng();
+      const sim::Frame f = source.render(req);
+      const perception::Detection det = detector.detect(*f.cloud_C, f.X_BC, f.intrinsics);
+      std::ostringstream rows;
+      for (std::size_t c = 0; c < det.candidates.size(); ++c) {
+        const Eigen::Vector3d p_WG = f.X_WB * det.candidates[c].p_BG;
+        double nearest = -1.0;
+        int type = 0;
+        for (const auto& h : f.truth->handles) {
+          const double dist = (h.p_WG - p_WG).norm();
+          if (nearest < 0 || dist < nearest) nearest = dist;
+          if (dist < kMatchRadiusM) type = h.type;
+        }
+        const std::string label = "type" + std::to_string(type);
+        const std::string name = fmt::format("{}_v{}_{:06d}_c{}.png", t.scene, t.variant, view_index, c);
+        const fs::path rel = fs::path(t.split) / label / name;
+        write_atomically(out / rel, [&](const fs::path& tmp) {
+          if (!cv::imwrite(tmp.string(), det.candidates[c].shadow_image)) throw std::runtime_error("cv::imwrite failed");
+        });
+        rows << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.3f},{},{:.4f}\n", rel.string(), t.split, label,
+                            t.scene, t.family, t.variant, view_index, c, perception::to_string(det.candidates[c].kind), d,
+                            l, yaw, req.sensor_seed, nearest);
+      }
+      // The view's record, written last: its presence means the view is complete.
+      write_text_atomically(view_record(out, view_index), rows.str());
+      if (progress) progress(++done, total_views);
+    }
+  });
+  summary.views_resumed = resumed;
+
+  // The manifest, in view order, from the per-view records.
+  std::ostringstream manifest;
+  manifest << kManifestHeader << "\n";
+  for (int v = 0; v < total_views; ++v) {
+    std::ifstream in(view_record(out, v));
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.empty()) continue;
+      manifest << line << "\n";
+      ++summary.images;
+      std::istringstream cells(line);
+      std::string image, split, label;
+      std::getline(cells, image, ',');
+      std::getline(cells, split, ',');
+      std::getline(cells, label, ',');
+      summary.counts[split][label]++;
+    }
+  }
+  write_text_atomically(out / "manifest.csv", manifest.str());
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace doorsim::scenarios

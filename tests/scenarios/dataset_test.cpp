@@ -1,0 +1,120 @@
+// Dataset generation end to end on a small config: layout, labels from truth, determinism
+// whatever the thread count, resuming, and bad configs.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "doorsim/core/input_error.h"
+#include "doorsim/scenarios/dataset.h"
+
+namespace doorsim::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path write_config(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+const char* kSmall = R"(seed: 7
+variants_per_scene: 2
+views_per_variant: {train: 2, val: 2, test: 1}
+splits:
+  train: [oak_panel]
+  val: [hotel_room]
+  test: [narrow_pine]
+scenes: [oak_lever_matte, hotel_knob_brushed, pine_knob_matte]
+)";
+
+TEST(Dataset, LayoutLabelsDeterminismAndResume) {
+  const DatasetConfig c = load_dataset_config(write_config("doorsim_ds_small.yaml", kSmall));
+  const fs::path a = fs::temp_directory_path() / "doorsim_ds_a", b = fs::temp_directory_path() / "doorsim_ds_b";
+  fs::remove_all(a);
+  fs::remove_all(b);
+  const DatasetSummary sa = generate_dataset(c, a, 1);
+  EXPECT_EQ(sa.views, 2 * 2 + 2 * 2 + 2 * 1);
+  ASSERT_GT(sa.images, 0);
+  // Every manifest row names an image that exists, in its split/label folder; labels follow truth.
+  std::ifstream manifest(a / "manifest.csv");
+  std::string line;
+  std::getline(manifest, line);
+  EXPECT_EQ(line.substr(0, 12), "image,split,");
+  int rows = 0, handles = 0;
+  while (std::getline(manifest, line)) {
+    ++rows;
+    std::vector<std::string> cell;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) cell.push_back(x);
+    ASSERT_EQ(cell.size(), 14u) << line;
+    EXPECT_TRUE(fs::exists(a / cell[0])) << cell[0];
+    EXPECT_EQ(fs::path(cell[0]).parent_path(), fs::path(cell[1]) / cell[2]);
+    const double nearest = std::stod(cell[13]);
+    if (cell[2] != "type0") {
+      ++handles;
+      EXPECT_LT(nearest, 0.05) << line;
+    } else {
+      EXPECT_TRUE(nearest < 0 || nearest >= 0.05) << line;
+    }
+    // Families never cross splits.
+    const std::map<std::string, std::string> split_of = {{"oak_panel", "train"}, {"hotel_room", "val"}, {"narrow_pine", "test"}};
+    EXPECT_EQ(cell[1], split_of.at(cell[4])) << line;
+  }
+  EXPECT_EQ(rows, sa.images);
+  EXPECT_GT(handles, 4);  // most views find their handle
+  // Two threads: the same bytes.
+  const DatasetSummary sb = generate_dataset(c, b, 2);
+  EXPECT_EQ(sb.images, sa.images);
+  EXPECT_EQ(read(a / "manifest.csv"), read(b / "manifest.csv"));
+  std::ifstream m2(a / "manifest.csv");
+  std::getline(m2, line);
+  std::getline(m2, line);
+  const std::string first_image = line.substr(0, line.find(','));
+  EXPECT_EQ(read(a / first_image), read(b / first_image));
+  // Interrupted run: lose some views' records and images, run again — nothing duplicated or lost.
+  int removed = 0;
+  for (const auto& e : fs::directory_iterator(b / ".views")) {
+    if (removed++ % 2 == 0) fs::remove(e.path());
+  }
+  fs::remove(b / "manifest.csv");
+  const DatasetSummary sc = generate_dataset(c, b, 2);
+  EXPECT_GT(sc.views_resumed, 0);
+  EXPECT_LT(sc.views_resumed, sc.views);
+  EXPECT_EQ(read(a / "manifest.csv"), read(b / "manifest.csv"));
+  int files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(b)) files += e.path().extension() == ".png" ? 1 : 0;
+  EXPECT_EQ(files, sa.images);
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(Dataset, BadConfigsNameTheKey) {
+  auto error_of = [](const std::string& text) {
+    try {
+      load_dataset_config(write_config("doorsim_ds_bad.yaml", text));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error_of("splits: {train: [oak_panel], test: [oak_panel]}\n").find("splits.test[0]"), std::string::npos);
+  EXPECT_NE(error_of("splits: {train: [oak_panel]}\nscenes: [hotel_knob_brushed]\n").find("scenes[0]"), std::string::npos);
+  EXPECT_NE(error_of("splits: {train: [oak_panel]}\nenvelope: {distance_m: [1.5, 0.7]}\n").find("envelope.distance_m"),
+            std::string::npos);
+  EXPECT_NE(error_of("splits: {train: [oak_panel]}\nviews: 3\n").find("views"), std::string::npos);
+  EXPECT_NE(error_of("splits: {train: [oak_panel]}\nscenes: [no_such_scene]\n").find("no_such_scene"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace doorsim::scenarios

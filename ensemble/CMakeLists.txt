@@ -1,4 +1,4 @@
 doorsim_module(ensemble
-  SOURCES src/features.cpp src/metrics.cpp src/pca_reduction.cpp
+  SOURCES src/features.cpp src/metrics.cpp src/pca_reduction.cpp src/classifier.cpp src/cross_validation.cpp
   DEPS doorsim::core opencv_core opencv_ml
-  PRIVATE_DEPS opencv_imgproc opencv_objdetect)
+  PRIVATE_DEPS opencv_imgproc opencv_objdetect fmt::fmt)

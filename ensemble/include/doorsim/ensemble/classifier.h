@@ -1,0 +1,42 @@
+#pragma once
+// The thesis's binary classifiers (6.2.3–6.2.4, 8.1.2), through cv::ml: KNN (k = 3, 7, 11, 21),
+// SVM linear and RBF (parameters searched on a bounded grid), AdaBoost discrete and real (tree
+// depth 2 and 5) and random trees (max depth 3, 7, 19): 13 in all. Labels are 0/1 (one type
+// against the rest).
+#include <opencv2/core.hpp>
+#include <opencv2/ml.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace doorsim::ensemble {
+
+enum class ClassifierFamily { kKnn, kSvmLinear, kSvmRbf, kAdaDiscrete, kAdaReal, kRandomTrees };
+
+struct ClassifierSpec {
+  ClassifierFamily family = ClassifierFamily::kKnn;
+  int parameter = 3;  ///< k for KNN, tree depth for AdaBoost and random trees, unused for SVMs
+  /// The thesis's abbreviation: KNN-3, SVM-LIN, SVM-RBF, ADA-DSC-2, ADA-REAL-5, RT-7.
+  std::string name() const;
+};
+
+/// The 13 classifiers of the thesis grid, in its table order.
+const std::vector<ClassifierSpec>& thesis_classifiers();
+std::optional<ClassifierSpec> classifier_from_name(const std::string& name);
+
+/// A trained binary classifier. `samples` N×D CV_32F, `labels` N×1 CV_32S of 0/1.
+class BinaryClassifier {
+ public:
+  static BinaryClassifier train(const ClassifierSpec& spec, const cv::Mat& samples, const cv::Mat& labels,
+                                std::uint64_t seed);
+  /// Predicted labels (N×1 CV_32S of 0/1).
+  cv::Mat predict(const cv::Mat& samples) const;
+  const ClassifierSpec& spec() const { return spec_; }
+  cv::Ptr<cv::ml::StatModel> model() const { return model_; }
+
+ private:
+  ClassifierSpec spec_;
+  cv::Ptr<cv::ml::StatModel> model_;
+};
+
+}  // namespace doorsim::ensemble

@@ -4,13 +4,19 @@
 #include <cmath>
 #include <random>
 
+#include <tbb/parallel_for.h>
+
 #include "doorsim/ensemble/pca_reduction.h"
 
 namespace doorsim::ensemble {
 
 std::vector<int> stratified_folds(const cv::Mat& labels, int k, std::uint64_t seed) {
   std::vector<int> fold(labels.rows, 0);
-  for (int cls : {0, 1}) {
+  std::vector<int> classes;
+  for (int i = 0; i < labels.rows; ++i) classes.push_back(labels.at<int>(i));
+  std::sort(classes.begin(), classes.end());
+  classes.erase(std::unique(classes.begin(), classes.end()), classes.end());
+  for (int cls : classes) {
     std::vector<int> idx;
     for (int i = 0; i < labels.rows; ++i)
       if (labels.at<int>(i) == cls) idx.push_back(i);
@@ -22,34 +28,47 @@ std::vector<int> stratified_folds(const cv::Mat& labels, int k, std::uint64_t se
   return fold;
 }
 
-CvResult cross_validate(const cv::Mat& features, const cv::Mat& labels, double retained_variance,
-                        const ClassifierSpec& spec, int k, std::uint64_t seed) {
-  const std::vector<int> fold = stratified_folds(labels, k, seed);
-  CvResult out;
-  for (int f = 0; f < k; ++f) {
+std::vector<std::vector<ReducedFold>> reduce_folds(const cv::Mat& features, const std::vector<int>& fold, int k,
+                                                   const std::vector<double>& retained_variances) {
+  std::vector<std::vector<ReducedFold>> out(retained_variances.size(), std::vector<ReducedFold>(k));
+  tbb::parallel_for(0, k, [&](int f) {
     std::vector<int> tr, va;
     for (int i = 0; i < features.rows; ++i) (fold[i] == f ? va : tr).push_back(i);
-    if (tr.size() < 2 || va.empty()) continue;
-    cv::Mat Xtr(static_cast<int>(tr.size()), features.cols, CV_32F), ytr(static_cast<int>(tr.size()), 1, CV_32S);
-    cv::Mat Xva(static_cast<int>(va.size()), features.cols, CV_32F), yva(static_cast<int>(va.size()), 1, CV_32S);
-    for (std::size_t i = 0; i < tr.size(); ++i) {
-      features.row(tr[i]).copyTo(Xtr.row(static_cast<int>(i)));
-      ytr.at<int>(static_cast<int>(i)) = labels.at<int>(tr[i]);
+    cv::Mat Xtr(static_cast<int>(tr.size()), features.cols, CV_32F), Xva(static_cast<int>(va.size()), features.cols, CV_32F);
+    for (std::size_t i = 0; i < tr.size(); ++i) features.row(tr[i]).copyTo(Xtr.row(static_cast<int>(i)));
+    for (std::size_t i = 0; i < va.size(); ++i) features.row(va[i]).copyTo(Xva.row(static_cast<int>(i)));
+    // Normalization and PCA see the training folds only; one PCA serves every retained variance.
+    bool any_pca = false;
+    for (double r : retained_variances) any_pca = any_pca || r < 1.0;
+    const FeatureReduction full = any_pca ? FeatureReduction::fit_all_components(Xtr) : FeatureReduction::fit(Xtr, 1.0);
+    for (std::size_t p = 0; p < retained_variances.size(); ++p) {
+      const FeatureReduction r = full.truncated(retained_variances[p]);
+      ReducedFold& rf = out[p][f];
+      rf.train = r.apply(Xtr);
+      rf.validation = r.apply(Xva);
+      rf.train_index = tr;
+      rf.validation_index = va;
     }
-    for (std::size_t i = 0; i < va.size(); ++i) {
-      features.row(va[i]).copyTo(Xva.row(static_cast<int>(i)));
-      yva.at<int>(static_cast<int>(i)) = labels.at<int>(va[i]);
-    }
-    // Normalization and PCA see the training folds only.
-    const FeatureReduction reduction = FeatureReduction::fit(Xtr, retained_variance);
-    const cv::Mat Rtr = reduction.apply(Xtr), Rva = reduction.apply(Xva);
-    const BinaryClassifier clf = BinaryClassifier::train(spec, Rtr, ytr, seed + static_cast<std::uint64_t>(f));
-    const cv::Mat ptr = clf.predict(Rtr), pva = clf.predict(Rva);
+  });
+  return out;
+}
+
+CvResult cross_validate(const std::vector<ReducedFold>& folds, const cv::Mat& labels, const ClassifierSpec& spec,
+                        std::uint64_t seed) {
+  CvResult out;
+  for (std::size_t f = 0; f < folds.size(); ++f) {
+    const ReducedFold& rf = folds[f];
+    if (rf.train_index.size() < 2 || rf.validation_index.empty()) continue;
+    cv::Mat ytr(static_cast<int>(rf.train_index.size()), 1, CV_32S), yva(static_cast<int>(rf.validation_index.size()), 1, CV_32S);
+    for (std::size_t i = 0; i < rf.train_index.size(); ++i) ytr.at<int>(static_cast<int>(i)) = labels.at<int>(rf.train_index[i]);
+    for (std::size_t i = 0; i < rf.validation_index.size(); ++i) yva.at<int>(static_cast<int>(i)) = labels.at<int>(rf.validation_index[i]);
+    const BinaryClassifier clf = BinaryClassifier::train(spec, rf.train, ytr, seed + static_cast<std::uint64_t>(f));
+    const cv::Mat ptr = clf.predict(rf.train), pva = clf.predict(rf.validation);
     FoldResult r;
-    for (int i = 0; i < Rtr.rows; ++i) r.train.add(ytr.at<int>(i) == 1, ptr.at<int>(i) == 1);
-    for (int i = 0; i < Rva.rows; ++i) {
+    for (int i = 0; i < ytr.rows; ++i) r.train.add(ytr.at<int>(i) == 1, ptr.at<int>(i) == 1);
+    for (int i = 0; i < yva.rows; ++i) {
       r.validation.add(yva.at<int>(i) == 1, pva.at<int>(i) == 1);
-      if (yva.at<int>(i) != pva.at<int>(i)) r.misclassified.push_back(va[i]);
+      if (yva.at<int>(i) != pva.at<int>(i)) r.misclassified.push_back(rf.validation_index[i]);
     }
     r.train_metrics = compute_metrics(r.train);
     r.validation_metrics = compute_metrics(r.validation);
@@ -59,22 +78,24 @@ CvResult cross_validate(const cv::Mat& features, const cv::Mat& labels, double r
   }
   std::sort(out.misclassified.begin(), out.misclassified.end());
   const double n = static_cast<double>(out.folds.size());
-  auto stat = [&](double Metrics::*field) {
+  for (double Metrics::*field : {&Metrics::ppv, &Metrics::tpr, &Metrics::acc, &Metrics::f1, &Metrics::f05}) {
     double s = 0, s2 = 0;
     for (const auto& f : out.folds) {
       s += f.validation_metrics.*field;
       s2 += (f.validation_metrics.*field) * (f.validation_metrics.*field);
     }
     const double mean = n ? s / n : 0.0;
-    return std::pair<double, double>{mean, n > 1 ? std::sqrt(std::max(0.0, (s2 - n * mean * mean) / (n - 1))) : 0.0};
-  };
-  for (double Metrics::*field : {&Metrics::ppv, &Metrics::tpr, &Metrics::acc, &Metrics::f1, &Metrics::f05}) {
-    const auto [m, s] = stat(field);
-    out.mean.*field = m;
-    out.stddev.*field = s;
+    out.mean.*field = mean;
+    out.stddev.*field = n > 1 ? std::sqrt(std::max(0.0, (s2 - n * mean * mean) / (n - 1))) : 0.0;
   }
   out.mean.single_class = out.any_single_class;
   return out;
+}
+
+CvResult cross_validate(const cv::Mat& features, const cv::Mat& labels, double retained_variance,
+                        const ClassifierSpec& spec, int k, std::uint64_t seed) {
+  const std::vector<int> fold = stratified_folds(labels, k, seed);
+  return cross_validate(reduce_folds(features, fold, k, {retained_variance})[0], labels, spec, seed);
 }
 
 }  // namespace doorsim::ensemble

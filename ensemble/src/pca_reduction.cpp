@@ -19,32 +19,54 @@ int retained_components(const std::vector<double>& eigenvalues, double fraction)
   return n;
 }
 
-FeatureReduction FeatureReduction::fit(const cv::Mat& train, double retained_variance) {
-  CV_Assert(train.type() == CV_32F && train.rows >= 2);
-  FeatureReduction r;
-  r.retained_ = retained_variance;
+namespace {
+// z-score per feature over the training rows; constant features keep scale 1 (and stay 0).
+void fit_normalization(const cv::Mat& train, cv::Mat& mean_out, cv::Mat& inv_std_out) {
+  mean_out.create(1, train.cols, CV_32F);
+  inv_std_out.create(1, train.cols, CV_32F);
   cv::Mat mean, stddev;
-  r.mean_.create(1, train.cols, CV_32F);
-  r.inv_std_.create(1, train.cols, CV_32F);
   for (int j = 0; j < train.cols; ++j) {
     cv::meanStdDev(train.col(j), mean, stddev);
     const double s = stddev.at<double>(0);
-    r.mean_.at<float>(j) = static_cast<float>(mean.at<double>(0));
-    r.inv_std_.at<float>(j) = s > 1e-9 ? static_cast<float>(1.0 / s) : 1.0f;  // constant features stay 0
+    mean_out.at<float>(j) = static_cast<float>(mean.at<double>(0));
+    inv_std_out.at<float>(j) = s > 1e-9 ? static_cast<float>(1.0 / s) : 1.0f;
   }
-  if (retained_variance < 1.0) {
-    cv::Mat z(train.size(), CV_32F);
-    for (int i = 0; i < train.rows; ++i) z.row(i) = (train.row(i) - r.mean_).mul(r.inv_std_);
-    // All components first, then keep as many as the spectrum says.
-    cv::PCA full(z, cv::noArray(), cv::PCA::DATA_AS_ROW);
-    std::vector<double> eig(full.eigenvalues.rows);
-    for (int i = 0; i < full.eigenvalues.rows; ++i) eig[i] = full.eigenvalues.at<float>(i);
-    const int k = std::max(1, retained_components(eig, retained_variance));
-    r.pca_.mean = full.mean;
-    r.pca_.eigenvectors = full.eigenvectors.rowRange(0, k).clone();
-    r.pca_.eigenvalues = full.eigenvalues.rowRange(0, k).clone();
-    r.use_pca_ = true;
+}
+}  // namespace
+
+FeatureReduction FeatureReduction::fit_all_components(const cv::Mat& train) {
+  CV_Assert(train.type() == CV_32F && train.rows >= 2);
+  FeatureReduction r;
+  fit_normalization(train, r.mean_, r.inv_std_);
+  cv::Mat z(train.size(), CV_32F);
+  for (int i = 0; i < train.rows; ++i) z.row(i) = (train.row(i) - r.mean_).mul(r.inv_std_);
+  r.pca_ = cv::PCA(z, cv::noArray(), cv::PCA::DATA_AS_ROW);
+  r.use_pca_ = true;
+  return r;
+}
+
+FeatureReduction FeatureReduction::truncated(double retained_variance) const {
+  FeatureReduction r = *this;
+  r.retained_ = retained_variance;
+  if (retained_variance >= 1.0 || !use_pca_) {
+    r.use_pca_ = false;
+    r.pca_ = cv::PCA();
+    return r;
   }
+  std::vector<double> eig(pca_.eigenvalues.rows);
+  for (int i = 0; i < pca_.eigenvalues.rows; ++i) eig[i] = pca_.eigenvalues.at<float>(i);
+  const int k = std::max(1, retained_components(eig, retained_variance));
+  r.pca_.mean = pca_.mean;
+  r.pca_.eigenvectors = pca_.eigenvectors.rowRange(0, k).clone();
+  r.pca_.eigenvalues = pca_.eigenvalues.rowRange(0, k).clone();
+  return r;
+}
+
+FeatureReduction FeatureReduction::fit(const cv::Mat& train, double retained_variance) {
+  CV_Assert(train.type() == CV_32F && train.rows >= 2);
+  if (retained_variance < 1.0) return fit_all_components(train).truncated(retained_variance);
+  FeatureReduction r;
+  fit_normalization(train, r.mean_, r.inv_std_);
   return r;
 }
 

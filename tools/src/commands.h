@@ -14,5 +14,6 @@ void add_demo_command(CLI::App& app, Runner& run);
 void add_sensor_check_command(CLI::App& app, Runner& run);
 void add_detect_command(CLI::App& app, Runner& run);
 void add_dataset_command(CLI::App& app, Runner& run);
+void add_train_command(CLI::App& app, Runner& run);
 
 }  // namespace doorsim::tools

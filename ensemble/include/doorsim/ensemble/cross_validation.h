@@ -9,8 +9,9 @@
 
 namespace doorsim::ensemble {
 
-/// Fold of each sample (0 … k−1): each class is dealt round-robin over the folds after a seeded
-/// shuffle, so every fold has the class balance of the whole.
+/// Fold of each sample (0 … k−1): each class (any non-negative labels: 0/1, or the three types)
+/// is dealt round-robin over the folds after a seeded shuffle, so every fold has the class
+/// balance of the whole.
 std::vector<int> stratified_folds(const cv::Mat& labels, int k, std::uint64_t seed);
 
 struct FoldResult {
@@ -29,5 +30,20 @@ struct CvResult {
 /// `features` N×D CV_32F (raw), `labels` N×1 CV_32S 0/1.
 CvResult cross_validate(const cv::Mat& features, const cv::Mat& labels, double retained_variance,
                         const ClassifierSpec& spec, int k, std::uint64_t seed);
+
+/// One fold's data, reduced with a reduction fitted on its training part only.
+struct ReducedFold {
+  cv::Mat train, validation;                     ///< reduced features
+  std::vector<int> train_index, validation_index;  ///< rows of the full data set
+};
+
+/// Splits by `fold`, fits the reduction on each training part (all components once) and returns,
+/// per retained variance, the reduced folds: what a grid shares between types and classifiers.
+std::vector<std::vector<ReducedFold>> reduce_folds(const cv::Mat& features, const std::vector<int>& fold, int k,
+                                                   const std::vector<double>& retained_variances);
+
+/// Cross-validation of one classifier on prepared folds.
+CvResult cross_validate(const std::vector<ReducedFold>& folds, const cv::Mat& labels, const ClassifierSpec& spec,
+                        std::uint64_t seed);
 
 }  // namespace doorsim::ensemble

@@ -14,6 +14,11 @@ class FeatureReduction {
  public:
   /// `train` is N×D CV_32F, one sample per row.
   static FeatureReduction fit(const cv::Mat& train, double retained_variance);
+  /// Normalization and every principal component, to be truncated for several retained
+  /// variances without fitting again (PCA dominates the training time).
+  static FeatureReduction fit_all_components(const cv::Mat& train);
+  /// A copy keeping the leading components that hold `retained_variance` (1.0: no PCA).
+  FeatureReduction truncated(double retained_variance) const;
   /// Rows of D features → rows of output_dim() values (CV_32F).
   cv::Mat apply(const cv::Mat& rows) const;
   int input_dim() const { return mean_.cols; }

@@ -1,0 +1,52 @@
+#pragma once
+// The thesis's training protocol over a grid of configurations (feature × PCA × classifier, per
+// type one-vs-all, k-fold cross-validation on the training split), reading a dataset folder
+// written by `doorsim dataset` and writing results.csv, summary.csv, tables.md and
+// misclassified.csv.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "doorsim/ensemble/classifier.h"
+#include "doorsim/ensemble/features.h"
+
+namespace doorsim::ensemble {
+
+struct Grid {
+  std::vector<FeatureKind> features;
+  std::vector<double> retained_variance;  ///< 0.75, 0.85, 0.99, 1.0 (= no PCA)
+  std::vector<ClassifierSpec> classifiers;
+  std::vector<int> types = {0, 1, 2};
+  int folds = 10;
+  std::uint64_t seed = 1;
+};
+
+/// "quick" (a handful of configurations), "thesis" (3 × 4 × 13 per type) or a YAML file.
+Grid load_grid(const std::string& name_or_file);
+
+struct LabelledImages {
+  std::vector<std::string> files;  ///< relative to the dataset folder
+  std::vector<int> types;          ///< 0, 1, 2
+};
+
+/// Images of one split from DIR/manifest.csv; a missing or malformed manifest is an InputError.
+LabelledImages read_split(const std::filesystem::path& dataset, const std::string& split);
+
+struct ConfigResult {
+  int type = 0;
+  FeatureKind feature = FeatureKind::kHog;
+  double retained_variance = 1.0;
+  ClassifierSpec classifier;
+  double mean_f05 = 0, std_f05 = 0, mean_ppv = 0, mean_tpr = 0, mean_acc = 0;
+  bool single_class = false;
+};
+
+using TrainProgress = std::function<void(int done, int total)>;
+
+/// Runs the grid on the dataset's training split and writes the reports into `out`.
+std::vector<ConfigResult> run_grid(const std::filesystem::path& dataset, const Grid& grid,
+                                   const std::filesystem::path& out, int jobs, const TrainProgress& progress = {});
+
+}  // namespace doorsim::ensemble

@@ -1,0 +1,196 @@
+#include "doorsim/ensemble/training_run.h"
+
+#include <fmt/format.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <fstream>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "doorsim/core/atomic_write.h"
+#include "doorsim/core/input_error.h"
+#include "doorsim/core/yaml_node.h"
+#include "doorsim/ensemble/cross_validation.h"
+
+namespace doorsim::ensemble {
+namespace fs = std::filesystem;
+
+Grid load_grid(const std::string& name) {
+  Grid g;
+  if (name == "quick") {
+    // Covariance features only: their PCA is the cheap one (1296 values, not 8100 or 10,000).
+    g.features = {FeatureKind::kCovariance};
+    g.retained_variance = {0.85};
+    g.classifiers = {*classifier_from_name("KNN-7"), *classifier_from_name("RT-7"), *classifier_from_name("ADA-REAL-2")};
+    return g;
+  }
+  if (name == "thesis") {
+    g.features = {FeatureKind::kCovariance, FeatureKind::kCannyPixels, FeatureKind::kHog};
+    g.retained_variance = {0.75, 0.85, 0.99, 1.0};
+    g.classifiers = thesis_classifiers();
+    return g;
+  }
+  const YamlNode root = YamlNode::load_file(name);
+  root.allow_only({"features", "pca", "classifiers", "types", "folds", "seed"});
+  const YamlNode f = root["features"];
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const auto k = feature_from_string(f.at(i).raw().as<std::string>());
+    if (!k) f.at(i).fail("unknown feature (HOG, COV, PIX)");
+    g.features.push_back(*k);
+  }
+  const YamlNode p = root["pca"];
+  for (std::size_t i = 0; i < p.size(); ++i) g.retained_variance.push_back(p.at(i).as_number(0.05, 1.0));
+  const YamlNode c = root["classifiers"];
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const auto s = classifier_from_name(c.at(i).raw().as<std::string>());
+    if (!s) c.at(i).fail("unknown classifier (KNN-3/7/11/21, SVM-LIN, SVM-RBF, ADA-DSC-2/5, ADA-REAL-2/5, RT-3/7/19)");
+    g.classifiers.push_back(*s);
+  }
+  if (root.has("types")) {
+    g.types.clear();
+    const YamlNode t = root["types"];
+    for (std::size_t i = 0; i < t.size(); ++i) g.types.push_back(static_cast<int>(t.at(i).as_number(0, 2)));
+  }
+  g.folds = root.integer_or("folds", g.folds, 2, 50);
+  g.seed = static_cast<std::uint64_t>(root.number_or("seed", 1, 0, 9e15));
+  return g;
+}
+
+LabelledImages read_split(const fs::path& dataset, const std::string& split) {
+  const fs::path manifest = dataset / "manifest.csv";
+  std::ifstream in(manifest);
+  if (!in) throw InputError(manifest.string(), "", "", "no manifest: is this a `doorsim dataset` folder?");
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind("image,split,label", 0) != 0) throw InputError(manifest.string(), "header", "", "not a doorsim manifest");
+  LabelledImages out;
+  int row = 1;
+  while (std::getline(in, line)) {
+    ++row;
+    std::stringstream ss(line);
+    std::string image, s, label;
+    std::getline(ss, image, ',');
+    std::getline(ss, s, ',');
+    std::getline(ss, label, ',');
+    if (label.size() != 5 || label.rfind("type", 0) != 0 || label[4] < '0' || label[4] > '2') {
+      throw InputError(manifest.string(), "row " + std::to_string(row), "'" + label + "'", "bad label");
+    }
+    if (s != split) continue;
+    out.files.push_back(image);
+    out.types.push_back(label[4] - '0');
+  }
+  return out;
+}
+
+std::vector<ConfigResult> run_grid(const fs::path& dataset, const Grid& grid, const fs::path& out, int jobs,
+                                   const TrainProgress& progress) {
+  const LabelledImages train = read_split(dataset, "train");
+  if (train.files.size() < static_cast<std::size_t>(2 * grid.folds)) {
+    throw InputError((dataset / "manifest.csv").string(), "train", std::to_string(train.files.size()) + " images",
+                     "too few training images for " + std::to_string(grid.folds) + "-fold cross-validation");
+  }
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::max(1, jobs));
+  // Features once per kind, for every training image.
+  std::vector<cv::Mat> images(train.files.size());
+  tbb::parallel_for(std::size_t{0}, images.size(), [&](std::size_t i) {
+    images[i] = cv::imread((dataset / train.files[i]).string(), cv::IMREAD_GRAYSCALE);
+  });
+  for (std::size_t i = 0; i < images.size(); ++i) {
+    if (images[i].empty()) throw InputError((dataset / train.files[i]).string(), "", "", "unreadable image");
+  }
+  std::map<FeatureKind, cv::Mat> features;
+  for (FeatureKind k : grid.features) {
+    cv::Mat X(static_cast<int>(images.size()), feature_length(k), CV_32F);
+    tbb::parallel_for(std::size_t{0}, images.size(), [&](std::size_t i) {
+      extract_features(images[i], k).copyTo(X.row(static_cast<int>(i)));
+    });
+    features[k] = X;
+  }
+  // One fold assignment, stratified by type, for every problem; per feature, the reductions of
+  // each fold are fitted once (all components) and shared by every type and classifier.
+  cv::Mat types(static_cast<int>(train.types.size()), 1, CV_32S);
+  for (std::size_t i = 0; i < train.types.size(); ++i) types.at<int>(static_cast<int>(i)) = train.types[i];
+  const std::vector<int> fold = stratified_folds(types, grid.folds, grid.seed);
+  struct Job {
+    int type;
+    FeatureKind feature;
+    double pca;
+    std::size_t pca_index;
+    ClassifierSpec clf;
+  };
+  std::vector<Job> work;
+  for (int t : grid.types)
+    for (FeatureKind f : grid.features)
+      for (std::size_t p = 0; p < grid.retained_variance.size(); ++p)
+        for (const auto& c : grid.classifiers) work.push_back({t, f, grid.retained_variance[p], p, c});
+  std::vector<CvResult> results(work.size());
+  std::atomic<int> done{0};
+  for (FeatureKind f : grid.features) {
+    const auto reduced = reduce_folds(features.at(f), fold, grid.folds, grid.retained_variance);
+    std::vector<std::size_t> mine;
+    for (std::size_t j = 0; j < work.size(); ++j)
+      if (work[j].feature == f) mine.push_back(j);
+    tbb::parallel_for(std::size_t{0}, mine.size(), [&](std::size_t m) {
+      const Job& w = work[mine[m]];
+      cv::Mat y(types.rows, 1, CV_32S);
+      for (int i = 0; i < types.rows; ++i) y.at<int>(i) = types.at<int>(i) == w.type ? 1 : 0;
+      results[mine[m]] = cross_validate(reduced[w.pca_index], y, w.clf, grid.seed);
+      if (progress) progress(++done, static_cast<int>(work.size()));
+    });
+  }
+
+  std::vector<ConfigResult> summary;
+  std::ostringstream csv, sum, mis;
+  csv << "type,feature,pca,classifier,fold,part,tp,fp,tn,fn,ppv,tpr,acc,f1,f05,single_class\n";
+  sum << "type,feature,pca,classifier,f05_mean,f05_std,ppv_mean,tpr_mean,acc_mean,single_class\n";
+  mis << "type,feature,pca,classifier,image\n";
+  for (std::size_t j = 0; j < work.size(); ++j) {
+    const Job& w = work[j];
+    const CvResult& r = results[j];
+    const std::string id = fmt::format("{},{},{},{}", w.type, to_string(w.feature), static_cast<int>(w.pca * 100), w.clf.name());
+    for (std::size_t f = 0; f < r.folds.size(); ++f) {
+      for (int part = 0; part < 2; ++part) {
+        const Confusion& c = part ? r.folds[f].validation : r.folds[f].train;
+        const Metrics& m = part ? r.folds[f].validation_metrics : r.folds[f].train_metrics;
+        csv << fmt::format("{},{},{},{},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{}\n", id, f, part ? "validation" : "train",
+                           c.tp, c.fp, c.tn, c.fn, m.ppv, m.tpr, m.acc, m.f1, m.f05, m.single_class ? 1 : 0);
+      }
+    }
+    sum << fmt::format("{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{}\n", id, r.mean.f05, r.stddev.f05, r.mean.ppv, r.mean.tpr,
+                       r.mean.acc, r.any_single_class ? 1 : 0);
+    for (int i : r.misclassified) mis << id << "," << train.files[i] << "\n";
+    summary.push_back({w.type, w.feature, w.pca, w.clf, r.mean.f05, r.stddev.f05, r.mean.ppv, r.mean.tpr, r.mean.acc,
+                       r.any_single_class});
+  }
+  // Tables like the thesis's 8.5–8.7: one per type, rows classifiers, columns feature × PCA,
+  // cells the mean validation F0.5 (± std; * = a fold predicted one class only).
+  std::ostringstream md;
+  for (int t : grid.types) {
+    md << fmt::format("## Type {} against the rest: mean validation F0.5 ({}-fold)\n\n| classifier |", t, grid.folds);
+    for (FeatureKind f : grid.features)
+      for (double p : grid.retained_variance) md << fmt::format(" {}-{} |", to_string(f), static_cast<int>(p * 100));
+    md << "\n|---|";
+    for (std::size_t i = 0; i < grid.features.size() * grid.retained_variance.size(); ++i) md << "---|";
+    md << "\n";
+    for (const auto& c : grid.classifiers) {
+      md << "| " << c.name() << " |";
+      for (FeatureKind f : grid.features)
+        for (double p : grid.retained_variance)
+          for (const auto& s : summary)
+            if (s.type == t && s.feature == f && s.retained_variance == p && s.classifier.name() == c.name())
+              md << fmt::format(" {:.3f} ± {:.3f}{} |", s.mean_f05, s.std_f05, s.single_class ? "*" : "");
+      md << "\n";
+    }
+    md << "\n";
+  }
+  write_text_atomically(out / "results.csv", csv.str());
+  write_text_atomically(out / "summary.csv", sum.str());
+  write_text_atomically(out / "misclassified.csv", mis.str());
+  write_text_atomically(out / "tables.md", md.str());
+  return summary;
+}
+
+}  // namespace doorsim::ensemble

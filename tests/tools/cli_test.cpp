@@ -44,10 +44,11 @@ int line_count(const std::string& s) { return static_cast<int>(std::count(s.begi
 TEST(Cli, HelpExplainsEverySubcommand) {
   const Result r = run("--help");
   EXPECT_EQ(r.status, 0);
-  for (const char* sub : {"demo", "scenes", "render", "detect", "sensor-check"}) {
+  for (const char* sub : {"demo", "scenes", "render", "detect", "sensor-check", "dataset", "train"}) {
     EXPECT_NE(r.out.find(sub), std::string::npos) << sub;
   }
-  for (const char* sub : {"demo", "scenes", "render", "scenes list", "scenes export", "detect", "sensor-check"}) {
+  for (const char* sub : {"demo", "scenes", "render", "scenes list", "scenes export", "detect", "sensor-check",
+                          "dataset", "train"}) {
     const Result h = run(std::string(sub) + " --help");
     EXPECT_EQ(h.status, 0) << sub;
     EXPECT_NE(h.out.find("Usage"), std::string::npos) << sub;
@@ -172,6 +173,35 @@ TEST(Cli, SensorCheckPassesOnXtion) {
   EXPECT_NE(r.out.find("14 of 14 checks within tolerance"), std::string::npos) << r.out;
   const Result ideal = run("sensor-check --sensor ideal");
   EXPECT_EQ(ideal.status, 1) << ideal.out;  // a perfect sensor is not an Xtion
+}
+
+TEST(Cli, DatasetThenTrainWithABestModelSaved) {
+  const fs::path dir = temp_dir("dataset_train");
+  fs::create_directories(dir);
+  std::ofstream(dir / "ds.yaml") << "seed: 3\nvariants_per_scene: 1\nviews_per_variant: {train: 6}\n"
+                                    "splits: {train: [oak_panel, apartment]}\n";
+  std::ofstream(dir / "grid.yaml") << "features: [COV]\npca: [0.85]\nclassifiers: [KNN-3]\ntypes: [0]\nfolds: 3\n";
+  const Result d = run("dataset --config " + (dir / "ds.yaml").string() + " --out " + (dir / "data").string());
+  ASSERT_EQ(d.status, 0) << d.out;
+  EXPECT_NE(d.out.find("manifest"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "data" / "manifest.csv"));
+  const Result t = run("train --data " + (dir / "data").string() + " --grid " + (dir / "grid.yaml").string() +
+                       " --out " + (dir / "train").string() + " --save-best");
+  ASSERT_EQ(t.status, 0) << t.out;
+  for (const char* f : {"results.csv", "summary.csv", "tables.md", "misclassified.csv", "model_type0.yml.gz"}) {
+    EXPECT_TRUE(fs::exists(dir / "train" / f)) << f;
+  }
+  // Bad input: a folder that is no dataset, an unknown grid entry.
+  std::ofstream(dir / "bad_grid.yaml") << "features: [SIFT]\npca: [0.85]\nclassifiers: [KNN-3]\n";
+  for (const std::string& args : {"train --data " + dir.string() + " --grid quick --out " + (dir / "x").string(),
+                                  "train --data " + (dir / "data").string() + " --grid " + (dir / "bad_grid.yaml").string() +
+                                      " --out " + (dir / "x").string(),
+                                  "dataset --config " + (dir / "grid.yaml").string() + " --out " + (dir / "y").string()}) {
+    const Result bad = run(args);
+    EXPECT_EQ(bad.status, 2) << args << "\n" << bad.out;
+    EXPECT_EQ(line_count(bad.out), 1) << args << "\n" << bad.out;
+  }
+  fs::remove_all(dir);
 }
 
 TEST(Cli, ScenesListAndExport) {

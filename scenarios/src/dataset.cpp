@@ -15,6 +15,7 @@
 
 #include "doorsim/core/atomic_write.h"
 #include "doorsim/core/data_dir.h"
+#include "doorsim/core/hash.h"
 #include "doorsim/core/input_error.h"
 #include "doorsim/core/yaml_node.h"
 #include "doorsim/perception/handle_detector.h"
@@ -28,16 +29,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kMatchRadiusM = 0.05;
-
-std::uint64_t mix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-std::uint64_t hash_of(std::uint64_t a, std::uint64_t b, std::uint64_t c, std::uint64_t d = 0) {
-  return mix64(mix64(mix64(mix64(a) ^ b) ^ c) ^ d);
-}
 
 // Uniform in [lo, hi) from a 64-bit engine, independent of the standard library's distributions.
 double uniform(std::mt19937_64& rng, double lo, double hi) {

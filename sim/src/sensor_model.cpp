@@ -3,19 +3,13 @@
 #include <cmath>
 #include <limits>
 
+#include "doorsim/core/hash.h"
+
 namespace doorsim::sim {
 namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr unsigned char kOk = static_cast<unsigned char>(Dropout::kReturn);
-
-// Counter-based randomness: splitmix64 finalizer over (seed, pixel, stream).
-inline std::uint64_t mix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
 
 struct PixelRandom {
   std::uint64_t seed;

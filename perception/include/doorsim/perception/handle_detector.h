@@ -9,15 +9,11 @@
 #include "doorsim/perception/detector_params.h"
 #include "doorsim/robot_model/camera_intrinsics.h"
 
-namespace pcl {
-struct PointXYZRGBA;
-template <typename PointT>
-class PointCloud;
-}  // namespace pcl
+#include "doorsim/core/pcl_fwd.h"
 
 namespace doorsim::perception {
 
-using CloudC = pcl::PointCloud<pcl::PointXYZRGBA>;
+using CloudC = CloudXYZRGBA;  ///< points in the camera frame C
 
 class HandleDetector {
  public:

@@ -11,16 +11,9 @@
 #include "doorsim/robot_model/reem_model.h"
 #include "doorsim/scenes/scene_truth.h"
 
-// Forward declarations keep PCL's heavy headers out of everything that includes a Frame.
-namespace pcl {
-struct PointXYZRGBA;
-template <typename PointT>
-class PointCloud;
-}  // namespace pcl
+#include "doorsim/core/pcl_fwd.h"  // keeps PCL's heavy headers out of everything that includes a Frame
 
 namespace doorsim::sim {
-
-using CloudXYZRGBA = pcl::PointCloud<pcl::PointXYZRGBA>;
 
 struct Frame {
   robot_model::CameraIntrinsics intrinsics;

@@ -53,7 +53,7 @@ void add_demo_command(CLI::App& app, Runner& run) {
       write_atomically(overview_path, [&](const std::filesystem::path& tmp) {
         if (!cv::imwrite(tmp.string(), overview)) throw std::runtime_error("cv::imwrite failed");
       });
-      std::cout << fmt::format("\n{} views rendered into {}/ (each: cloud.pcd depth.png rgb.png labels.png "
+      std::cout << fmt::format("\n{} views rendered into {}/ (each: cloud.pcd depth.png rgb.png labels.png dropout.png "
                                "truth.json); side-by-side overview: {}\n",
                                views.size(), *out, overview_path.string());
       return 0;

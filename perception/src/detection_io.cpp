@@ -9,17 +9,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include "doorsim/core/atomic_write.h"
+#include "doorsim/core/image_write.h"
 
 namespace doorsim::perception {
 namespace {
 
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-void write_png(const std::filesystem::path& path, const cv::Mat& image) {
-  write_atomically(path, [&](const std::filesystem::path& tmp) {
-    if (!cv::imwrite(tmp.string(), image)) throw std::runtime_error("cv::imwrite failed");
-  });
-}
 
 }  // namespace
 
@@ -107,18 +103,18 @@ void write_detection(const std::filesystem::path& dir, const CloudC& cloud, cons
   nlohmann::json j = detection_json(d, X_BC);
   for (std::size_t i = 0; i < d.candidates.size(); ++i) {
     const Candidate& c = d.candidates[i];
-    write_png(dir / fmt::format("shadow_{:02d}.png", i), c.shadow_image);
+    write_image_atomically(dir / fmt::format("shadow_{:02d}.png", i), c.shadow_image);
     if (!c.height_image.empty()) {
-      write_png(dir / fmt::format("height_{:02d}.png", i), c.height_image);
+      write_image_atomically(dir / fmt::format("height_{:02d}.png", i), c.height_image);
       j["candidates"][i]["height_image"] = fmt::format("height_{:02d}.png", i);
     }
     if (!c.hole_image.empty()) {
-      write_png(dir / fmt::format("hole_{:02d}.png", i), c.hole_image);
+      write_image_atomically(dir / fmt::format("hole_{:02d}.png", i), c.hole_image);
       j["candidates"][i]["hole_image"] = fmt::format("hole_{:02d}.png", i);
     }
   }
   if (d.organized) {
-    write_png(dir / "overlay.png", overlay_image(cloud, d, has_colour));
+    write_image_atomically(dir / "overlay.png", overlay_image(cloud, d, has_colour));
     j["overlay_image"] = "overlay.png";
   }
   if (extra.is_object()) j.update(extra);

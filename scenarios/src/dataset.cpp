@@ -16,6 +16,7 @@
 #include "doorsim/core/atomic_write.h"
 #include "doorsim/core/data_dir.h"
 #include "doorsim/core/hash.h"
+#include "doorsim/core/image_write.h"
 #include "doorsim/core/input_error.h"
 #include "doorsim/core/yaml_node.h"
 #include "doorsim/perception/handle_detector.h"
@@ -215,9 +216,7 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
         const std::string label = "type" + std::to_string(type);
         const std::string name = fmt::format("{}_v{}_{:06d}_c{}.png", t.scene, t.variant, view_index, c);
         const fs::path rel = fs::path(t.split) / label / name;
-        write_atomically(out / rel, [&](const fs::path& tmp) {
-          if (!cv::imwrite(tmp.string(), det.candidates[c].shadow_image)) throw std::runtime_error("cv::imwrite failed");
-        });
+        write_image_atomically(out / rel, det.candidates[c].shadow_image);
         rows << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.3f},{},{:.4f}\n", rel.string(), t.split, label,
                             t.scene, t.family, t.variant, view_index, c, perception::to_string(det.candidates[c].kind), d,
                             l, yaw, req.sensor_seed, nearest);

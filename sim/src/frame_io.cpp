@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "doorsim/core/atomic_write.h"
+#include "doorsim/core/image_write.h"
 
 namespace doorsim::sim {
 namespace {
@@ -20,11 +21,6 @@ nlohmann::json pose(const Eigen::Isometry3d& X) {
   return {{"translation", vec(X.translation())}, {"quaternion_xyzw", {q.x(), q.y(), q.z(), q.w()}}};
 }
 
-void write_png(const std::filesystem::path& path, const cv::Mat& image) {
-  write_atomically(path, [&](const std::filesystem::path& tmp) {
-    if (!cv::imwrite(tmp.string(), image)) throw std::runtime_error("cv::imwrite failed");
-  });
-}
 
 }  // namespace
 
@@ -97,10 +93,10 @@ void write_frame(const std::filesystem::path& dir, const Frame& f) {
   write_atomically(dir / "cloud.pcd", [&](const std::filesystem::path& tmp) {
     if (pcl::io::savePCDFileBinary(tmp.string(), *f.cloud_C) != 0) throw std::runtime_error("PCD write failed");
   });
-  write_png(dir / "depth.png", depth_to_mm16(f.depth_m));
-  write_png(dir / "labels.png", f.labels);
-  write_png(dir / "dropout.png", f.dropout);
-  if (!f.bgr.empty()) write_png(dir / "rgb.png", f.bgr);
+  write_image_atomically(dir / "depth.png", depth_to_mm16(f.depth_m));
+  write_image_atomically(dir / "labels.png", f.labels);
+  write_image_atomically(dir / "dropout.png", f.dropout);
+  if (!f.bgr.empty()) write_image_atomically(dir / "rgb.png", f.bgr);
   write_text_atomically(dir / "truth.json", truth_json(f).dump(2) + "\n");
 }
 

@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "doorsim/core/atomic_write.h"
 #include "doorsim/core/data_dir.h"
+#include "doorsim/core/image_write.h"
 #include "doorsim/core/yaml_node.h"
 #include "doorsim/robot_model/base_pose.h"
 #include "doorsim/scenes/catalog.h"
@@ -50,9 +51,7 @@ void add_demo_command(CLI::App& app, Runner& run) {
       cv::Mat overview;
       cv::vconcat(rows, overview);
       const auto overview_path = std::filesystem::path(*out) / "overview.png";
-      write_atomically(overview_path, [&](const std::filesystem::path& tmp) {
-        if (!cv::imwrite(tmp.string(), overview)) throw std::runtime_error("cv::imwrite failed");
-      });
+      write_image_atomically(overview_path, overview);
       std::cout << fmt::format("\n{} views rendered into {}/ (each: cloud.pcd depth.png rgb.png labels.png dropout.png "
                                "truth.json); side-by-side overview: {}\n",
                                views.size(), *out, overview_path.string());

@@ -22,14 +22,13 @@
 #include "doorsim/perception/handle_detector.h"
 #include "doorsim/robot_model/base_pose.h"
 #include "doorsim/robot_model/look_at.h"
+#include "doorsim/scenarios/truth_match.h"
 #include "doorsim/scenes/catalog.h"
 #include "doorsim/sim/frame_source.h"
 
 namespace doorsim::scenarios {
 namespace fs = std::filesystem;
 namespace {
-
-constexpr double kMatchRadiusM = 0.05;
 
 // Uniform in [lo, hi) from a 64-bit engine, independent of the standard library's distributions.
 double uniform(std::mt19937_64& rng, double lo, double hi) {
@@ -204,15 +203,10 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
       const sim::Frame f = source.render(req);
       const perception::Detection det = detector.detect(*f.cloud_C, f.X_BC, f.intrinsics);
       std::ostringstream rows;
+      const TruthMatch match = match_to_truth(det, f);
       for (std::size_t c = 0; c < det.candidates.size(); ++c) {
-        const Eigen::Vector3d p_WG = f.X_WB * det.candidates[c].p_BG;
-        double nearest = -1.0;
-        int type = 0;
-        for (const auto& h : f.truth->handles) {
-          const double dist = (h.p_WG - p_WG).norm();
-          if (nearest < 0 || dist < nearest) nearest = dist;
-          if (dist < kMatchRadiusM) type = h.type;
-        }
+        const int type = match.candidates[c].type;
+        const double nearest = match.candidates[c].nearest_m;
         const std::string label = "type" + std::to_string(type);
         const std::string name = fmt::format("{}_v{}_{:06d}_c{}.png", t.scene, t.variant, view_index, c);
         const fs::path rel = fs::path(t.split) / label / name;

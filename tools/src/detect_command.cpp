@@ -12,7 +12,7 @@
 #include "doorsim/perception/detection_io.h"
 #include "doorsim/scenes/catalog.h"
 #include "doorsim/sim/frame_io.h"
-#include "truth_match.h"
+#include "doorsim/scenarios/truth_match.h"
 #include "view_render.h"
 
 namespace doorsim::tools {
@@ -161,7 +161,7 @@ void add_detect_command(CLI::App& app, Runner& run) {
       view.sensor_seed = a->seed;
       const sim::Frame frame = render_view(spec, view, sensor);
       const perception::Detection det = detector.detect(*frame.cloud_C, frame.X_BC, frame.intrinsics);
-      const nlohmann::json truth = match_to_truth(det, frame);
+      const nlohmann::json truth = scenarios::to_json(scenarios::match_to_truth(det, frame), det, frame);
       sim::write_frame(a->out, frame);
       perception::write_detection(a->out, *frame.cloud_C, det, frame.X_BC, true,
                                   {{"source", spec.name}, {"truth", truth}});

@@ -30,7 +30,7 @@ add_subdirectory(bench)
 doorsim_test(sensor_check_test SOURCES sim/sensor_check_test.cpp LIBS doorsim::sim LABELS sensor)
 # The detector over the approach envelope on rendered catalog scenes (~250 views: not `quick`).
 doorsim_test(detector_accuracy_test SOURCES integration/detector_accuracy_test.cpp
-  LIBS doorsim::perception doorsim::sim LABELS integration)
+  LIBS doorsim::scenarios LABELS integration)
 doorsim_test(perception_test SOURCES perception/detector_stages_test.cpp perception/cloud_io_test.cpp
   LIBS doorsim::perception LABELS quick)
 doorsim_test(ensemble_test SOURCES ensemble/features_test.cpp ensemble/classifier_test.cpp ensemble/model_file_test.cpp LIBS doorsim::ensemble opencv_imgproc LABELS quick)

@@ -11,6 +11,7 @@
 
 #include "doorsim/perception/handle_detector.h"
 #include "doorsim/robot_model/base_pose.h"
+#include "doorsim/scenarios/truth_match.h"
 #include "doorsim/scenes/catalog.h"
 #include "doorsim/sim/frame_source.h"
 #include "pcl_cloud.h"
@@ -53,47 +54,30 @@ TEST(DetectorAccuracy, RecallGraspErrorAndSideOverTheEnvelope) {
       view.sensor_seed = rng();
       const sim::Frame f = source.render(view);
       const perception::Detection det = detector.detect(*f.cloud_C, f.X_BC, f.intrinsics);
-      std::vector<bool> used(det.candidates.size(), false);
-      for (const auto& h : f.truth->handles) {
+      const scenarios::TruthMatch match = scenarios::match_to_truth(det, f);
+      for (std::size_t h = 0; h < f.truth->handles.size(); ++h) {
+        const auto& truth = f.truth->handles[h];
         ++views;
-        Tally& t = by_material[scenes::to_string(h.material)];
+        Tally& t = by_material[scenes::to_string(truth.material)];
         ++t.views;
-        int best = -1;
-        double best_d = 0.05;
-        for (std::size_t c = 0; c < det.candidates.size(); ++c) {
-          const double d = (f.X_WB * det.candidates[c].p_BG - h.p_WG).norm();
-          if (d < best_d) {
-            best_d = d;
-            best = static_cast<int>(c);
-          }
-        }
-        if (best < 0) {
+        const scenarios::HandleMatch& hm = match.handles[h];
+        if (hm.candidate < 0) {
           misses.push_back(name + " seed " + std::to_string(view.sensor_seed));
           continue;
         }
-        used[best] = true;
         ++t.found;
-        errors.push_back(best_d);
-        const auto side = det.candidates[best].side;
+        errors.push_back(hm.error_m);
         ++side_total;
-        if (side != perception::HandleSide::kUnknown &&
-            (side == perception::HandleSide::kLeft) == (h.side == scenes::Side::kLeft)) {
+        if (hm.side_correct) {
           ++side_ok;
         } else {
-          side_misses.push_back(name + ": truth " + scenes::to_string(h.side) + ", said " + perception::to_string(side));
+          side_misses.push_back(name + ": truth " + scenes::to_string(truth.side) + ", said " +
+                                perception::to_string(det.candidates[hm.candidate].side));
         }
       }
-      for (std::size_t c = 0; c < det.candidates.size(); ++c) {
-        if (used[c]) continue;
-        // Name what the candidate's centre pixel shows.
-        const auto& box = det.candidates[c].pixel_box;
-        std::string hit = "unknown";
-        if (!box.empty()) {
-          const int u = std::clamp(box.x + box.width / 2, 0, f.labels.cols - 1);
-          const int v = std::clamp(box.y + box.height / 2, 0, f.labels.rows - 1);
-          hit = scenes::to_string(static_cast<scenes::SemanticClass>(f.labels.at<unsigned char>(v, u)));
-        }
-        other_candidates[hit]++;
+      // What the candidates that are not handles hit.
+      for (const auto& m : match.candidates) {
+        if (m.handle < 0) other_candidates[m.hit]++;
       }
     }
   }

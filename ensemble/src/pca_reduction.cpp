@@ -1,5 +1,6 @@
 #include "doorsim/ensemble/pca_reduction.h"
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -40,7 +41,39 @@ FeatureReduction FeatureReduction::fit_all_components(const cv::Mat& train) {
   fit_normalization(train, r.mean_, r.inv_std_);
   cv::Mat z(train.size(), CV_32F);
   for (int i = 0; i < train.rows; ++i) z.row(i) = (train.row(i) - r.mean_).mul(r.inv_std_);
-  r.pca_ = cv::PCA(z, cv::noArray(), cv::PCA::DATA_AS_ROW);
+  // The principal axes come from Eigen's symmetric eigensolver on the smaller of the two Gram
+  // matrices (D×D covariance, or N×N when there are fewer samples than features); cv::PCA holds
+  // and applies them. Measured on 2,100 HOG vectors (8,100 values): cv::PCA's own fit 46 s, this
+  // 5 s (docs/PERFORMANCE.md).
+  Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> Z(
+      z.ptr<float>(), z.rows, z.cols);
+  const int n = z.rows, d = z.cols;
+  Eigen::MatrixXf axes;  // columns: unit principal axes in feature space, by decreasing variance
+  Eigen::VectorXf variances;
+  if (d <= n) {
+    const Eigen::MatrixXf C = (Z.transpose() * Z) / static_cast<float>(n);
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXf> es(C);
+    axes = es.eigenvectors().rowwise().reverse();
+    variances = es.eigenvalues().reverse();
+  } else {
+    const Eigen::MatrixXf G = (Z * Z.transpose()) / static_cast<float>(n);
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXf> es(G);
+    const Eigen::VectorXf lambda = es.eigenvalues().reverse();
+    const Eigen::MatrixXf U = es.eigenvectors().rowwise().reverse();
+    int k = 0;
+    while (k < lambda.size() && lambda[k] > 1e-6f * std::max(lambda[0], 1e-30f)) ++k;
+    axes = Z.transpose() * U.leftCols(k);
+    for (int i = 0; i < k; ++i) axes.col(i).normalize();
+    variances = lambda.head(k);
+  }
+  const int k = static_cast<int>(variances.size());
+  r.pca_.mean = cv::Mat::zeros(1, d, CV_32F);  // z is already centred
+  r.pca_.eigenvectors.create(k, d, CV_32F);
+  r.pca_.eigenvalues.create(k, 1, CV_32F);
+  for (int i = 0; i < k; ++i) {
+    r.pca_.eigenvalues.at<float>(i) = std::max(0.0f, variances[i]);
+    for (int j = 0; j < d; ++j) r.pca_.eigenvectors.at<float>(i, j) = axes(j, i);
+  }
   r.use_pca_ = true;
   return r;
 }

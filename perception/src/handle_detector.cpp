@@ -9,15 +9,21 @@ namespace {
 
 class Stopwatch {
  public:
+  /// Milliseconds since the last lap (or since construction).
   double lap_ms() {
     const auto now = std::chrono::steady_clock::now();
     const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
     last_ = now;
     return ms;
   }
+  /// Milliseconds since construction.
+  double total_ms() const {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+  }
 
  private:
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point last_ = start_;
 };
 
 }  // namespace
@@ -39,7 +45,6 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
   const DetectorParams& p = params_;
   Detection det;
   Stopwatch clock;
-  const Stopwatch total;
   det.organized = cloud_C.height > 1 && cloud_C.size() == static_cast<std::size_t>(cloud_C.width) * cloud_C.height;
 
   const HeightBand band = height_band(cloud_C, X_BC, p.min_height_m, p.max_height_m);
@@ -52,7 +57,7 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
   det.times.plane = clock.lap_ms();
   if (det.planes.empty()) {
     det.notes.push_back("no vertical plane with enough points in the height band: no door, no candidates");
-    det.times.total = Stopwatch(total).lap_ms();
+    det.times.total = clock.total_ms();
     return det;
   }
   det.plane = det.planes.front();
@@ -182,7 +187,7 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
     c.hole_image = img.hole;
   }
   det.times.images = clock.lap_ms();
-  det.times.total = Stopwatch(total).lap_ms();
+  det.times.total = clock.total_ms();
   return det;
 }
 

@@ -18,20 +18,11 @@ struct GeomInCamera {
   bool valid = false;
 };
 
-// Outward normal (unnormalized) of a primitive at a point near its surface, in its own frame.
+// Outward normal (unnormalized) of a round primitive at a point near its surface, in its own frame.
 inline Eigen::Vector3f primitive_normal(const GeomInCamera& g, const Eigen::Vector3f& p) {
   const Eigen::Vector3f& s = g.size;
   switch (g.shape) {
-    case scenes::GeomShape::kBox: {
-      // The face pair the point is closest to.
-      const Eigen::Vector3f excess = p.cwiseAbs() - s;
-      int axis = 0;
-      if (excess[1] > excess[axis]) axis = 1;
-      if (excess[2] > excess[axis]) axis = 2;
-      Eigen::Vector3f n = Eigen::Vector3f::Zero();
-      n[axis] = p[axis] >= 0 ? 1.0f : -1.0f;
-      return n;
-    }
+    case scenes::GeomShape::kBox:  // handled in closed form by the caller
     case scenes::GeomShape::kSphere: return p;
     case scenes::GeomShape::kEllipsoid: return p.cwiseProduct(g.inv_size2);
     case scenes::GeomShape::kCylinder: {

@@ -81,6 +81,10 @@ FeatureReduction FeatureReduction::fit_all_components(const cv::Mat& train) {
 FeatureReduction FeatureReduction::truncated(double retained_variance) const {
   FeatureReduction r = *this;
   r.retained_ = retained_variance;
+  // 100% of the variance: with more features than training rows (HOG, PIX) that is the at most
+  // N − 1 components the training rows span — lossless for them and 4–5× fewer values for the
+  // classifiers; with fewer features (COV) it is the identity, so no PCA at all.
+  if (use_pca_ && retained_variance >= 1.0 && pca_.eigenvectors.rows < pca_.eigenvectors.cols) return r;
   if (retained_variance >= 1.0 || !use_pca_) {
     r.use_pca_ = false;
     r.pca_ = cv::PCA();
@@ -97,7 +101,7 @@ FeatureReduction FeatureReduction::truncated(double retained_variance) const {
 
 FeatureReduction FeatureReduction::fit(const cv::Mat& train, double retained_variance) {
   CV_Assert(train.type() == CV_32F && train.rows >= 2);
-  if (retained_variance < 1.0) return fit_all_components(train).truncated(retained_variance);
+  if (retained_variance < 1.0 || train.cols > train.rows) return fit_all_components(train).truncated(retained_variance);
   FeatureReduction r;
   fit_normalization(train, r.mean_, r.inv_std_);
   return r;

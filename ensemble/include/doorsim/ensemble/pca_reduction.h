@@ -17,7 +17,9 @@ class FeatureReduction {
   /// Normalization and every principal component, to be truncated for several retained
   /// variances without fitting again (PCA dominates the training time).
   static FeatureReduction fit_all_components(const cv::Mat& train);
-  /// A copy keeping the leading components that hold `retained_variance` (1.0: no PCA).
+  /// A copy keeping the leading components that hold `retained_variance`. 1.0 keeps every
+  /// component with variance: no PCA at all when there are at most as many features as training
+  /// rows, otherwise the N − 1 or fewer components the rows span.
   FeatureReduction truncated(double retained_variance) const;
   /// Rows of D features → rows of output_dim() values (CV_32F).
   cv::Mat apply(const cv::Mat& rows) const;

@@ -41,6 +41,7 @@ BinaryClassifier BinaryClassifier::train(const ClassifierSpec& spec, const cv::M
   cv::theRNG().state = seed ? seed : 1;
   BinaryClassifier c;
   c.spec_ = spec;
+  c.training_rows_ = samples.rows;
   const auto data = cv::ml::TrainData::create(samples, cv::ml::ROW_SAMPLE, labels);
   switch (spec.family) {
     case ClassifierFamily::kKnn: {
@@ -97,11 +98,87 @@ BinaryClassifier BinaryClassifier::train(const ClassifierSpec& spec, const cv::M
 }
 
 cv::Mat BinaryClassifier::predict(const cv::Mat& samples) const {
-  cv::Mat raw;
-  model_->predict(samples, raw);
+  const cv::Mat s = scores(samples);
   cv::Mat labels(samples.rows, 1, CV_32S);
-  for (int i = 0; i < samples.rows; ++i) labels.at<int>(i) = raw.at<float>(i) > 0.5f ? 1 : 0;
+  for (int i = 0; i < samples.rows; ++i) labels.at<int>(i) = s.at<float>(i) > 0.0f ? 1 : 0;
   return labels;
+}
+
+cv::Mat BinaryClassifier::scores(const cv::Mat& samples) const { return classifier_scores(spec_.family, *model_, samples); }
+
+std::size_t BinaryClassifier::memory_bytes() const { return classifier_memory_bytes(spec_.family, *model_, training_rows_); }
+
+cv::Mat classifier_scores(ClassifierFamily family, const cv::ml::StatModel& model, const cv::Mat& samples) {
+  cv::Mat out(samples.rows, 1, CV_32F);
+  if (samples.rows == 0) return out;
+  switch (family) {
+    case ClassifierFamily::kKnn: {
+      const auto& knn = dynamic_cast<const cv::ml::KNearest&>(model);
+      const int k = knn.getDefaultK();
+      cv::Mat result, neighbours;
+      knn.findNearest(samples, k, result, neighbours);
+      for (int i = 0; i < samples.rows; ++i) {
+        int ones = 0;
+        for (int j = 0; j < neighbours.cols; ++j) ones += neighbours.at<float>(i, j) > 0.5f;
+        out.at<float>(i) = 2.0f * ones / static_cast<float>(neighbours.cols) - 1.0f;
+      }
+      break;
+    }
+    case ClassifierFamily::kSvmLinear:
+    case ClassifierFamily::kSvmRbf: {
+      // OpenCV's two-class decision value is positive for the smaller label (0).
+      cv::Mat raw;
+      model.predict(samples, raw, cv::ml::StatModel::RAW_OUTPUT);
+      for (int i = 0; i < samples.rows; ++i) out.at<float>(i) = std::tanh(-raw.at<float>(i));
+      break;
+    }
+    case ClassifierFamily::kAdaDiscrete:
+    case ClassifierFamily::kAdaReal: {
+      cv::Mat raw;
+      model.predict(samples, raw, cv::ml::StatModel::RAW_OUTPUT);
+      for (int i = 0; i < samples.rows; ++i) out.at<float>(i) = std::tanh(raw.at<float>(i));
+      break;
+    }
+    case ClassifierFamily::kRandomTrees: {
+      const auto& rt = dynamic_cast<const cv::ml::RTrees&>(model);
+      cv::Mat votes;  // first row: the class labels; then one row of vote counts per sample
+      rt.getVotes(samples, votes, 0);
+      int one = -1;
+      for (int c = 0; c < votes.cols; ++c)
+        if (votes.at<int>(0, c) == 1) one = c;
+      for (int i = 0; i < samples.rows; ++i) {
+        int total = 0;
+        for (int c = 0; c < votes.cols; ++c) total += votes.at<int>(i + 1, c);
+        const int ones = one >= 0 ? votes.at<int>(i + 1, one) : 0;
+        out.at<float>(i) = total ? 2.0f * ones / static_cast<float>(total) - 1.0f : -1.0f;
+      }
+      break;
+    }
+  }
+  return out;
+}
+
+std::size_t classifier_memory_bytes(ClassifierFamily family, const cv::ml::StatModel& model, int training_rows) {
+  const std::size_t dims = static_cast<std::size_t>(std::max(0, model.getVarCount()));
+  switch (family) {
+    case ClassifierFamily::kKnn:  // every training sample and its response, as floats
+      return static_cast<std::size_t>(training_rows) * (dims + 1) * sizeof(float);
+    case ClassifierFamily::kSvmLinear:
+    case ClassifierFamily::kSvmRbf: {
+      const auto& svm = dynamic_cast<const cv::ml::SVM&>(model);
+      const cv::Mat sv = svm.getSupportVectors();
+      return sv.total() * sv.elemSize() + static_cast<std::size_t>(sv.rows) * (sizeof(double) + sizeof(int));
+    }
+    case ClassifierFamily::kAdaDiscrete:
+    case ClassifierFamily::kAdaReal:
+    case ClassifierFamily::kRandomTrees: {
+      const auto& trees = dynamic_cast<const cv::ml::DTrees&>(model);
+      return trees.getNodes().size() * sizeof(cv::ml::DTrees::Node) +
+             trees.getSplits().size() * sizeof(cv::ml::DTrees::Split) + trees.getSubsets().size() * sizeof(int) +
+             trees.getRoots().size() * sizeof(int);
+    }
+  }
+  return 0;
 }
 
 }  // namespace doorsim::ensemble

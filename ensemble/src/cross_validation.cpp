@@ -65,6 +65,8 @@ CvResult cross_validate(const std::vector<ReducedFold>& folds, const cv::Mat& la
     const BinaryClassifier clf = BinaryClassifier::train(spec, rf.train, ytr, seed + static_cast<std::uint64_t>(f));
     const cv::Mat ptr = clf.predict(rf.train), pva = clf.predict(rf.validation);
     FoldResult r;
+    r.model_bytes = clf.memory_bytes();
+    r.dims = rf.train.cols;
     for (int i = 0; i < ytr.rows; ++i) r.train.add(ytr.at<int>(i) == 1, ptr.at<int>(i) == 1);
     for (int i = 0; i < yva.rows; ++i) {
       r.validation.add(yva.at<int>(i) == 1, pva.at<int>(i) == 1);
@@ -89,6 +91,12 @@ CvResult cross_validate(const std::vector<ReducedFold>& folds, const cv::Mat& la
     out.stddev.*field = n > 1 ? std::sqrt(std::max(0.0, (s2 - n * mean * mean) / (n - 1))) : 0.0;
   }
   out.mean.single_class = out.any_single_class;
+  if (!out.folds.empty()) {
+    double bytes = 0, dims = 0;
+    for (const auto& f : out.folds) bytes += static_cast<double>(f.model_bytes), dims += f.dims;
+    out.model_bytes = static_cast<std::size_t>(bytes / n);
+    out.dims = static_cast<int>(std::lround(dims / n));
+  }
   return out;
 }
 

@@ -72,10 +72,9 @@ TrainedModel TrainedModel::train(const std::vector<cv::Mat>& images, const std::
 }
 
 std::vector<int> TrainedModel::predict(const std::vector<cv::Mat>& images) const {
-  cv::Mat raw;
-  model_->predict(reduction_.apply(feature_rows(images, feature_)), raw);
+  const cv::Mat s = classifier_scores(spec_.family, *model_, reduction_.apply(feature_rows(images, feature_)));
   std::vector<int> out(images.size());
-  for (std::size_t i = 0; i < images.size(); ++i) out[i] = raw.at<float>(static_cast<int>(i)) > 0.5f ? 1 : 0;
+  for (std::size_t i = 0; i < images.size(); ++i) out[i] = s.at<float>(static_cast<int>(i)) > 0.0f ? 1 : 0;
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include <atomic>
+#include <chrono>
 #include <fstream>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
@@ -17,6 +18,83 @@
 
 namespace doorsim::ensemble {
 namespace fs = std::filesystem;
+
+std::string ConfigResult::id() const {
+  return fmt::format("{}-{}-{}", to_string(feature), static_cast<int>(std::lround(retained_variance * 100)), classifier.name());
+}
+
+namespace {
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  return out;
+}
+std::string key_of(const std::vector<std::string>& cells) {
+  return cells[0] + "," + cells[1] + "," + cells[2] + "," + cells[3];
+}
+}  // namespace
+
+std::vector<ConfigResult> read_grid_results(const fs::path& dir) {
+  const fs::path summary_file = dir / "summary.csv", results_file = dir / "results.csv", mis_file = dir / "misclassified.csv";
+  std::ifstream sum(summary_file), res(results_file), mis(mis_file);
+  for (const auto* f : {&summary_file, &results_file, &mis_file}) {
+    if (!std::ifstream(*f)) throw InputError(f->string(), "", "", "missing: is this a `doorsim train` output folder?");
+  }
+  std::string line;
+  std::getline(sum, line);
+  if (line.rfind("type,feature,pca,classifier,f05_mean", 0) != 0 || split_csv(line).size() != 14) {
+    throw InputError(summary_file.string(), "header", "", "not a grid summary of this doorsim version");
+  }
+  std::vector<ConfigResult> out;
+  std::map<std::string, std::size_t> index;
+  int row = 1;
+  while (std::getline(sum, line)) {
+    ++row;
+    const auto c = split_csv(line);
+    const auto bad = [&](const std::string& what) {
+      return InputError(summary_file.string(), "row " + std::to_string(row), "'" + line + "'", what);
+    };
+    if (c.size() != 14) throw bad("expected 14 columns");
+    ConfigResult r;
+    try {
+      r.type = std::stoi(c[0]);
+      const auto f = feature_from_string(c[1]);
+      const auto clf = classifier_from_name(c[3]);
+      if (!f || !clf || r.type < 0 || r.type > 2) throw bad("unknown type, feature or classifier");
+      r.feature = *f;
+      r.retained_variance = std::stoi(c[2]) / 100.0;
+      r.classifier = *clf;
+      r.mean_f05 = std::stod(c[4]), r.std_f05 = std::stod(c[5]), r.mean_ppv = std::stod(c[6]);
+      r.mean_tpr = std::stod(c[7]), r.mean_acc = std::stod(c[8]), r.single_class = c[9] == "1";
+      r.dims = std::stoi(c[10]), r.model_bytes = std::stoull(c[11]), r.reduction_bytes = std::stoull(c[12]);
+      r.seconds = std::stod(c[13]);
+    } catch (const std::logic_error&) {
+      throw bad("a number does not parse");
+    }
+    index[key_of(c)] = out.size();
+    out.push_back(std::move(r));
+  }
+  std::getline(res, line);
+  row = 1;
+  while (std::getline(res, line)) {
+    ++row;
+    const auto c = split_csv(line);
+    if (c.size() != 16) throw InputError(results_file.string(), "row " + std::to_string(row), "'" + line + "'", "expected 16 columns");
+    const auto it = index.find(key_of(c));
+    if (it == index.end()) throw InputError(results_file.string(), "row " + std::to_string(row), key_of(c), "configuration not in summary.csv");
+    if (c[5] == "validation") out[it->second].fold_f05.push_back(std::atof(c[14].c_str()));
+  }
+  std::getline(mis, line);
+  while (std::getline(mis, line)) {
+    const auto c = split_csv(line);
+    if (c.size() != 5) continue;
+    const auto it = index.find(key_of(c));
+    if (it != index.end()) out[it->second].misclassified.push_back(c[4]);
+  }
+  return out;
+}
 
 Grid load_grid(const std::string& name) {
   Grid g;
@@ -127,6 +205,7 @@ std::vector<ConfigResult> run_grid(const fs::path& dataset, const Grid& grid, co
       for (std::size_t p = 0; p < grid.retained_variance.size(); ++p)
         for (const auto& c : grid.classifiers) work.push_back({t, f, grid.retained_variance[p], p, c});
   std::vector<CvResult> results(work.size());
+  std::vector<double> seconds(work.size(), 0.0);
   std::atomic<int> done{0};
   for (FeatureKind f : grid.features) {
     const auto reduced = reduce_folds(features.at(f), fold, grid.folds, grid.retained_variance);
@@ -137,7 +216,9 @@ std::vector<ConfigResult> run_grid(const fs::path& dataset, const Grid& grid, co
       const Job& w = work[mine[m]];
       cv::Mat y(types.rows, 1, CV_32S);
       for (int i = 0; i < types.rows; ++i) y.at<int>(i) = types.at<int>(i) == w.type ? 1 : 0;
+      const auto t0 = std::chrono::steady_clock::now();
       results[mine[m]] = cross_validate(reduced[w.pca_index], y, w.clf, grid.seed);
+      seconds[mine[m]] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (progress) progress(++done, static_cast<int>(work.size()));
     });
   }
@@ -145,7 +226,8 @@ std::vector<ConfigResult> run_grid(const fs::path& dataset, const Grid& grid, co
   std::vector<ConfigResult> summary;
   std::ostringstream csv, sum, mis;
   csv << "type,feature,pca,classifier,fold,part,tp,fp,tn,fn,ppv,tpr,acc,f1,f05,single_class\n";
-  sum << "type,feature,pca,classifier,f05_mean,f05_std,ppv_mean,tpr_mean,acc_mean,single_class\n";
+  sum << "type,feature,pca,classifier,f05_mean,f05_std,ppv_mean,tpr_mean,acc_mean,single_class,dims,model_bytes,"
+         "reduction_bytes,seconds\n";
   mis << "type,feature,pca,classifier,image\n";
   for (std::size_t j = 0; j < work.size(); ++j) {
     const Job& w = work[j];
@@ -159,11 +241,20 @@ std::vector<ConfigResult> run_grid(const fs::path& dataset, const Grid& grid, co
                            c.tp, c.fp, c.tn, c.fn, m.ppv, m.tpr, m.acc, m.f1, m.f05, m.single_class ? 1 : 0);
       }
     }
-    sum << fmt::format("{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{}\n", id, r.mean.f05, r.stddev.f05, r.mean.ppv, r.mean.tpr,
-                       r.mean.acc, r.any_single_class ? 1 : 0);
-    for (int i : r.misclassified) mis << id << "," << train.files[i] << "\n";
-    summary.push_back({w.type, w.feature, w.pca, w.clf, r.mean.f05, r.stddev.f05, r.mean.ppv, r.mean.tpr, r.mean.acc,
-                       r.any_single_class});
+    ConfigResult c{w.type, w.feature, w.pca, w.clf, r.mean.f05, r.stddev.f05, r.mean.ppv, r.mean.tpr, r.mean.acc,
+                   r.any_single_class};
+    for (const auto& f : r.folds) c.fold_f05.push_back(f.validation_metrics.f05);
+    for (int i : r.misclassified) c.misclassified.push_back(train.files[i]);
+    c.dims = r.dims;
+    c.model_bytes = r.model_bytes;
+    const std::size_t d = static_cast<std::size_t>(feature_length(w.feature));
+    c.reduction_bytes = 2 * d * sizeof(float) + (r.dims != static_cast<int>(d) ? static_cast<std::size_t>(r.dims) * d * sizeof(float) : 0);
+    c.seconds = seconds[j];
+    sum << fmt::format("{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{},{:.2f}\n", id, r.mean.f05, r.stddev.f05, r.mean.ppv,
+                       r.mean.tpr, r.mean.acc, r.any_single_class ? 1 : 0, c.dims, c.model_bytes, c.reduction_bytes,
+                       c.seconds);
+    for (const auto& f : c.misclassified) mis << id << "," << f << "\n";
+    summary.push_back(std::move(c));
   }
   // Tables like the thesis's 8.5–8.7: one per type, rows classifiers, columns feature × PCA,
   // cells the mean validation F0.5 (± std; * = a fold predicted one class only).

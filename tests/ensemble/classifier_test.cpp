@@ -39,6 +39,29 @@ TEST(Classifiers, AllThirteenBeatChanceByAWideMargin) {
   EXPECT_FALSE(classifier_from_name("NB").has_value());
 }
 
+TEST(Classifiers, ScoresArePositiveExactlyWhereOpenCvPredictsClassOne) {
+  cv::Mat X, y, Xt, yt;
+  blobs(240, 11, X, y);
+  blobs(200, 12, Xt, yt);
+  for (const ClassifierSpec& spec : thesis_classifiers()) {
+    const BinaryClassifier c = BinaryClassifier::train(spec, X, y, 5);
+    const cv::Mat s = c.scores(Xt);
+    cv::Mat raw;
+    c.model()->predict(Xt, raw);
+    int informative = 0;
+    for (int i = 0; i < Xt.rows; ++i) {
+      const float v = s.at<float>(i);
+      EXPECT_GE(v, -1.0f) << spec.name();
+      EXPECT_LE(v, 1.0f) << spec.name();
+      EXPECT_EQ(v > 0.0f, raw.at<float>(i) > 0.5f) << spec.name() << " sample " << i << " score " << v;
+      informative += std::abs(v) < 0.999f;
+    }
+    // The scores are graded, not just ±1, for all but the hard-voting few.
+    if (spec.family != ClassifierFamily::kKnn) EXPECT_GT(informative, 0) << spec.name();
+    EXPECT_GT(c.memory_bytes(), 0u) << spec.name();
+  }
+}
+
 TEST(Classifiers, TrainingIsRepeatable) {
   cv::Mat X, y;
   blobs(200, 3, X, y);

@@ -29,14 +29,30 @@ class BinaryClassifier {
  public:
   static BinaryClassifier train(const ClassifierSpec& spec, const cv::Mat& samples, const cv::Mat& labels,
                                 std::uint64_t seed);
-  /// Predicted labels (N×1 CV_32S of 0/1).
+  /// Predicted labels (N×1 CV_32S of 0/1): score > 0.
   cv::Mat predict(const cv::Mat& samples) const;
+  /// Scores (N×1 CV_32F) in [−1, 1], positive for class 1; see classifier_scores.
+  cv::Mat scores(const cv::Mat& samples) const;
+  /// Bytes of the trained model's parameters in memory; see classifier_memory_bytes.
+  std::size_t memory_bytes() const;
   const ClassifierSpec& spec() const { return spec_; }
   cv::Ptr<cv::ml::StatModel> model() const { return model_; }
 
  private:
   ClassifierSpec spec_;
   cv::Ptr<cv::ml::StatModel> model_;
+  int training_rows_ = 0;
 };
+
+/// Continuous outputs of a trained binary model, in [−1, 1] and positive exactly when the model
+/// predicts class 1: KNN 2·(share of the k neighbours voting 1) − 1; SVM tanh of the decision
+/// value; AdaBoost tanh of the weighted vote sum (Real AdaBoost's sum is half the log-odds, so
+/// this is 2p − 1); random trees 2·(share of trees voting 1) − 1. They are what the stacking MLP
+/// sees, and what gives its reject margin something to measure.
+cv::Mat classifier_scores(ClassifierFamily family, const cv::ml::StatModel& model, const cv::Mat& samples);
+/// Bytes the model's parameters take in memory: stored samples (KNN), support vectors and
+/// coefficients (SVM), tree nodes and splits (AdaBoost, random trees). For model selection by
+/// footprint (thesis 8.3.4).
+std::size_t classifier_memory_bytes(ClassifierFamily family, const cv::ml::StatModel& model, int training_rows);
 
 }  // namespace doorsim::ensemble

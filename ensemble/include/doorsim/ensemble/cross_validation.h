@@ -18,6 +18,8 @@ struct FoldResult {
   Confusion train, validation;
   Metrics train_metrics, validation_metrics;
   std::vector<int> misclassified;  ///< sample indices of validation errors
+  std::size_t model_bytes = 0;     ///< the fold's trained classifier in memory
+  int dims = 0;                    ///< values per sample after the reduction
 };
 
 struct CvResult {
@@ -25,6 +27,8 @@ struct CvResult {
   Metrics mean, stddev;  ///< of the validation metrics across folds
   bool any_single_class = false;
   std::vector<int> misclassified;  ///< union over folds, sorted
+  std::size_t model_bytes = 0;     ///< mean over folds
+  int dims = 0;                    ///< mean over folds (rounded)
 };
 
 /// `features` N×D CV_32F (raw), `labels` N×1 CV_32S 0/1.

@@ -41,7 +41,19 @@ struct ConfigResult {
   ClassifierSpec classifier;
   double mean_f05 = 0, std_f05 = 0, mean_ppv = 0, mean_tpr = 0, mean_acc = 0;
   bool single_class = false;
+  std::vector<double> fold_f05;            ///< validation F0.5 of each fold
+  std::vector<std::string> misclassified;  ///< images (relative to the dataset) any fold got wrong
+  int dims = 0;                            ///< values per sample after normalization and PCA
+  std::size_t model_bytes = 0;             ///< the classifier's parameters in memory
+  std::size_t reduction_bytes = 0;         ///< normalization and PCA axes in memory
+  double seconds = 0;                      ///< wall time of the configuration's cross-validation
+  /// "HOG-75-KNN-3", the thesis's naming.
+  std::string id() const;
 };
+
+/// Reads a grid's summary.csv, results.csv and misclassified.csv back (to run the ensemble
+/// protocol on a finished grid); a missing or malformed file is an InputError.
+std::vector<ConfigResult> read_grid_results(const std::filesystem::path& dir);
 
 using TrainProgress = std::function<void(int done, int total)>;
 

@@ -64,7 +64,7 @@ nlohmann::json detection_json(const Detection& d, const Eigen::Isometry3d& X_BC)
   return j;
 }
 
-cv::Mat overlay_image(const CloudC& cloud, const Detection& d, bool has_colour) {
+cv::Mat overlay_image(const CloudC& cloud, const Detection& d, bool has_colour, const std::vector<CandidateMark>* marks) {
   const int w = static_cast<int>(cloud.width), h = static_cast<int>(cloud.height);
   cv::Mat img(h, w, CV_8UC3, cv::Scalar(0, 0, 0));
   if (has_colour) {
@@ -88,18 +88,22 @@ cv::Mat overlay_image(const CloudC& cloud, const Detection& d, bool has_colour) 
   for (std::size_t i = 0; i < d.candidates.size(); ++i) {
     const Candidate& c = d.candidates[i];
     if (c.pixel_box.empty()) continue;
-    const cv::Scalar colour = c.kind == CandidateKind::kSolid ? cv::Scalar(60, 220, 60) : cv::Scalar(0, 150, 255);
+    const bool marked = marks && i < marks->size();
+    const cv::Scalar colour = marked ? (*marks)[i].colour_bgr
+                                     : (c.kind == CandidateKind::kSolid ? cv::Scalar(60, 220, 60) : cv::Scalar(0, 150, 255));
     const cv::Rect box = c.pixel_box + cv::Size(6, 6) - cv::Point(3, 3);
     cv::rectangle(img, box, colour, 2);
     const char side = c.side == HandleSide::kLeft ? 'L' : (c.side == HandleSide::kRight ? 'R' : '?');
-    cv::putText(img, fmt::format("#{} {}", i, side), box.tl() + cv::Point(0, -4), cv::FONT_HERSHEY_SIMPLEX, 0.5,
+    const std::string text = fmt::format("#{} {}", i, side) + (marked ? " " + (*marks)[i].text : "");
+    cv::putText(img, text, box.tl() + cv::Point(0, -4), cv::FONT_HERSHEY_SIMPLEX, 0.5,
                 colour, 1);
   }
   return img;
 }
 
 void write_detection(const std::filesystem::path& dir, const CloudC& cloud, const Detection& d,
-                     const Eigen::Isometry3d& X_BC, bool has_colour, const nlohmann::json& extra) {
+                     const Eigen::Isometry3d& X_BC, bool has_colour, const nlohmann::json& extra,
+                     const std::vector<CandidateMark>* marks) {
   nlohmann::json j = detection_json(d, X_BC);
   for (std::size_t i = 0; i < d.candidates.size(); ++i) {
     const Candidate& c = d.candidates[i];
@@ -114,7 +118,7 @@ void write_detection(const std::filesystem::path& dir, const CloudC& cloud, cons
     }
   }
   if (d.organized) {
-    write_image_atomically(dir / "overlay.png", overlay_image(cloud, d, has_colour));
+    write_image_atomically(dir / "overlay.png", overlay_image(cloud, d, has_colour, marks));
     j["overlay_image"] = "overlay.png";
   }
   if (extra.is_object()) j.update(extra);

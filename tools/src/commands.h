@@ -15,5 +15,7 @@ void add_sensor_check_command(CLI::App& app, Runner& run);
 void add_detect_command(CLI::App& app, Runner& run);
 void add_dataset_command(CLI::App& app, Runner& run);
 void add_train_command(CLI::App& app, Runner& run);
+void add_ensemble_command(CLI::App& app, Runner& run);
+void add_classify_command(CLI::App& app, Runner& run);
 
 }  // namespace doorsim::tools

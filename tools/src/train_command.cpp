@@ -7,11 +7,40 @@
 #include <mutex>
 
 #include "commands.h"
+#include "doorsim/core/input_error.h"
+#include "doorsim/ensemble/ensemble_protocol.h"
 #include "doorsim/ensemble/model_file.h"
 #include "doorsim/ensemble/training_run.h"
 #include <opencv2/imgcodecs.hpp>
 
 namespace doorsim::tools {
+
+namespace {
+
+void run_protocol(const std::string& data, const std::vector<ensemble::ConfigResult>& grid, std::uint64_t seed,
+                  const std::string& out) {
+  ensemble::ProtocolOptions o;
+  o.seed = seed;
+  const ensemble::DatasetSplits splits = ensemble::load_splits(data);
+  const auto r = ensemble::run_ensemble_protocol(splits, grid, o, out, [](const std::string& stage) {
+    std::fprintf(stderr, "doorsim: ensemble: %s\n", stage.c_str());
+  });
+  std::cout << "ensemble protocol: reports in " << out << "/ (selection.md, stacking.md, evaluation.md)\n";
+  for (const auto& s : r.selection) {
+    std::cout << fmt::format("  type {}: {} of the top {} equivalent to the best; chosen {}\n", s.type, s.equivalent.size(),
+                             s.top.size(), s.top[s.chosen].id());
+  }
+  const auto& c = r.candidates[r.chosen];
+  std::cout << fmt::format("  stacking: {} of {} candidates equivalent; chosen {} (F0.5 {:.3f} ± {:.3f} on val folds)\n",
+                           r.equivalent.size(), r.candidates.size(), c.id(), c.mean_f05, c.std_f05);
+  std::cout << fmt::format("  test split: F0.5 {:.3f} (argmax), {:.3f} at the safety operating point; Type 1 precision "
+                           "{:.4f}, Type 2 precision {:.4f}\n",
+                           r.evaluation.argmax.macro.f05, r.evaluation.operating.macro.f05,
+                           r.evaluation.operating.per_type_metrics[1].ppv, r.evaluation.operating.per_type_metrics[2].ppv);
+  std::cout << "  configuration: " << out << "/ensemble.yaml; ensemble: " << out << "/ensemble.yml.gz\n";
+}
+
+}  // namespace
 
 void add_train_command(CLI::App& app, Runner& run) {
   auto data = std::make_shared<std::string>();
@@ -19,6 +48,8 @@ void add_train_command(CLI::App& app, Runner& run) {
   auto out = std::make_shared<std::string>();
   auto jobs = std::make_shared<int>(2);
   auto save_best = std::make_shared<bool>(false);
+  auto with_ensemble = std::make_shared<bool>(false);
+  auto grid_results = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand(
       "train", "Cross-validate a grid of binary classifiers (feature x PCA x classifier, per type) on a dataset's "
                "training split: results.csv, summary.csv, tables.md, misclassified.csv");
@@ -29,9 +60,20 @@ void add_train_command(CLI::App& app, Runner& run) {
   cmd->add_flag("--save-best", *save_best,
                 "Retrain each type's best configuration on the whole training split and save it as "
                 "OUT/model_typeN.yml.gz");
-  cmd->callback([&run, data, grid, out, jobs, save_best] {
-    run = [data, grid, out, jobs, save_best] {
+  cmd->add_flag("--ensemble", *with_ensemble,
+                "Then the ensemble protocol: Tukey selection, complementary sets C-1..C-4, stacking MLPs (1-11 hidden "
+                "layers) on the val split, safety margins, test evaluation: selection.md, stacking.md, evaluation.md, "
+                "ensemble.yaml, ensemble.yml.gz");
+  cmd->add_option("--grid-results", *grid_results,
+                  "With --ensemble: take the grid from this earlier `doorsim train` output folder instead of running it");
+  cmd->callback([&run, data, grid, out, jobs, save_best, with_ensemble, grid_results] {
+    run = [data, grid, out, jobs, save_best, with_ensemble, grid_results] {
       const ensemble::Grid g = ensemble::load_grid(*grid);
+      if (!grid_results->empty()) {
+        if (!*with_ensemble) throw InputError("command line", "--grid-results", *grid_results, "only with --ensemble");
+        run_protocol(*data, ensemble::read_grid_results(*grid_results), g.seed, *out);
+        return 0;
+      }
       const bool tty = isatty(fileno(stderr));
       std::mutex m;
       int last_tenth = -1;
@@ -68,6 +110,7 @@ void add_train_command(CLI::App& app, Runner& run) {
         std::cout << fmt::format("    saved {}: {:.1f} kB on disk, {:.1f} kB in memory\n", file.string(),
                                  std::filesystem::file_size(file) / 1024.0, model.memory_bytes() / 1024.0);
       }
+      if (*with_ensemble) run_protocol(*data, results, g.seed, *out);
       return 0;
     };
   });

@@ -15,13 +15,22 @@ namespace doorsim::perception {
 
 nlohmann::json detection_json(const Detection& detection, const Eigen::Isometry3d& X_BC);
 
+/// How to draw one candidate instead of the default colours (e.g. by its classification).
+struct CandidateMark {
+  cv::Scalar colour_bgr;
+  std::string text;  ///< after "#N side"
+};
+
 /// The input image with the candidates boxed: solid green, specular orange, a letter for the side
-/// (L, R, ?). The image is the cloud's colour when it has any, else its depth colour-mapped.
-cv::Mat overlay_image(const CloudC& cloud_C, const Detection& detection, bool has_colour);
+/// (L, R, ?) — or as `marks` says, one per candidate. The image is the cloud's colour when it has
+/// any, else its depth colour-mapped.
+cv::Mat overlay_image(const CloudC& cloud_C, const Detection& detection, bool has_colour,
+                      const std::vector<CandidateMark>* marks = nullptr);
 
 /// Writes candidates.json (with `extra` merged into it), overlay.png (organized clouds) and
 /// shadow_NN.png (+ height_NN.png, hole_NN.png when made) into `dir`, atomically.
 void write_detection(const std::filesystem::path& dir, const CloudC& cloud_C, const Detection& detection,
-                     const Eigen::Isometry3d& X_BC, bool has_colour, const nlohmann::json& extra = {});
+                     const Eigen::Isometry3d& X_BC, bool has_colour, const nlohmann::json& extra = {},
+                     const std::vector<CandidateMark>* marks = nullptr);
 
 }  // namespace doorsim::perception

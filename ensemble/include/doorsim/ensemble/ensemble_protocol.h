@@ -1,0 +1,97 @@
+#pragma once
+// The whole ensemble protocol on a dataset folder (thesis 7.4, 8.3–8.4, 9.4): selection from a
+// finished grid, complementary sets, stacking MLPs with 1 … 11 hidden layers cross-validated on
+// the ensemble-training split (`val`, families the members never saw) and chosen by Tukey's HSD,
+// the safety operating point, and the evaluation on the test split like thesis table 9.1. Also
+// building an ensemble from a fixed configuration (what the protocol chose), which is how the
+// default ensemble is made.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "doorsim/ensemble/selection.h"
+#include "doorsim/ensemble/stacked_ensemble.h"
+
+namespace doorsim::ensemble {
+
+/// The default ensemble: $DOORSIM_ENSEMBLE if set, else <data dir>/out/models/default.ensemble.yml.gz
+/// (built by `doorsim ensemble`), and the configuration it is built from
+/// (<data dir>/ensemble/configs/default.yaml: what the protocol chose).
+std::filesystem::path default_ensemble_path();
+std::filesystem::path default_ensemble_config();
+
+/// "T1-HOG-75-SVM-RBF" → its MemberSpec (nullopt when malformed).
+std::optional<MemberSpec> member_from_id(const std::string& id);
+
+/// What an ensemble is built from: written by the protocol (OUT/ensemble.yaml), read to rebuild.
+struct EnsembleConfig {
+  std::vector<MemberSpec> members;
+  int hidden_layers = 4;
+  int folds = 10;
+  double min_precision = 0.995;
+  std::uint64_t seed = 1;
+  std::string note;  ///< where the choice came from
+};
+EnsembleConfig load_ensemble_config(const std::filesystem::path& file);
+std::string ensemble_config_yaml(const EnsembleConfig& config);
+
+/// The three splits of a `doorsim dataset` folder, images loaded.
+struct DatasetSplits {
+  LabelledSet train, stack, test;
+  std::vector<std::string> test_files;
+  std::string manifest_hash;
+};
+DatasetSplits load_splits(const std::filesystem::path& dataset);
+
+/// The test-split evaluation, laid out like thesis table 9.1, plus the safety operating point.
+struct EnsembleEvaluation {
+  std::vector<MemberSpec> members;
+  std::vector<Metrics> member_metrics;  ///< each member one-vs-rest on the test split (score > 0)
+  MultiClassResult argmax;              ///< the MLP's argmax, no rejection
+  MultiClassResult operating;           ///< at the safety margins ("unsure" counts as Type 0)
+  int rejected[3] = {};                 ///< "unsure" answers by true type
+  std::string markdown;
+};
+EnsembleEvaluation evaluate_ensemble(const StackedEnsemble& ensemble, const cv::Mat& test_scores,
+                                     const LabelledSet& test, const std::string& name);
+
+/// Trains the configured members on `train`, the MLP and margins on `stack`, evaluates on `test`.
+StackedEnsemble build_ensemble(const DatasetSplits& splits, const EnsembleConfig& config, EnsembleEvaluation* evaluation);
+
+struct ProtocolOptions {
+  SelectionOptions selection;
+  int max_hidden_layers = 11;
+  int folds = 10;
+  double min_precision = 0.995;
+  std::uint64_t seed = 1;
+};
+
+struct StackingCandidate {
+  int set_size = 1;  ///< C-r
+  int hidden_layers = 1;
+  std::vector<double> fold_f05;  ///< macro F0.5 of each fold of the ensemble-training split
+  double mean_f05 = 0, std_f05 = 0;
+  std::string id() const;  ///< "C1-ANN-4"
+};
+
+struct ProtocolResult {
+  std::vector<TypeSelection> selection;
+  std::vector<StackingCandidate> candidates;
+  TukeyResult stacking_tukey;
+  std::vector<int> equivalent;  ///< candidates not significantly worse than the best
+  int chosen = 0;               ///< index into candidates
+  EnsembleConfig config;
+  EnsembleEvaluation evaluation;
+};
+
+using ProtocolProgress = std::function<void(const std::string& stage)>;
+
+/// Runs the protocol and writes OUT/selection.md, stacking.md, evaluation.md, ensemble.yaml and
+/// ensemble.yml.gz.
+ProtocolResult run_ensemble_protocol(const DatasetSplits& splits, const std::vector<ConfigResult>& grid,
+                                     const ProtocolOptions& options, const std::filesystem::path& out,
+                                     const ProtocolProgress& progress = {});
+
+}  // namespace doorsim::ensemble

@@ -1,0 +1,117 @@
+#pragma once
+// The stacked ensemble (thesis 6.2.5, 7.4, 8.4, 9.4): binary one-vs-rest members (feature,
+// normalization + PCA, cv::ml classifier; reductions shared between members that use the same
+// feature and PCA), an MLP over their scores, and the safety operating point: per handle type, a
+// minimum margin of the MLP's winning output over the runner-up, below which a Type 1/2 answer is
+// reported as "unsure" and never as a handle. One file (cv::FileStorage YAML, gzip, base64
+// matrices) holds all of it with a format version; loading validates every part.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "doorsim/ensemble/classifier.h"
+#include "doorsim/ensemble/features.h"
+#include "doorsim/ensemble/pca_reduction.h"
+#include "doorsim/ensemble/stacking.h"
+
+namespace doorsim::ensemble {
+
+constexpr int kEnsembleFormatVersion = 1;
+
+struct MemberSpec {
+  int type = 0;  ///< the type it recognizes against the rest
+  FeatureKind feature = FeatureKind::kHog;
+  double retained_variance = 1.0;
+  ClassifierSpec classifier;
+  std::string id() const;  ///< "T1-HOG-75-SVM-RBF"
+  bool operator==(const MemberSpec& o) const;
+};
+
+struct LabelledSet {
+  std::vector<cv::Mat> images;  ///< CV_8UC1 candidate (shadow) images
+  std::vector<int> types;       ///< 0, 1, 2
+};
+
+/// Trained binary members with their shared reductions.
+class MemberBank {
+ public:
+  /// Trains every member on all of `train`; parallel over members, deterministic from `seed`.
+  static MemberBank train(const std::vector<MemberSpec>& specs, const LabelledSet& train, std::uint64_t seed);
+  /// N×M CV_32F scores in [−1, 1] (positive: the member's type), one column per member.
+  cv::Mat scores(const std::vector<cv::Mat>& images) const;
+  /// The members at `which`, in that order (sharing the trained models).
+  MemberBank subset(const std::vector<int>& which) const;
+  const std::vector<MemberSpec>& specs() const { return specs_; }
+  std::size_t memory_bytes() const;
+
+  void write(cv::FileStorage& fs) const;
+  /// Throws std::runtime_error naming the inconsistent part.
+  static MemberBank read(const cv::FileNode& root);
+
+ private:
+  std::vector<MemberSpec> specs_;
+  std::vector<FeatureReduction> reductions_;
+  std::vector<int> reduction_of_;  ///< per member, an index into reductions_
+  std::vector<cv::Ptr<cv::ml::StatModel>> models_;
+  std::vector<int> training_rows_;
+};
+
+struct Decision {
+  int type = 0;          ///< the MLP's argmax
+  bool accepted = true;  ///< false: a Type 1/2 answer below its margin ("unsure")
+  float margin = 0;      ///< winning output minus the runner-up
+  std::array<float, 3> outputs{};
+  /// "type0", "type1", "type2" or "unsure".
+  std::string label() const;
+  /// A handle the robot may act on: an accepted Type 1 or 2.
+  bool is_handle() const { return accepted && type != 0; }
+};
+
+/// Per type, the smallest margin at and above which the precision of accepted answers of that
+/// type is at least `min_precision` (Type 0 keeps 0: it is never rejected). A type that cannot
+/// reach it gets an infinite margin (always "unsure"). `outputs` N×3, `types` the truth.
+std::array<float, 3> choose_reject_margins(const cv::Mat& outputs, const std::vector<int>& types, double min_precision);
+
+/// Decisions for rows of MLP outputs at the given margins.
+std::vector<Decision> decide(const cv::Mat& outputs, const std::array<float, 3>& margins);
+
+class StackedEnsemble {
+ public:
+  struct Options {
+    int hidden_layers = 4;
+    int folds = 10;               ///< for the out-of-fold outputs that set the margins
+    double min_precision = 0.995;
+    std::uint64_t seed = 1;
+  };
+  /// Trains the MLP on the members' scores of `stack` (images the members never saw), sets the
+  /// reject margins on out-of-fold outputs of `stack`.
+  static StackedEnsemble assemble(MemberBank members, const LabelledSet& stack, const cv::Mat& stack_scores,
+                                  const Options& options, const std::string& manifest_hash);
+
+  std::vector<Decision> classify(const std::vector<cv::Mat>& images) const;
+  std::vector<Decision> classify_scores(const cv::Mat& member_scores) const;
+
+  void save(const std::filesystem::path& file) const;
+  /// Any problem (missing, truncated, corrupted, newer format, another feature configuration,
+  /// parts that do not fit together) is an InputError naming the file and the key.
+  static StackedEnsemble load(const std::filesystem::path& file);
+
+  const MemberBank& members() const { return members_; }
+  const StackingMlp& mlp() const { return mlp_; }
+  const std::array<float, 3>& margins() const { return margins_; }
+  double min_precision() const { return min_precision_; }
+  const std::string& manifest_hash() const { return manifest_hash_; }
+  std::size_t memory_bytes() const;
+
+ private:
+  MemberBank members_;
+  StackingMlp mlp_;
+  std::array<float, 3> margins_{};
+  double min_precision_ = 0.995;
+  std::string manifest_hash_;
+  std::uint64_t seed_ = 1;
+};
+
+}  // namespace doorsim::ensemble

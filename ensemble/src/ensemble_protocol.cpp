@@ -1,0 +1,317 @@
+#include "doorsim/ensemble/ensemble_protocol.h"
+
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "doorsim/core/atomic_write.h"
+#include "doorsim/core/data_dir.h"
+#include "doorsim/core/input_error.h"
+#include "doorsim/core/yaml_node.h"
+#include "doorsim/ensemble/cross_validation.h"
+#include "doorsim/ensemble/model_file.h"
+
+namespace doorsim::ensemble {
+namespace fs = std::filesystem;
+
+fs::path default_ensemble_path() {
+  if (const char* env = std::getenv("DOORSIM_ENSEMBLE"); env && *env) return env;
+  return data_dir() / "out" / "models" / "default.ensemble.yml.gz";
+}
+
+fs::path default_ensemble_config() { return data_dir() / "ensemble" / "configs" / "default.yaml"; }
+
+std::optional<MemberSpec> member_from_id(const std::string& id) {
+  // T<type>-<feature>-<pca>-<classifier, which may hold dashes>
+  const auto d1 = id.find('-'), d2 = id.find('-', d1 + 1), d3 = id.find('-', d2 + 1);
+  if (id.size() < 4 || id[0] != 'T' || d1 != 2 || d2 == std::string::npos || d3 == std::string::npos) return std::nullopt;
+  MemberSpec m;
+  if (id[1] < '0' || id[1] > '2') return std::nullopt;
+  m.type = id[1] - '0';
+  const auto feature = feature_from_string(id.substr(d1 + 1, d2 - d1 - 1));
+  const auto clf = classifier_from_name(id.substr(d3 + 1));
+  const std::string pca = id.substr(d2 + 1, d3 - d2 - 1);
+  if (!feature || !clf || pca.empty() || pca.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  const int percent = std::stoi(pca);
+  if (percent < 5 || percent > 100) return std::nullopt;
+  m.feature = *feature;
+  m.classifier = *clf;
+  m.retained_variance = percent / 100.0;
+  return m;
+}
+
+EnsembleConfig load_ensemble_config(const fs::path& file) {
+  const YamlNode root = YamlNode::load_file(file);
+  root.allow_only({"members", "hidden_layers", "folds", "min_precision", "seed", "note"});
+  EnsembleConfig c;
+  const YamlNode members = root["members"];
+  if (!members.is_sequence() || members.size() == 0) members.fail("expected a list of member ids like T1-HOG-75-SVM-RBF");
+  bool has_type[3] = {false, false, false};
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    const YamlNode m = members.at(i);
+    const auto spec = m.is_scalar() ? member_from_id(m.raw().as<std::string>()) : std::nullopt;
+    if (!spec) m.fail("not a member id like T1-HOG-75-SVM-RBF (type, feature, PCA %, classifier)");
+    has_type[spec->type] = true;
+    c.members.push_back(*spec);
+  }
+  for (int t = 0; t < 3; ++t)
+    if (!has_type[t]) members.fail(fmt::format("no member recognizes Type {}", t));
+  c.hidden_layers = root.integer_or("hidden_layers", c.hidden_layers, 1, 11);
+  c.folds = root.integer_or("folds", c.folds, 2, 50);
+  c.min_precision = root.number_or("min_precision", c.min_precision, 0.5, 1.0);
+  c.seed = static_cast<std::uint64_t>(root.number_or("seed", 1, 0, 9e15));
+  c.note = root.string_or("note", "");
+  return c;
+}
+
+std::string ensemble_config_yaml(const EnsembleConfig& config) {
+  YAML::Emitter y;
+  y << YAML::BeginMap;
+  if (!config.note.empty()) y << YAML::Key << "note" << YAML::Value << config.note;
+  y << YAML::Key << "members" << YAML::Value << YAML::BeginSeq;
+  for (const auto& m : config.members) y << m.id();
+  y << YAML::EndSeq;
+  y << YAML::Key << "hidden_layers" << YAML::Value << config.hidden_layers;
+  y << YAML::Key << "folds" << YAML::Value << config.folds;
+  y << YAML::Key << "min_precision" << YAML::Value << config.min_precision;
+  y << YAML::Key << "seed" << YAML::Value << config.seed;
+  y << YAML::EndMap;
+  return std::string(y.c_str()) + "\n";
+}
+
+DatasetSplits load_splits(const fs::path& dataset) {
+  DatasetSplits s;
+  const auto load = [&](const std::string& split, LabelledSet& set, std::vector<std::string>* names) {
+    const LabelledImages li = read_split(dataset, split);
+    if (li.files.empty()) throw InputError((dataset / "manifest.csv").string(), split, "0 images", "the split is empty");
+    set.types = li.types;
+    set.images.resize(li.files.size());
+    tbb::parallel_for(std::size_t{0}, li.files.size(), [&](std::size_t i) {
+      set.images[i] = cv::imread((dataset / li.files[i]).string(), cv::IMREAD_GRAYSCALE);
+    });
+    for (std::size_t i = 0; i < li.files.size(); ++i)
+      if (set.images[i].empty()) throw InputError((dataset / li.files[i]).string(), "", "", "unreadable image");
+    if (names) *names = li.files;
+  };
+  load("train", s.train, nullptr);
+  load("val", s.stack, nullptr);
+  load("test", s.test, &s.test_files);
+  s.manifest_hash = file_hash(dataset / "manifest.csv");
+  return s;
+}
+
+EnsembleEvaluation evaluate_ensemble(const StackedEnsemble& ensemble, const cv::Mat& test_scores, const LabelledSet& test,
+                                     const std::string& name) {
+  EnsembleEvaluation ev;
+  ev.members = ensemble.members().specs();
+  for (std::size_t m = 0; m < ev.members.size(); ++m) {
+    Confusion c;
+    for (int i = 0; i < test_scores.rows; ++i)
+      c.add(test.types[i] == ev.members[m].type, test_scores.at<float>(i, static_cast<int>(m)) > 0.0f);
+    ev.member_metrics.push_back(compute_metrics(c));
+  }
+  const std::vector<Decision> d = ensemble.classify_scores(test_scores);
+  std::vector<int> argmax, operating;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    argmax.push_back(d[i].type);
+    operating.push_back(d[i].accepted ? d[i].type : 0);
+    if (!d[i].accepted) ev.rejected[test.types[i]]++;
+  }
+  ev.argmax = evaluate_types(test.types, argmax);
+  ev.operating = evaluate_types(test.types, operating);
+  std::ostringstream md;
+  md << fmt::format("## Test split ({} images: {} Type 0, {} Type 1, {} Type 2), like thesis table 9.1\n\n",
+                    test.types.size(), ev.argmax.confusion[0][0] + ev.argmax.confusion[0][1] + ev.argmax.confusion[0][2],
+                    ev.argmax.confusion[1][0] + ev.argmax.confusion[1][1] + ev.argmax.confusion[1][2],
+                    ev.argmax.confusion[2][0] + ev.argmax.confusion[2][1] + ev.argmax.confusion[2][2]);
+  md << "| name | F0.5 | F | ACC | PPV | TPR | TP | FP | TN | FN |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t m = 0; m < ev.members.size(); ++m) {
+    const Metrics& x = ev.member_metrics[m];
+    // The confusion again, for the row.
+    Confusion c;
+    for (int i = 0; i < test_scores.rows; ++i)
+      c.add(test.types[i] == ev.members[m].type, test_scores.at<float>(i, static_cast<int>(m)) > 0.0f);
+    md << fmt::format("| {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {} | {} | {} | {} |\n", ev.members[m].id(), x.f05,
+                      x.f1, x.acc, x.ppv, x.tpr, c.tp, c.fp, c.tn, c.fn);
+  }
+  const auto row = [&](const std::string& label, const MultiClassResult& r) {
+    md << fmt::format("| {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | | | | |\n", label, r.macro.f05, r.macro.f1,
+                      r.macro.acc, r.macro.ppv, r.macro.tpr);
+  };
+  row("Ensemble " + name + " (argmax)", ev.argmax);
+  row("Ensemble " + name + " (safety operating point)", ev.operating);
+  md << "\nEnsemble rows: the mean over the three types of the one-vs-rest measures.\n\n";
+  for (const auto* r : {&ev.argmax, &ev.operating}) {
+    md << (r == &ev.argmax ? "Confusion matrix, argmax (rows truth, columns answer):\n\n"
+                           : "Confusion matrix at the safety operating point (\"unsure\" answered as Type 0):\n\n");
+    md << "| truth \\ answer | Type 0 | Type 1 | Type 2 |\n|---|---|---|---|\n";
+    for (int t = 0; t < 3; ++t)
+      md << fmt::format("| Type {} | {} | {} | {} |\n", t, r->confusion[t][0], r->confusion[t][1], r->confusion[t][2]);
+    md << "\n";
+  }
+  md << fmt::format("Safety operating point (margins chosen on the ensemble-training split for precision ≥ {:.3f}):\n\n",
+                    ensemble.min_precision());
+  md << "| type | margin | precision | recall | recall at argmax | unsure (by true type 0/1/2) |\n|---|---|---|---|---|---|\n";
+  for (int t = 1; t < 3; ++t) {
+    md << fmt::format("| Type {} | {:.3f} | {:.4f} | {:.3f} | {:.3f} | |\n", t, ensemble.margins()[t],
+                      ev.operating.per_type_metrics[t].ppv, ev.operating.per_type_metrics[t].tpr,
+                      ev.argmax.per_type_metrics[t].tpr);
+  }
+  md << fmt::format("\n\"Unsure\" answers on the test split: {} Type 0, {} Type 1, {} Type 2 images.\n", ev.rejected[0],
+                    ev.rejected[1], ev.rejected[2]);
+  ev.markdown = md.str();
+  return ev;
+}
+
+StackedEnsemble build_ensemble(const DatasetSplits& splits, const EnsembleConfig& config, EnsembleEvaluation* evaluation) {
+  MemberBank bank = MemberBank::train(config.members, splits.train, config.seed);
+  const cv::Mat stack_scores = bank.scores(splits.stack.images);
+  StackedEnsemble::Options o;
+  o.hidden_layers = config.hidden_layers;
+  o.folds = config.folds;
+  o.min_precision = config.min_precision;
+  o.seed = config.seed;
+  StackedEnsemble e = StackedEnsemble::assemble(std::move(bank), splits.stack, stack_scores, o, splits.manifest_hash);
+  if (evaluation) {
+    *evaluation = evaluate_ensemble(e, e.members().scores(splits.test.images), splits.test,
+                                    fmt::format("ANN-{}", config.hidden_layers));
+  }
+  return e;
+}
+
+std::string StackingCandidate::id() const { return fmt::format("C{}-ANN-{}", set_size, hidden_layers); }
+
+ProtocolResult run_ensemble_protocol(const DatasetSplits& splits, const std::vector<ConfigResult>& grid,
+                                     const ProtocolOptions& options, const fs::path& out, const ProtocolProgress& progress) {
+  const auto say = [&](const std::string& s) {
+    if (progress) progress(s);
+  };
+  ProtocolResult r;
+  say("selection: Tukey's HSD on the top configurations, complementary sets");
+  r.selection = select_classifiers(grid, options.selection);
+  // Every member of every set, trained once on the training split.
+  std::vector<MemberSpec> all;
+  const auto index_of = [&](const ConfigResult& c, int type) {
+    const MemberSpec m{type, c.feature, c.retained_variance, c.classifier};
+    for (std::size_t i = 0; i < all.size(); ++i)
+      if (all[i] == m) return static_cast<int>(i);
+    all.push_back(m);
+    return static_cast<int>(all.size() - 1);
+  };
+  const int max_set = static_cast<int>(r.selection[0].sets.size());
+  std::vector<std::vector<int>> set_columns(max_set);
+  for (int s = 0; s < max_set; ++s)
+    for (const auto& ts : r.selection)
+      for (const auto& c : ts.sets.at(std::min<std::size_t>(s, ts.sets.size() - 1))) set_columns[s].push_back(index_of(c, ts.type));
+  say(fmt::format("training the {} members of C-1 … C-{} on the training split ({} images)", all.size(), max_set,
+                  splits.train.images.size()));
+  const MemberBank bank = MemberBank::train(all, splits.train, options.seed);
+  const cv::Mat stack_scores = bank.scores(splits.stack.images);
+  // Stacking candidates: each set × 1 … max hidden layers, cross-validated on the stacking split.
+  cv::Mat labels(static_cast<int>(splits.stack.types.size()), 1, CV_32S);
+  for (std::size_t i = 0; i < splits.stack.types.size(); ++i) labels.at<int>(static_cast<int>(i)) = splits.stack.types[i];
+  const std::vector<int> fold = stratified_folds(labels, options.folds, options.seed);
+  for (int s = 1; s <= max_set; ++s)
+    for (int l = 1; l <= options.max_hidden_layers; ++l) r.candidates.push_back({s, l, std::vector<double>(options.folds, 0.0)});
+  say(fmt::format("stacking: {} MLPs × {} folds on the ensemble-training split ({} images)", r.candidates.size(),
+                  options.folds, splits.stack.images.size()));
+  tbb::parallel_for(std::size_t{0}, r.candidates.size() * options.folds, [&](std::size_t job) {
+    StackingCandidate& c = r.candidates[job / options.folds];
+    const int f = static_cast<int>(job % options.folds);
+    const std::vector<int>& cols = set_columns[c.set_size - 1];
+    std::vector<int> tr, va, ytr, yva;
+    for (int i = 0; i < stack_scores.rows; ++i) (fold[i] == f ? va : tr).push_back(i);
+    const auto take = [&](const std::vector<int>& rows, std::vector<int>& y) {
+      cv::Mat X(static_cast<int>(rows.size()), static_cast<int>(cols.size()), CV_32F);
+      for (std::size_t i = 0; i < rows.size(); ++i) {
+        for (std::size_t j = 0; j < cols.size(); ++j) X.at<float>(static_cast<int>(i), static_cast<int>(j)) = stack_scores.at<float>(rows[i], cols[j]);
+        y.push_back(splits.stack.types[rows[i]]);
+      }
+      return X;
+    };
+    const cv::Mat Xtr = take(tr, ytr), Xva = take(va, yva);
+    const cv::Mat o = StackingMlp::train(Xtr, ytr, c.hidden_layers, options.seed + f + 1).outputs(Xva);
+    std::vector<int> pred;
+    for (int i = 0; i < o.rows; ++i) pred.push_back(argmax_type(o.ptr<float>(i)));
+    c.fold_f05[f] = evaluate_types(yva, pred).macro.f05;
+  });
+  std::vector<std::vector<double>> groups;
+  for (auto& c : r.candidates) {
+    double s = 0, s2 = 0;
+    for (double v : c.fold_f05) s += v, s2 += v * v;
+    const double n = static_cast<double>(c.fold_f05.size());
+    c.mean_f05 = s / n;
+    c.std_f05 = std::sqrt(std::max(0.0, (s2 - n * c.mean_f05 * c.mean_f05) / std::max(1.0, n - 1)));
+    groups.push_back(c.fold_f05);
+  }
+  r.stacking_tukey = tukey_hsd(groups);
+  r.equivalent = equivalent_to_best(r.stacking_tukey, options.selection.alpha);
+  // Among the equivalent: the fewest binary classifiers, then the best mean, then the fewest layers.
+  r.chosen = r.equivalent.front();
+  for (int i : r.equivalent) {
+    const auto& a = r.candidates[i];
+    const auto& b = r.candidates[r.chosen];
+    if (std::tie(a.set_size, b.mean_f05, a.hidden_layers) < std::tie(b.set_size, a.mean_f05, b.hidden_layers)) r.chosen = i;
+  }
+  const StackingCandidate& chosen = r.candidates[r.chosen];
+  r.config.hidden_layers = chosen.hidden_layers;
+  r.config.folds = options.folds;
+  r.config.min_precision = options.min_precision;
+  r.config.seed = options.seed;
+  for (int col : set_columns[chosen.set_size - 1]) r.config.members.push_back(all[col]);
+  r.config.note = fmt::format("chosen by the ensemble protocol: {} (stacking F0.5 {:.3f} ± {:.3f} on the ensemble-training split)",
+                              chosen.id(), chosen.mean_f05, chosen.std_f05);
+  say(fmt::format("chosen {}: the final MLP, the safety margins, the test split", chosen.id()));
+  StackedEnsemble::Options o;
+  o.hidden_layers = chosen.hidden_layers;
+  o.folds = options.folds;
+  o.min_precision = options.min_precision;
+  o.seed = options.seed;
+  const MemberBank members = bank.subset(set_columns[chosen.set_size - 1]);
+  cv::Mat chosen_scores(stack_scores.rows, static_cast<int>(set_columns[chosen.set_size - 1].size()), CV_32F);
+  for (std::size_t j = 0; j < set_columns[chosen.set_size - 1].size(); ++j)
+    stack_scores.col(set_columns[chosen.set_size - 1][j]).copyTo(chosen_scores.col(static_cast<int>(j)));
+  const StackedEnsemble ensemble = StackedEnsemble::assemble(members, splits.stack, chosen_scores, o, splits.manifest_hash);
+  r.evaluation = evaluate_ensemble(ensemble, ensemble.members().scores(splits.test.images), splits.test, chosen.id());
+
+  // Reports.
+  std::ostringstream st;
+  st << "## Stacking ensembles: macro F0.5 on the ensemble-training split, " << options.folds
+     << "-fold (rows the set, columns hidden layers), like thesis table 8.10\n\n| set |";
+  for (int l = 1; l <= options.max_hidden_layers; ++l) st << " " << l << " |";
+  st << "\n|---|";
+  for (int l = 1; l <= options.max_hidden_layers; ++l) st << "---|";
+  st << "\n";
+  for (int s = 1; s <= max_set; ++s) {
+    st << "| C-" << s << " |";
+    for (const auto& c : r.candidates)
+      if (c.set_size == s) st << fmt::format(" {:.3f}{} |", c.mean_f05, &c == &chosen ? " **(chosen)**" : "");
+    st << "\n";
+  }
+  st << fmt::format("\nTukey's HSD over the {} candidates (pooled MSE {:.3g}, df {:.0f}), like thesis table B.4: {} are not "
+                    "significantly worse than the best ({}); among them the fewest binary classifiers, then the best "
+                    "mean, then the fewest layers: **{}**.\n\n| candidate | F0.5 mean ± std | p vs best |\n|---|---|---|\n",
+                    r.candidates.size(), r.stacking_tukey.mse, r.stacking_tukey.df, r.equivalent.size(),
+                    r.candidates[std::max_element(r.stacking_tukey.means.begin(), r.stacking_tukey.means.end()) -
+                                 r.stacking_tukey.means.begin()].id(),
+                    chosen.id());
+  const int best = static_cast<int>(std::max_element(r.stacking_tukey.means.begin(), r.stacking_tukey.means.end()) -
+                                    r.stacking_tukey.means.begin());
+  for (std::size_t i = 0; i < r.candidates.size(); ++i) {
+    st << fmt::format("| {} | {:.3f} ± {:.3f} | {:.3f} |\n", r.candidates[i].id(), r.candidates[i].mean_f05,
+                      r.candidates[i].std_f05, r.stacking_tukey.p[best][i]);
+  }
+  write_text_atomically(out / "selection.md", "# Binary classifier selection\n\n" + selection_markdown(r.selection));
+  write_text_atomically(out / "stacking.md", "# Stacking\n\n" + st.str());
+  write_text_atomically(out / "evaluation.md", "# Evaluation\n\n" + r.evaluation.markdown);
+  write_text_atomically(out / "ensemble.yaml", ensemble_config_yaml(r.config));
+  ensemble.save(out / "ensemble.yml.gz");
+  return r;
+}
+
+}  // namespace doorsim::ensemble

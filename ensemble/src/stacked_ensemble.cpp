@@ -1,0 +1,329 @@
+#include "doorsim/ensemble/stacked_ensemble.h"
+
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "doorsim/core/atomic_write.h"
+#include "doorsim/core/input_error.h"
+#include "doorsim/ensemble/cross_validation.h"
+
+namespace doorsim::ensemble {
+namespace {
+
+cv::Ptr<cv::ml::StatModel> empty_model(ClassifierFamily family) {
+  switch (family) {
+    case ClassifierFamily::kKnn: return cv::ml::KNearest::create();
+    case ClassifierFamily::kSvmLinear:
+    case ClassifierFamily::kSvmRbf: return cv::ml::SVM::create();
+    case ClassifierFamily::kAdaDiscrete:
+    case ClassifierFamily::kAdaReal: return cv::ml::Boost::create();
+    case ClassifierFamily::kRandomTrees: return cv::ml::RTrees::create();
+  }
+  return {};
+}
+
+cv::Mat feature_rows(const std::vector<cv::Mat>& images, FeatureKind kind) {
+  cv::Mat X(static_cast<int>(images.size()), feature_length(kind), CV_32F);
+  tbb::parallel_for(std::size_t{0}, images.size(), [&](std::size_t i) {
+    extract_features(images[i], kind).copyTo(X.row(static_cast<int>(i)));
+  });
+  return X;
+}
+
+}  // namespace
+
+std::string MemberSpec::id() const {
+  return fmt::format("T{}-{}-{}-{}", type, to_string(feature), static_cast<int>(std::lround(retained_variance * 100)),
+                     classifier.name());
+}
+
+bool MemberSpec::operator==(const MemberSpec& o) const {
+  return type == o.type && feature == o.feature && retained_variance == o.retained_variance &&
+         classifier.name() == o.classifier.name();
+}
+
+MemberBank MemberBank::train(const std::vector<MemberSpec>& specs, const LabelledSet& train, std::uint64_t seed) {
+  MemberBank bank;
+  bank.specs_ = specs;
+  std::map<FeatureKind, cv::Mat> features;
+  std::map<std::pair<FeatureKind, double>, int> reduction_index;
+  for (const auto& s : specs) {
+    if (!features.count(s.feature)) features[s.feature] = feature_rows(train.images, s.feature);
+    const auto key = std::make_pair(s.feature, s.retained_variance);
+    if (!reduction_index.count(key)) {
+      reduction_index[key] = static_cast<int>(bank.reductions_.size());
+      bank.reductions_.emplace_back();
+    }
+    bank.reduction_of_.push_back(reduction_index[key]);
+  }
+  for (const auto& [key, index] : reduction_index) {
+    bank.reductions_[index] = FeatureReduction::fit(features.at(key.first), key.second);
+  }
+  std::vector<cv::Mat> reduced(bank.reductions_.size());
+  for (const auto& [key, index] : reduction_index) reduced[index] = bank.reductions_[index].apply(features.at(key.first));
+  bank.models_.resize(specs.size());
+  bank.training_rows_.assign(specs.size(), static_cast<int>(train.images.size()));
+  tbb::parallel_for(std::size_t{0}, specs.size(), [&](std::size_t m) {
+    cv::Mat y(static_cast<int>(train.types.size()), 1, CV_32S);
+    for (std::size_t i = 0; i < train.types.size(); ++i) y.at<int>(static_cast<int>(i)) = train.types[i] == specs[m].type;
+    bank.models_[m] = BinaryClassifier::train(specs[m].classifier, reduced[bank.reduction_of_[m]], y, seed + m).model();
+  });
+  return bank;
+}
+
+cv::Mat MemberBank::scores(const std::vector<cv::Mat>& images) const {
+  cv::Mat out(static_cast<int>(images.size()), static_cast<int>(specs_.size()), CV_32F);
+  std::map<FeatureKind, cv::Mat> features;
+  for (const auto& s : specs_)
+    if (!features.count(s.feature)) features[s.feature] = feature_rows(images, s.feature);
+  std::vector<cv::Mat> reduced(reductions_.size());
+  for (std::size_t m = 0; m < specs_.size(); ++m) {
+    const int r = reduction_of_[m];
+    if (reduced[r].empty()) reduced[r] = reductions_[r].apply(features.at(specs_[m].feature));
+    classifier_scores(specs_[m].classifier.family, *models_[m], reduced[r]).copyTo(out.col(static_cast<int>(m)));
+  }
+  return out;
+}
+
+MemberBank MemberBank::subset(const std::vector<int>& which) const {
+  MemberBank b;
+  std::map<int, int> remap;
+  for (int m : which) {
+    b.specs_.push_back(specs_.at(m));
+    b.models_.push_back(models_.at(m));
+    b.training_rows_.push_back(training_rows_.at(m));
+    const int r = reduction_of_[m];
+    if (!remap.count(r)) {
+      remap[r] = static_cast<int>(b.reductions_.size());
+      b.reductions_.push_back(reductions_[r]);
+    }
+    b.reduction_of_.push_back(remap[r]);
+  }
+  return b;
+}
+
+std::size_t MemberBank::memory_bytes() const {
+  std::size_t bytes = 0;
+  for (const auto& r : reductions_) {
+    bytes += 2 * static_cast<std::size_t>(r.input_dim()) * sizeof(float);
+    if (r.output_dim() != r.input_dim()) bytes += static_cast<std::size_t>(r.output_dim()) * r.input_dim() * sizeof(float);
+  }
+  for (std::size_t m = 0; m < specs_.size(); ++m)
+    bytes += classifier_memory_bytes(specs_[m].classifier.family, *models_[m], training_rows_[m]);
+  return bytes;
+}
+
+void MemberBank::write(cv::FileStorage& fs) const {
+  fs << "reductions" << "[";
+  for (const auto& r : reductions_) {
+    fs << "{";
+    r.write(fs, "reduction");
+    fs << "}";
+  }
+  fs << "]" << "members" << "[";
+  for (std::size_t m = 0; m < specs_.size(); ++m) {
+    const MemberSpec& s = specs_[m];
+    fs << "{" << "type" << s.type << "feature" << to_string(s.feature) << "feature_length" << feature_length(s.feature)
+       << "retained_variance" << s.retained_variance << "classifier" << s.classifier.name() << "reduction"
+       << reduction_of_[m] << "training_rows" << training_rows_[m] << "model" << "{";
+    models_[m]->write(fs);
+    fs << "}" << "}";
+  }
+  fs << "]";
+}
+
+MemberBank MemberBank::read(const cv::FileNode& root) {
+  MemberBank b;
+  const cv::FileNode reductions = root["reductions"], members = root["members"];
+  if (!reductions.isSeq() || !members.isSeq() || members.size() == 0) throw std::runtime_error("members: missing");
+  for (const auto& r : reductions) b.reductions_.push_back(FeatureReduction::read(r["reduction"]));
+  int index = 0;
+  for (const auto& n : members) {
+    const std::string where = fmt::format("members[{}]", index++);
+    MemberSpec s;
+    n["type"] >> s.type;
+    const auto feature = feature_from_string(static_cast<std::string>(n["feature"]));
+    const auto clf = classifier_from_name(static_cast<std::string>(n["classifier"]));
+    if (s.type < 0 || s.type > 2) throw std::runtime_error(where + ".type: not 0, 1 or 2");
+    if (!feature) throw std::runtime_error(where + ".feature: unknown feature");
+    if (!clf) throw std::runtime_error(where + ".classifier: unknown classifier");
+    s.feature = *feature;
+    s.classifier = *clf;
+    n["retained_variance"] >> s.retained_variance;
+    const int length = static_cast<int>(n["feature_length"]);
+    if (length != feature_length(s.feature)) {
+      throw std::runtime_error(fmt::format("{}.feature_length: {} — a model from another feature configuration (this "
+                                           "build's {} has {} values)",
+                                           where, length, to_string(s.feature), feature_length(s.feature)));
+    }
+    const int r = static_cast<int>(n["reduction"]);
+    if (r < 0 || r >= static_cast<int>(b.reductions_.size()) || b.reductions_[r].input_dim() != length) {
+      throw std::runtime_error(where + ".reduction: missing or does not fit the feature");
+    }
+    auto model = empty_model(s.classifier.family);
+    model->read(n["model"]);
+    if (!model->isTrained() || model->getVarCount() != b.reductions_[r].output_dim()) {
+      throw std::runtime_error(where + ".model: classifier missing, incomplete or of the wrong size");
+    }
+    b.specs_.push_back(s);
+    b.reduction_of_.push_back(r);
+    b.models_.push_back(model);
+    b.training_rows_.push_back(static_cast<int>(n["training_rows"]));
+  }
+  return b;
+}
+
+std::string Decision::label() const { return accepted ? fmt::format("type{}", type) : "unsure"; }
+
+std::array<float, 3> choose_reject_margins(const cv::Mat& outputs, const std::vector<int>& types, double min_precision) {
+  std::array<float, 3> margins = {0.0f, 0.0f, 0.0f};
+  for (int t = 1; t < 3; ++t) {
+    std::vector<std::pair<float, bool>> answers;  // margin, correct
+    for (int i = 0; i < outputs.rows; ++i) {
+      float m = 0;
+      if (argmax_type(outputs.ptr<float>(i), &m) == t) answers.push_back({m, types[i] == t});
+    }
+    // From the most confident down: the margin is the lowest at which the precision of every
+    // threshold at or above it still holds.
+    std::sort(answers.begin(), answers.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    float chosen = std::numeric_limits<float>::infinity();
+    std::size_t correct = 0;
+    bool holds = true;
+    for (std::size_t i = 0; i < answers.size(); ++i) {
+      correct += answers[i].second;
+      // Ties enter together: the threshold cannot separate them.
+      if (i + 1 < answers.size() && answers[i + 1].first == answers[i].first) continue;
+      const double precision = static_cast<double>(correct) / static_cast<double>(i + 1);
+      holds = holds && precision >= min_precision;
+      if (!holds) break;
+      chosen = answers[i].first;
+    }
+    margins[t] = chosen;
+  }
+  return margins;
+}
+
+std::vector<Decision> decide(const cv::Mat& outputs, const std::array<float, 3>& margins) {
+  std::vector<Decision> out(outputs.rows);
+  for (int i = 0; i < outputs.rows; ++i) {
+    Decision& d = out[i];
+    const float* o = outputs.ptr<float>(i);
+    d.type = argmax_type(o, &d.margin);
+    for (int t = 0; t < 3; ++t) d.outputs[t] = o[t];
+    d.accepted = d.type == 0 || d.margin >= margins[d.type];
+  }
+  return out;
+}
+
+StackedEnsemble StackedEnsemble::assemble(MemberBank members, const LabelledSet& stack, const cv::Mat& stack_scores,
+                                          const Options& options, const std::string& manifest_hash) {
+  StackedEnsemble e;
+  e.members_ = std::move(members);
+  e.min_precision_ = options.min_precision;
+  e.manifest_hash_ = manifest_hash;
+  e.seed_ = options.seed;
+  // Out-of-fold outputs: each stacking image is scored by an MLP that did not train on it.
+  cv::Mat labels(static_cast<int>(stack.types.size()), 1, CV_32S);
+  for (std::size_t i = 0; i < stack.types.size(); ++i) labels.at<int>(static_cast<int>(i)) = stack.types[i];
+  const std::vector<int> fold = stratified_folds(labels, options.folds, options.seed);
+  cv::Mat oof(stack_scores.rows, 3, CV_32F, cv::Scalar(0));
+  tbb::parallel_for(0, options.folds, [&](int f) {
+    std::vector<int> tr, va;
+    for (int i = 0; i < stack_scores.rows; ++i) (fold[i] == f ? va : tr).push_back(i);
+    if (va.empty() || tr.empty()) return;
+    cv::Mat X(static_cast<int>(tr.size()), stack_scores.cols, CV_32F), V(static_cast<int>(va.size()), stack_scores.cols, CV_32F);
+    std::vector<int> y;
+    for (std::size_t i = 0; i < tr.size(); ++i) stack_scores.row(tr[i]).copyTo(X.row(static_cast<int>(i))), y.push_back(stack.types[tr[i]]);
+    for (std::size_t i = 0; i < va.size(); ++i) stack_scores.row(va[i]).copyTo(V.row(static_cast<int>(i)));
+    const cv::Mat o = StackingMlp::train(X, y, options.hidden_layers, options.seed + f + 1).outputs(V);
+    for (std::size_t i = 0; i < va.size(); ++i) o.row(static_cast<int>(i)).copyTo(oof.row(va[i]));
+  });
+  e.margins_ = choose_reject_margins(oof, stack.types, options.min_precision);
+  e.mlp_ = StackingMlp::train(stack_scores, stack.types, options.hidden_layers, options.seed);
+  return e;
+}
+
+std::vector<Decision> StackedEnsemble::classify_scores(const cv::Mat& member_scores) const {
+  return decide(mlp_.outputs(member_scores), margins_);
+}
+
+std::vector<Decision> StackedEnsemble::classify(const std::vector<cv::Mat>& images) const {
+  if (images.empty()) return {};
+  return classify_scores(members_.scores(images));
+}
+
+std::size_t StackedEnsemble::memory_bytes() const {
+  std::size_t mlp = 0;
+  for (const cv::Mat& w : {mlp_.model()->getWeights(0)}) mlp += w.total() * w.elemSize();
+  const cv::Mat layers = mlp_.model()->getLayerSizes();
+  for (int l = 1; l < static_cast<int>(layers.total()); ++l) {
+    const cv::Mat w = mlp_.model()->getWeights(l);
+    mlp += w.total() * w.elemSize();
+  }
+  return members_.memory_bytes() + mlp;
+}
+
+void StackedEnsemble::save(const std::filesystem::path& file) const {
+  write_atomically(file, [&](const std::filesystem::path& tmp) {
+    cv::FileStorage fs(tmp.string(), cv::FileStorage::WRITE | cv::FileStorage::BASE64);
+    if (!fs.isOpened()) throw std::runtime_error("cannot open for writing");
+    fs << "format" << "doorsim.ensemble" << "format_version" << kEnsembleFormatVersion << "manifest_hash"
+       << manifest_hash_ << "seed" << static_cast<double>(seed_) << "min_precision" << min_precision_ << "margins"
+       << std::vector<float>(margins_.begin(), margins_.end());
+    members_.write(fs);
+    mlp_.write(fs, "stacking");
+    fs.release();
+  });
+}
+
+StackedEnsemble StackedEnsemble::load(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  if (!std::filesystem::is_regular_file(file)) throw InputError(name, "", "", "no such ensemble file");
+  cv::FileStorage fs;
+  try {
+    if (!fs.open(name, cv::FileStorage::READ)) throw InputError(name, "", "", "not a readable ensemble file");
+  } catch (const cv::Exception& e) {
+    throw InputError(name, "", "", "corrupted or truncated ensemble file (" + e.err + ")");
+  }
+  StackedEnsemble e;
+  std::string part = "format";
+  try {
+    const std::string format = fs["format"].empty() ? "" : static_cast<std::string>(fs["format"]);
+    if (format != "doorsim.ensemble") throw InputError(name, "format", "'" + format + "'", "not a doorsim ensemble file");
+    const int version = static_cast<int>(fs["format_version"]);
+    if (version < 1 || version > kEnsembleFormatVersion) {
+      throw InputError(name, "format_version", std::to_string(version),
+                       "not readable by this doorsim (it reads 1 to " + std::to_string(kEnsembleFormatVersion) + ")");
+    }
+    e.manifest_hash_ = static_cast<std::string>(fs["manifest_hash"]);
+    e.seed_ = static_cast<std::uint64_t>(static_cast<double>(fs["seed"]));
+    fs["min_precision"] >> e.min_precision_;
+    std::vector<float> margins;
+    fs["margins"] >> margins;
+    if (margins.size() != 3) throw InputError(name, "margins", std::to_string(margins.size()) + " values", "expected 3");
+    std::copy(margins.begin(), margins.end(), e.margins_.begin());
+    part = "members";
+    e.members_ = MemberBank::read(fs.root());
+    part = "stacking";
+    e.mlp_ = StackingMlp::read(fs["stacking"]);
+    if (e.mlp_.inputs() != static_cast<int>(e.members_.specs().size())) {
+      throw InputError(name, "stacking.inputs", std::to_string(e.mlp_.inputs()),
+                       "the MLP takes another number of member scores than the file has members (" +
+                           std::to_string(e.members_.specs().size()) + ")");
+    }
+  } catch (const InputError&) {
+    throw;
+  } catch (const cv::Exception& ex) {
+    throw InputError(name, part, "", "corrupted ensemble file (" + ex.err + ")");
+  } catch (const std::exception& ex) {
+    throw InputError(name, part, "", ex.what());
+  }
+  return e;
+}
+
+}  // namespace doorsim::ensemble

@@ -1,0 +1,45 @@
+// doorsim classify: the stacked ensemble on candidate (shadow) images.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+
+#include "commands.h"
+#include "default_ensemble.h"
+#include "doorsim/core/input_error.h"
+
+namespace doorsim::tools {
+
+void add_classify_command(CLI::App& app, Runner& run) {
+  auto model = std::make_shared<std::string>();
+  auto images = std::make_shared<std::vector<std::string>>();
+  CLI::App* cmd = app.add_subcommand(
+      "classify", "Classify candidate shadow images with a stacked ensemble: type, MLP outputs, margin and "
+                  "whether the answer is accepted or \"unsure\"");
+  cmd->add_option("--model", *model, "Ensemble file (default: the default ensemble, see `doorsim ensemble`)");
+  cmd->add_option("images", *images, "Shadow images (PNG, as `doorsim detect` and `doorsim dataset` write them)")
+      ->required();
+  cmd->callback([&run, model, images] {
+    run = [model, images] {
+      const ensemble::StackedEnsemble e = load_model_or_default(*model, false, 2);
+      std::vector<cv::Mat> mats;
+      for (const auto& f : *images) {
+        cv::Mat m = cv::imread(f, cv::IMREAD_GRAYSCALE);
+        if (m.empty()) throw InputError(f, "", "", "not a readable image");
+        mats.push_back(m);
+      }
+      const auto decisions = e.classify(mats);
+      std::cout << fmt::format("{} image(s); margins for acceptance: Type 1 {:.3f}, Type 2 {:.3f}\n", mats.size(),
+                               e.margins()[1], e.margins()[2]);
+      for (std::size_t i = 0; i < decisions.size(); ++i) {
+        const auto& d = decisions[i];
+        std::cout << fmt::format("{}: {} ({}) outputs [{:+.3f} {:+.3f} {:+.3f}] margin {:.3f}\n", (*images)[i],
+                                 d.label(), d.type == 0 ? "no handle" : (d.accepted ? "accepted" : "rejected"),
+                                 d.outputs[0], d.outputs[1], d.outputs[2], d.margin);
+      }
+      return 0;
+    };
+  });
+}
+
+}  // namespace doorsim::tools

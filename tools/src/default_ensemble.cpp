@@ -1,0 +1,57 @@
+#include "default_ensemble.h"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstring>
+
+#include "doorsim/core/atomic_write.h"
+#include "doorsim/core/data_dir.h"
+#include "doorsim/core/input_error.h"
+#include "doorsim/scenarios/dataset.h"
+
+namespace doorsim::tools {
+namespace fs = std::filesystem;
+
+fs::path default_dataset_dir() { return data_dir() / "out" / "datasets" / "default"; }
+
+ensemble::EnsembleEvaluation build_ensemble_file(const fs::path& config, const fs::path& dataset, const fs::path& out,
+                                                 int jobs) {
+  const ensemble::EnsembleConfig c = ensemble::load_ensemble_config(config);
+  if (!fs::exists(dataset / "manifest.csv")) {  // written last: its presence means complete
+    spdlog::info("ensemble: generating the dataset {} (default config)", dataset.string());
+    scenarios::generate_dataset(scenarios::load_dataset_config(scenarios::default_dataset_config()), dataset, jobs, {});
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  spdlog::info("ensemble: training {} members and the stacking MLP from {}", c.members.size(), config.string());
+  const ensemble::DatasetSplits splits = ensemble::load_splits(dataset);
+  ensemble::EnsembleEvaluation ev;
+  const ensemble::StackedEnsemble e = ensemble::build_ensemble(splits, c, &ev);
+  e.save(out);
+  std::string stem = out.filename().string();
+  for (const char* ext : {".gz", ".yml"})
+    if (stem.size() > std::strlen(ext) && stem.compare(stem.size() - std::strlen(ext), std::strlen(ext), ext) == 0)
+      stem.resize(stem.size() - std::strlen(ext));
+  write_text_atomically(out.parent_path() / (stem + ".evaluation.md"),
+                        fmt::format("# Ensemble {}\n\nBuilt from {} on {} in {:.1f} s.\n\n{}", out.filename().string(),
+                                    config.string(), dataset.string(),
+                                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                                    ev.markdown));
+  return ev;
+}
+
+ensemble::StackedEnsemble load_model_or_default(const std::string& model, bool build_missing, int jobs) {
+  if (!model.empty()) return ensemble::StackedEnsemble::load(model);
+  const fs::path file = ensemble::default_ensemble_path();
+  if (!fs::exists(file)) {
+    if (!build_missing) {
+      throw InputError(file.string(), "--model", "", "no default ensemble yet: build it with `doorsim ensemble` or give --model");
+    }
+    spdlog::info("no default ensemble at {}: building it (a few minutes, once)", file.string());
+    build_ensemble_file(ensemble::default_ensemble_config(), default_dataset_dir(), file, jobs);
+  }
+  return ensemble::StackedEnsemble::load(file);
+}
+
+}  // namespace doorsim::tools

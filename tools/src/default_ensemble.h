@@ -1,0 +1,24 @@
+#pragma once
+// The default ensemble: built on first use (or by `doorsim ensemble`) from the default dataset
+// and the configuration the ensemble protocol chose; what commands use when no model is given.
+#include <filesystem>
+#include <string>
+
+#include "doorsim/ensemble/ensemble_protocol.h"
+
+namespace doorsim::tools {
+
+/// Generates the dataset (resuming an interrupted one) when `dataset` has no manifest yet, builds
+/// the ensemble from `config`, writes it atomically to `out` and its evaluation beside it
+/// (<out without .yml.gz>.evaluation.md). Returns the evaluation.
+ensemble::EnsembleEvaluation build_ensemble_file(const std::filesystem::path& config, const std::filesystem::path& dataset,
+                                                 const std::filesystem::path& out, int jobs);
+
+/// The default dataset folder the default ensemble is built from.
+std::filesystem::path default_dataset_dir();
+
+/// Loads `model`, or the default ensemble when it is empty (building it first if `build_missing`;
+/// otherwise a missing default is an InputError saying how to build it).
+ensemble::StackedEnsemble load_model_or_default(const std::string& model, bool build_missing, int jobs);
+
+}  // namespace doorsim::tools

@@ -1,0 +1,42 @@
+// doorsim ensemble: build an ensemble file from a configuration (by default the default ensemble).
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "commands.h"
+#include "default_ensemble.h"
+
+namespace doorsim::tools {
+
+void add_ensemble_command(CLI::App& app, Runner& run) {
+  auto config = std::make_shared<std::string>(ensemble::default_ensemble_config().string());
+  auto data = std::make_shared<std::string>(default_dataset_dir().string());
+  auto out = std::make_shared<std::string>(ensemble::default_ensemble_path().string());
+  auto jobs = std::make_shared<int>(2);
+  CLI::App* cmd = app.add_subcommand(
+      "ensemble", "Build a stacked ensemble from a configuration (members, hidden layers, seed): the members on "
+                  "the dataset's train split, the MLP and the safety margins on val, the evaluation on test. "
+                  "Without options: the default ensemble, from the default dataset (generated if missing)");
+  cmd->add_option("--config", *config, "Ensemble configuration YAML (as `doorsim train --ensemble` writes it)")
+      ->capture_default_str();
+  cmd->add_option("--data", *data, "Dataset folder (generated with the default dataset config if it has no manifest)")
+      ->capture_default_str();
+  cmd->add_option("--out", *out, "Ensemble file to write")->capture_default_str();
+  cmd->add_option("--jobs", *jobs, "Worker threads (the result does not depend on it)")->capture_default_str()->check(CLI::Range(1, 64));
+  cmd->callback([&run, config, data, out, jobs] {
+    run = [config, data, out, jobs] {
+      const auto ev = build_ensemble_file(*config, *data, *out, *jobs);
+      std::cout << fmt::format("ensemble written to {} ({:.1f} MB)\n", *out, std::filesystem::file_size(*out) / 1e6);
+      std::cout << fmt::format("  test split: F0.5 {:.3f} (argmax), {:.3f} at the safety operating point\n",
+                               ev.argmax.macro.f05, ev.operating.macro.f05);
+      for (int t = 1; t < 3; ++t) {
+        std::cout << fmt::format("  Type {}: precision {:.4f}, recall {:.3f} at the operating point (argmax {:.4f} / {:.3f})\n", t,
+                                 ev.operating.per_type_metrics[t].ppv, ev.operating.per_type_metrics[t].tpr,
+                                 ev.argmax.per_type_metrics[t].ppv, ev.argmax.per_type_metrics[t].tpr);
+      }
+      return 0;
+    };
+  });
+}
+
+}  // namespace doorsim::tools

@@ -4,6 +4,7 @@
 #include <pcl/point_types.h>
 
 #include <iostream>
+#include <optional>
 
 #include "cli_values.h"
 #include "commands.h"
@@ -13,6 +14,7 @@
 #include "doorsim/scenes/catalog.h"
 #include "doorsim/sim/frame_io.h"
 #include "doorsim/scenarios/truth_match.h"
+#include "default_ensemble.h"
 #include "view_render.h"
 
 namespace doorsim::tools {
@@ -20,6 +22,7 @@ namespace {
 
 struct DetectArgs {
   std::string cloud, joints, camera_pose, scene, approach, base, head, sensor = "xtion", params, band, out;
+  std::string model;
   bool auto_level = false, look_at_door = false, extra_images = false;
   std::uint64_t seed = 0;
 };
@@ -41,7 +44,33 @@ Eigen::Isometry3d parse_camera_pose(const std::string& text) {
   return X;
 }
 
-void print_detection(const perception::Detection& det, const Eigen::Isometry3d* X_WB) {
+// With --model: the ensemble's decision per candidate, for candidates.json, the overlay and stdout.
+struct Classified {
+  std::vector<ensemble::Decision> decisions;
+  std::vector<perception::CandidateMark> marks;
+  nlohmann::json json;
+};
+
+Classified classify(const ensemble::StackedEnsemble& e, const std::string& model_file, const perception::Detection& det) {
+  Classified c;
+  std::vector<cv::Mat> images;
+  for (const auto& cand : det.candidates) images.push_back(cand.shadow_image);
+  c.decisions = e.classify(images);
+  c.json = nlohmann::json::array();
+  for (std::size_t i = 0; i < c.decisions.size(); ++i) {
+    const auto& d = c.decisions[i];
+    // Accepted handles green, "unsure" yellow, Type 0 grey.
+    const cv::Scalar colour = d.is_handle() ? cv::Scalar(60, 220, 60) : (!d.accepted ? cv::Scalar(0, 220, 255) : cv::Scalar(150, 150, 150));
+    c.marks.push_back({colour, d.label()});
+    c.json.push_back({{"index", i}, {"type", d.type}, {"label", d.label()}, {"accepted", d.accepted},
+                      {"handle", d.is_handle()}, {"margin", d.margin},
+                      {"outputs", {d.outputs[0], d.outputs[1], d.outputs[2]}}});
+  }
+  (void)model_file;
+  return c;
+}
+
+void print_detection(const perception::Detection& det, const Eigen::Isometry3d* X_WB, const Classified* cls = nullptr) {
   for (const auto& n : det.notes) std::cout << "  note: " << n << "\n";
   if (det.plane.found) {
     const auto& c = det.plane.coefficients_B;
@@ -53,6 +82,11 @@ void print_detection(const perception::Detection& det, const Eigen::Isometry3d* 
     const auto& c = det.candidates[i];
     std::cout << fmt::format("  #{} {:<8} p_BG = ({:.3f}, {:.3f}, {:.3f}) m, side {}", i, perception::to_string(c.kind),
                              c.p_BG.x(), c.p_BG.y(), c.p_BG.z(), perception::to_string(c.side));
+    if (cls) {
+      const auto& d = cls->decisions[i];
+      std::cout << fmt::format(", {} (margin {:.2f}{})", d.label(), d.margin,
+                               d.type == 0 ? "" : (d.accepted ? ", accepted" : ", rejected"));
+    }
     if (X_WB) {
       const Eigen::Vector3d p_WG = *X_WB * c.p_BG;
       std::cout << fmt::format(", p_WG = ({:.3f}, {:.3f}, {:.3f}) m", p_WG.x(), p_WG.y(), p_WG.z());
@@ -94,6 +128,9 @@ void add_detect_command(CLI::App& app, Runner& run) {
   cmd->add_option("--params", a->params, "Detector parameters YAML (defaults: perception/detector_params.h)");
   cmd->add_option("--height-band", a->band, "Height band \"min_m max_m\" (default 0.70 1.10)");
   cmd->add_flag("--extra-images", a->extra_images, "Also write the depth-height and hole images");
+  cmd->add_option("--model", a->model,
+                  "Classify every candidate with this ensemble file (\"default\": the default ensemble): type, "
+                  "outputs and decision in candidates.json, the overlay coloured by decision");
   cmd->add_option("--out", a->out, "Output folder")->required();
   cmd->callback([&run, a] {
     run = [a] {
@@ -112,6 +149,12 @@ void add_detect_command(CLI::App& app, Runner& run) {
       }
       params.extra_images = params.extra_images || a->extra_images;
       const perception::HandleDetector detector(params);
+      std::optional<ensemble::StackedEnsemble> model;
+      if (!a->model.empty()) model = load_model_or_default(a->model == "default" ? "" : a->model, false, 2);
+      const auto classified = [&](const perception::Detection& det) -> std::optional<Classified> {
+        if (!model) return std::nullopt;
+        return classify(*model, a->model, det);
+      };
 
       if (!a->cloud.empty()) {
         if (!a->approach.empty() || !a->base.empty() || !a->head.empty() || a->look_at_door) {
@@ -132,13 +175,16 @@ void add_detect_command(CLI::App& app, Runner& run) {
                            "a cloud needs its camera pose: give one of them");
         }
         const perception::Detection det = detector.detect(*loaded.cloud_C, X_BC);
-        perception::write_detection(a->out, *loaded.cloud_C, det, X_BC, loaded.has_colour,
-                                    {{"source", a->cloud}});
+        const auto cls = classified(det);
+        nlohmann::json extra = {{"source", a->cloud}};
+        if (cls) extra["classification"] = cls->json, extra["model"] = a->model;
+        perception::write_detection(a->out, *loaded.cloud_C, det, X_BC, loaded.has_colour, extra,
+                                    cls ? &cls->marks : nullptr);
         std::cout << fmt::format("detected in {} ({}x{}, {}) into {}/\n", a->cloud, loaded.cloud_C->width,
                                  loaded.cloud_C->height, loaded.organized ? "organized" : "unorganized", a->out);
         const Eigen::Vector3d p = X_BC.translation();
         std::cout << fmt::format("  camera in B at ({:.3f}, {:.3f}, {:.3f}) m\n", p.x(), p.y(), p.z());
-        print_detection(det, nullptr);
+        print_detection(det, nullptr, cls ? &*cls : nullptr);
         return 0;
       }
 
@@ -162,13 +208,15 @@ void add_detect_command(CLI::App& app, Runner& run) {
       const sim::Frame frame = render_view(spec, view, sensor);
       const perception::Detection det = detector.detect(*frame.cloud_C, frame.X_BC, frame.intrinsics);
       const nlohmann::json truth = scenarios::to_json(scenarios::match_to_truth(det, frame), det, frame);
+      const auto cls = classified(det);
+      nlohmann::json extra = {{"source", spec.name}, {"truth", truth}};
+      if (cls) extra["classification"] = cls->json, extra["model"] = a->model;
       sim::write_frame(a->out, frame);
-      perception::write_detection(a->out, *frame.cloud_C, det, frame.X_BC, true,
-                                  {{"source", spec.name}, {"truth", truth}});
+      perception::write_detection(a->out, *frame.cloud_C, det, frame.X_BC, true, extra, cls ? &cls->marks : nullptr);
       std::cout << fmt::format("rendered {} ({} sensor, seed {}) and detected into {}/\n", spec.name, frame.sensor,
                                frame.sensor_seed, a->out);
       print_frame_summary(std::cout, frame);
-      print_detection(det, &frame.X_WB);
+      print_detection(det, &frame.X_WB, cls ? &*cls : nullptr);
       for (const auto& m : truth["candidates"]) {
         std::cout << fmt::format("  #{}: {} ({:.3f} m from the nearest handle)\n", m["index"].get<int>(),
                                  m["hit"].get<std::string>(), m["distance_m"].get<double>());

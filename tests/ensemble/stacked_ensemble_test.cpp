@@ -1,0 +1,194 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgproc.hpp>
+#include <random>
+#include <sstream>
+
+#include "doorsim/core/input_error.h"
+#include "doorsim/ensemble/stacked_ensemble.h"
+
+namespace doorsim::ensemble {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Six noisy member scores, two per type, each an independent noisy vote for its type: the best a
+// single member can do is limited by its own noise; combining both of a type's votes (and the
+// others' votes against) is better.
+void score_problem(int n, std::uint64_t seed, cv::Mat& X, std::vector<int>& types) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<float> noise(0.0f, 0.9f);
+  X.create(n, 6, CV_32F);
+  types.resize(n);
+  for (int i = 0; i < n; ++i) {
+    types[i] = i % 3;
+    for (int m = 0; m < 6; ++m) X.at<float>(i, m) = std::tanh((m / 2 == types[i] ? 0.8f : -0.8f) + noise(rng));
+  }
+}
+
+TEST(Stacking, BeatsOrMatchesTheBestSingleMember) {
+  cv::Mat X, Xt;
+  std::vector<int> y, yt;
+  score_problem(600, 1, X, y);
+  score_problem(600, 2, Xt, yt);
+  double best_member = 0;
+  for (int m = 0; m < 6; ++m) {
+    Confusion c;
+    for (int i = 0; i < Xt.rows; ++i) c.add(yt[i] == m / 2, Xt.at<float>(i, m) > 0);
+    best_member = std::max(best_member, compute_metrics(c).f05);
+  }
+  const StackingMlp mlp = StackingMlp::train(X, y, 2, 3);
+  const cv::Mat o = mlp.outputs(Xt);
+  std::vector<int> pred;
+  for (int i = 0; i < o.rows; ++i) pred.push_back(argmax_type(o.ptr<float>(i)));
+  const double stacked = evaluate_types(yt, pred).macro.f05;
+  EXPECT_GE(stacked, best_member) << "stacked " << stacked << " best member " << best_member;
+  EXPECT_GT(best_member, 0.6);  // the members are informative, the problem not trivial
+  EXPECT_LT(best_member, 0.95);
+  // Deterministic from the seed.
+  EXPECT_EQ(cv::norm(o, StackingMlp::train(X, y, 2, 3).outputs(Xt), cv::NORM_INF), 0.0);
+}
+
+TEST(RejectOption, NeverLetsABelowThresholdAnswerThrough) {
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<float> u(-1.7f, 1.7f);
+  cv::Mat outputs(2000, 3, CV_32F);
+  std::vector<int> truth(outputs.rows);
+  for (int i = 0; i < outputs.rows; ++i) {
+    for (int t = 0; t < 3; ++t) outputs.at<float>(i, t) = u(rng);
+    truth[i] = static_cast<int>(rng() % 3);
+    // The truth is more likely where the output is high and the margin wide.
+    if (rng() % 2) truth[i] = argmax_type(outputs.ptr<float>(i));
+  }
+  const auto margins = choose_reject_margins(outputs, truth, 0.9);
+  EXPECT_EQ(margins[0], 0.0f);
+  for (int t = 1; t < 3; ++t) EXPECT_GT(margins[t], 0.0f);
+  const auto decisions = decide(outputs, margins);
+  int accepted[3] = {}, correct[3] = {};
+  for (std::size_t i = 0; i < decisions.size(); ++i) {
+    const Decision& d = decisions[i];
+    if (d.type != 0 && d.margin < margins[d.type]) {
+      EXPECT_FALSE(d.accepted) << i;
+      EXPECT_FALSE(d.is_handle()) << i;
+      EXPECT_EQ(d.label(), "unsure");
+    }
+    if (d.is_handle()) accepted[d.type]++, correct[d.type] += truth[i] == d.type;
+  }
+  // On the data it was chosen on, the operating point holds its precision.
+  for (int t = 1; t < 3; ++t) {
+    ASSERT_GT(accepted[t], 0);
+    EXPECT_GE(static_cast<double>(correct[t]) / accepted[t], 0.9);
+  }
+  // Pure noise cannot reach a precision of 1: nothing is accepted.
+  for (auto& v : truth) v = (v + 1) % 3;
+  const auto impossible = choose_reject_margins(outputs, truth, 1.0);
+  for (const Decision& d : decide(outputs, impossible)) EXPECT_FALSE(d.is_handle());
+}
+
+// Candidate-like images: Type 0 thin vertical bars (casing edges), Type 1 blobs, Type 2 bars.
+LabelledSet images(int n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  LabelledSet s;
+  for (int i = 0; i < n; ++i) {
+    cv::Mat img(150, 150, CV_8UC1, cv::Scalar(0));
+    const int t = i % 3;
+    const int cx = 60 + static_cast<int>(rng() % 30), cy = 60 + static_cast<int>(rng() % 30);
+    if (t == 0) cv::rectangle(img, {cx, 0}, {cx + 6 + static_cast<int>(rng() % 8), 149}, cv::Scalar(255), cv::FILLED);
+    if (t == 1) cv::circle(img, {cx, cy}, 12 + static_cast<int>(rng() % 8), cv::Scalar(255), cv::FILLED);
+    if (t == 2) cv::rectangle(img, {cx - 40, cy - 5}, {cx + 20, cy + 5}, cv::Scalar(255), cv::FILLED);
+    s.images.push_back(img);
+    s.types.push_back(t);
+  }
+  return s;
+}
+
+StackedEnsemble small_ensemble() {
+  const LabelledSet train = images(90, 1), stack = images(60, 2);
+  std::vector<MemberSpec> specs;
+  for (int t = 0; t < 3; ++t) specs.push_back({t, FeatureKind::kCovariance, 0.85, *classifier_from_name("KNN-3")});
+  specs.push_back({1, FeatureKind::kCovariance, 0.85, *classifier_from_name("RT-7")});
+  MemberBank bank = MemberBank::train(specs, train, 7);
+  const cv::Mat scores = bank.scores(stack.images);
+  StackedEnsemble::Options o;
+  o.hidden_layers = 1;
+  o.folds = 3;
+  o.min_precision = 0.95;
+  return StackedEnsemble::assemble(std::move(bank), stack, scores, o, "cafe");
+}
+
+std::string error_of(const fs::path& p) {
+  try {
+    StackedEnsemble::load(p);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(EnsembleFile, RoundTripClassifiesIdentically) {
+  const StackedEnsemble e = small_ensemble();
+  const LabelledSet test = images(45, 3);
+  const auto before = e.classify(test.images);
+  int correct = 0;
+  for (std::size_t i = 0; i < before.size(); ++i) correct += before[i].type == test.types[i];
+  EXPECT_GT(correct, 40);  // bars, blobs and casing edges: far above chance
+  const fs::path file = fs::temp_directory_path() / "doorsim_ensemble_roundtrip.yml.gz";
+  e.save(file);
+  const StackedEnsemble back = StackedEnsemble::load(file);
+  const auto after = back.classify(test.images);
+  ASSERT_EQ(after.size(), before.size());
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    EXPECT_EQ(after[i].type, before[i].type);
+    EXPECT_EQ(after[i].accepted, before[i].accepted);
+    for (int t = 0; t < 3; ++t) EXPECT_FLOAT_EQ(after[i].outputs[t], before[i].outputs[t]);
+  }
+  EXPECT_EQ(back.margins(), e.margins());
+  EXPECT_EQ(back.manifest_hash(), "cafe");
+  EXPECT_EQ(back.members().specs().size(), 4u);
+  EXPECT_GT(back.memory_bytes(), 0u);
+  fs::remove(file);
+}
+
+TEST(EnsembleFile, BadFilesAreRejectedWithTheirReason) {
+  const StackedEnsemble e = small_ensemble();
+  const fs::path plain = fs::temp_directory_path() / "doorsim_ensemble_plain.yml";
+  e.save(plain);
+  std::stringstream ss;
+  ss << std::ifstream(plain).rdbuf();
+  const std::string text = ss.str();
+  const auto variant = [&](const std::string& name, const std::string& from, const std::string& to) {
+    std::string t = text;
+    const auto at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) t.replace(at, from.size(), to);
+    const fs::path p = fs::temp_directory_path() / name;
+    std::ofstream(p) << t;
+    return p;
+  };
+  EXPECT_NE(error_of(fs::temp_directory_path() / "doorsim_no_such.yml.gz").find("no such ensemble file"), std::string::npos);
+  EXPECT_NE(error_of(variant("doorsim_ens_newer.yml", "format_version: 1", "format_version: 7")).find("format_version"),
+            std::string::npos);
+  EXPECT_NE(error_of(variant("doorsim_ens_feature.yml", "feature_length: 1296", "feature_length: 1000"))
+                .find("another feature configuration"),
+            std::string::npos);
+  EXPECT_NE(error_of(variant("doorsim_ens_format.yml", "doorsim.ensemble", "doorsim.model")).find("not a doorsim ensemble"),
+            std::string::npos);
+  EXPECT_NE(error_of(variant("doorsim_ens_clf.yml", "classifier: KNN-3", "classifier: NB-1")).find("unknown classifier"),
+            std::string::npos);
+  {
+    const fs::path p = fs::temp_directory_path() / "doorsim_ens_truncated.yml";
+    std::ofstream(p) << text.substr(0, text.size() / 2);
+    EXPECT_FALSE(error_of(p).empty());
+  }
+  {
+    const fs::path p = fs::temp_directory_path() / "doorsim_ens_garbage.yml.gz";
+    std::ofstream(p) << "\x1f\x8b not really gzip";
+    EXPECT_FALSE(error_of(p).empty());
+  }
+  fs::remove(plain);
+}
+
+}  // namespace
+}  // namespace doorsim::ensemble

@@ -9,6 +9,7 @@
 #include <map>
 
 #include "doorsim/core/atomic_write.h"
+#include "doorsim/core/hash.h"
 #include "doorsim/core/input_error.h"
 #include "doorsim/ensemble/cross_validation.h"
 
@@ -71,7 +72,11 @@ MemberBank MemberBank::train(const std::vector<MemberSpec>& specs, const Labelle
   tbb::parallel_for(std::size_t{0}, specs.size(), [&](std::size_t m) {
     cv::Mat y(static_cast<int>(train.types.size()), 1, CV_32S);
     for (std::size_t i = 0; i < train.types.size(); ++i) y.at<int>(static_cast<int>(i)) = train.types[i] == specs[m].type;
-    bank.models_[m] = BinaryClassifier::train(specs[m].classifier, reduced[bank.reduction_of_[m]], y, seed + m).model();
+    // The member's seed depends on what it is, not where it sits: the same member trains the same
+    // model in any set (the protocol's bank and a rebuild from its configuration agree).
+    std::uint64_t h = 0;
+    for (char ch : specs[m].id()) h = mix64(h ^ static_cast<unsigned char>(ch));
+    bank.models_[m] = BinaryClassifier::train(specs[m].classifier, reduced[bank.reduction_of_[m]], y, hash_of(seed, h)).model();
   });
   return bank;
 }

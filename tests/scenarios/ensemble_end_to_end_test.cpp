@@ -1,0 +1,87 @@
+// Dataset → grid → the ensemble protocol → an ensemble file, and rebuilding it from the
+// configuration the protocol wrote gives the same file, byte for byte.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "doorsim/core/input_error.h"
+#include "doorsim/ensemble/ensemble_protocol.h"
+#include "doorsim/scenarios/dataset.h"
+
+namespace doorsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(EnsembleEndToEnd, ProtocolThenReproducibleRebuild) {
+  const fs::path dir = fs::temp_directory_path() / "doorsim_ens_e2e";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "dataset.yaml")
+      << "seed: 12\nvariants_per_scene: 2\nviews_per_variant: {train: 8, val: 6, test: 4}\n"
+         "splits:\n  train: [oak_panel, white_office, apartment]\n  val: [hotel_room]\n  test: [narrow_pine]\n";
+  scenarios::generate_dataset(scenarios::load_dataset_config(dir / "dataset.yaml"), dir / "data", 2);
+  std::ofstream(dir / "grid.yaml") << "features: [COV]\npca: [0.85]\nclassifiers: [KNN-3, RT-7, ADA-REAL-2]\nfolds: 3\nseed: 3\n";
+  const auto grid = ensemble::run_grid(dir / "data", ensemble::load_grid((dir / "grid.yaml").string()), dir / "grid", 2);
+  ensemble::ProtocolOptions o;
+  o.selection.max_set = 2;
+  o.max_hidden_layers = 2;
+  o.folds = 3;
+  o.seed = 3;
+  const ensemble::DatasetSplits splits = ensemble::load_splits(dir / "data");
+  const auto r = ensemble::run_ensemble_protocol(splits, grid, o, dir / "out");
+  ASSERT_EQ(r.selection.size(), 3u);
+  EXPECT_EQ(r.candidates.size(), 4u);  // C-1, C-2 × 1, 2 hidden layers
+  for (const char* f : {"selection.md", "stacking.md", "evaluation.md", "ensemble.yaml", "ensemble.yml.gz"})
+    EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
+  // Better than chance on families none of its parts saw (chance macro F0.5 is about 0.33), from
+  // a few hundred images.
+  EXPECT_GT(r.evaluation.argmax.macro.f05, 0.5);
+  // The safety operating point never accepts more handles than the argmax.
+  for (int t = 1; t < 3; ++t) {
+    EXPECT_LE(r.evaluation.operating.per_type[t].tp + r.evaluation.operating.per_type[t].fp,
+              r.evaluation.argmax.per_type[t].tp + r.evaluation.argmax.per_type[t].fp);
+  }
+  // The written configuration rebuilds the same ensemble, bit for bit, twice.
+  const ensemble::EnsembleConfig c = ensemble::load_ensemble_config(dir / "out" / "ensemble.yaml");
+  EXPECT_EQ(c.members.size(), r.config.members.size());
+  ensemble::build_ensemble(splits, c, nullptr).save(dir / "a.yml.gz");
+  ensemble::build_ensemble(splits, c, nullptr).save(dir / "b.yml.gz");
+  EXPECT_TRUE(slurp(dir / "a.yml.gz") == slurp(dir / "b.yml.gz"));
+  EXPECT_TRUE(slurp(dir / "a.yml.gz") == slurp(dir / "out" / "ensemble.yml.gz"));
+  const auto loaded = ensemble::StackedEnsemble::load(dir / "a.yml.gz");
+  EXPECT_EQ(loaded.members().specs().size(), c.members.size());
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
+TEST(EnsembleConfig, BadConfigsNameTheKey) {
+  const fs::path p = fs::temp_directory_path() / "doorsim_bad_ensemble.yaml";
+  const auto error_of = [&](const std::string& text) -> std::string {
+    std::ofstream(p) << text;
+    try {
+      ensemble::load_ensemble_config(p);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(error_of("members: [T1-HOG-75-SVM-RBF, T0-HOG-75-KNN-3, T2-XXX-75-KNN-3]\n").find("members[2]"), std::string::npos);
+  EXPECT_NE(error_of("members: [T1-HOG-75-SVM-RBF, T0-HOG-75-KNN-3]\n").find("Type 2"), std::string::npos);
+  EXPECT_NE(error_of("members: [T1-HOG-75-SVM-RBF, T0-HOG-75-KNN-3, T2-COV-85-KNN-3]\nhidden_layers: 40\n").find("hidden_layers"),
+            std::string::npos);
+  EXPECT_NE(error_of("members: [T1-HOG-75-SVM-RBF, T0-HOG-75-KNN-3, T2-COV-85-KNN-3]\nlayers: 4\n").find("layers"),
+            std::string::npos);
+  fs::remove(p);
+}
+
+}  // namespace
+}  // namespace doorsim

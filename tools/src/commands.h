@@ -17,5 +17,7 @@ void add_dataset_command(CLI::App& app, Runner& run);
 void add_train_command(CLI::App& app, Runner& run);
 void add_ensemble_command(CLI::App& app, Runner& run);
 void add_classify_command(CLI::App& app, Runner& run);
+/// `run` and `merge`.
+void add_run_command(CLI::App& app, Runner& run);
 
 }  // namespace doorsim::tools

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   doorsim::tools::add_train_command(app, run);
   doorsim::tools::add_ensemble_command(app, run);
   doorsim::tools::add_classify_command(app, run);
+  doorsim::tools::add_run_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,63 @@
+#pragma once
+// Aggregating a suite's view results into per-scenario and per-suite scores, checking the gates,
+// and writing the reports: report.json (everything), junit.xml (one test case per scenario, failing
+// with the reason when a gate fails), summary.md (what a person reads first), views.csv (per view),
+// heat maps of recall and false positives over distance × yaw for sweeps, and the triage list.
+// Everything here is a function of the suite and the sorted view results only, so shards merged
+// give the same bytes as a single run.
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "doorsim/scenarios/suite.h"
+#include "doorsim/scenarios/view_result.h"
+
+namespace doorsim::scenarios {
+
+struct GateCheck {
+  std::string gate;  ///< "max_fp_rate", ...
+  double limit = 0;
+  double value = 0;  ///< what was compared with the limit (the upper bound for max_fp_rate)
+  bool pass = true;
+  std::string reason;  ///< one line: why it failed, or what it measured
+};
+
+struct GroupStats {
+  std::string name;
+  int views = 0, handles = 0, tp = 0, fp = 0, fp_views = 0, wrong_type = 0, misses = 0, unsure = 0, accepted = 0;
+  std::map<std::string, int> fp_by_hit;
+  double fp_rate = 0, fp_rate_upper95 = 0;  ///< views with a false positive / views; Clopper–Pearson
+  double recall = 0, recall_lower95 = 0, recall_upper95 = 0;
+  double wrong_type_rate = 0;  ///< wrong-type / (true positives + wrong-type)
+  double grasp_median_m = 0, grasp_p95_m = 0;
+  int side_checked = 0, side_correct = 0;
+  double side_accuracy = 0;
+  std::vector<GateCheck> gates;
+  bool pass = true;
+};
+
+struct SuiteReport {
+  std::string suite, sensor, model;
+  std::uint64_t seed = 0;
+  std::string filter;
+  std::vector<GroupStats> scenarios;  ///< in suite order (those with views)
+  GroupStats total;                   ///< all views; the suite's gates
+  bool pass = true;
+};
+
+/// `views` sorted by view index. The model string is what the report names (the suite's or the
+/// command line's, not a resolved absolute path).
+SuiteReport build_report(const SuiteSpec& suite, const std::vector<ViewResult>& views, const std::string& model,
+                         const std::string& filter);
+
+/// The command that reproduces a view: `doorsim detect --scene ... --approach ... --seed ...`.
+std::string reproduce_command(const SuiteSpec& suite, const ScenarioSpec& scenario, const ViewResult& view,
+                              const std::string& model, const std::string& out_dir);
+
+/// Writes report.json, junit.xml, summary.md, views.csv and heat maps (heatmap_<scenario>_recall.png,
+/// heatmap_<scenario>_fp.png) into `out`, atomically. Returns summary.md's text.
+std::string write_reports(const SuiteReport& report, const SuiteSpec& suite, const std::vector<ViewResult>& views,
+                          const std::filesystem::path& out);
+
+}  // namespace doorsim::scenarios

@@ -1,0 +1,47 @@
+#pragma once
+// Scoring one view of a scenario: the ensemble's accepted Type 1/2 detections matched to truth
+// handles within 5 cm. A match of the right type is a true positive; of the wrong type, a
+// wrong-type detection; an accepted detection matching no handle is a false positive — the
+// critical error — recorded with what its pixels show (a distractor's kind, wall, frame, door,
+// floor). A handle in view without a true positive is a miss; "unsure" answers are rejections.
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "doorsim/ensemble/stacked_ensemble.h"
+#include "doorsim/perception/candidate.h"
+#include "doorsim/sim/frame.h"
+
+namespace doorsim::scenarios {
+
+struct ViewResult {
+  int view = 0;  ///< index in the suite's view order
+  std::string scenario;
+  int pose = 0, repeat = 0;
+  double distance_m = 0, lateral_m = 0, yaw_deg = 0;  ///< the approach
+  double pan_deg = 0, tilt_deg = 0;                   ///< head joints used
+  std::uint64_t sensor_seed = 0;
+  int handles_in_view = 0;
+  int candidates = 0;
+  int accepted = 0;  ///< accepted Type 1/2 detections
+  int tp = 0, fp = 0, wrong_type = 0, misses = 0, unsure = 0;
+  std::vector<double> grasp_errors_m;  ///< per true positive
+  int side_checked = 0, side_correct = 0;
+  std::vector<std::string> fp_hits;  ///< per false positive: what it hit
+  std::vector<int> fp_candidates;    ///< per false positive: its candidate index
+  std::string triage;                ///< triage folder (relative to the output), empty when none
+
+  nlohmann::json to_json() const;
+  static ViewResult from_json(const nlohmann::json& j);
+};
+
+/// Whether a truth handle is in the camera's view: it projects into the image in front of the
+/// camera and the labels show a handle within a few pixels of it (not hidden behind something).
+bool handle_in_view(const sim::Frame& frame, std::size_t handle);
+
+/// Scores a view from its detection, the ensemble's decision per candidate and the frame's truth.
+ViewResult score_view(const perception::Detection& detection, const std::vector<ensemble::Decision>& decisions,
+                      const sim::Frame& frame);
+
+}  // namespace doorsim::scenarios

@@ -1,0 +1,274 @@
+#include "doorsim/scenarios/suite.h"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "doorsim/core/hash.h"
+#include "doorsim/core/input_error.h"
+#include "doorsim/core/yaml_node.h"
+#include "doorsim/scenes/catalog.h"
+
+namespace doorsim::scenarios {
+namespace fs = std::filesystem;
+
+bool Gates::any() const {
+  return max_fp_rate || min_recall || max_grasp_median_m || max_grasp_p95_m || max_wrong_type_rate || min_side_accuracy;
+}
+
+std::string HeadSpec::text() const {
+  switch (aim) {
+    case sim::HeadAim::kLookAtHandle: return "look_at_handle";
+    case sim::HeadAim::kLookAtDoorCentre: return "look_at_door";
+    case sim::HeadAim::kJoints: break;
+  }
+  return fmt::format("[{}, {}]", pan_deg, tilt_deg);
+}
+
+namespace {
+
+Gates parse_gates(const YamlNode& n, Gates g) {
+  n.allow_only({"max_fp_rate", "min_recall", "max_grasp_error_m", "max_wrong_type_rate", "min_side_accuracy"});
+  if (n.has("max_fp_rate")) g.max_fp_rate = n.number("max_fp_rate", 0, 1);
+  if (n.has("min_recall")) g.min_recall = n.number("min_recall", 0, 1);
+  if (n.has("max_wrong_type_rate")) g.max_wrong_type_rate = n.number("max_wrong_type_rate", 0, 1);
+  if (n.has("min_side_accuracy")) g.min_side_accuracy = n.number("min_side_accuracy", 0, 1);
+  if (n.has("max_grasp_error_m")) {
+    const YamlNode e = n["max_grasp_error_m"];
+    if (!e.is_map()) e.fail("expected {median: M, p95: M} in metres");
+    e.allow_only({"median", "p95"});
+    if (e.has("median")) g.max_grasp_median_m = e.number("median", 0, 1);
+    if (e.has("p95")) g.max_grasp_p95_m = e.number("p95", 0, 1);
+  }
+  return g;
+}
+
+HeadSpec parse_head(const YamlNode& n) {
+  HeadSpec h;
+  if (n.is_scalar()) {
+    const std::string s = n.raw().as<std::string>();
+    if (s == "look_at_handle") return h;
+    if (s == "look_at_door") {
+      h.aim = sim::HeadAim::kLookAtDoorCentre;
+      return h;
+    }
+    n.fail("expected look_at_handle, look_at_door or [pan_deg, tilt_deg]");
+  }
+  if (!n.is_sequence() || n.size() != 2) n.fail("expected look_at_handle, look_at_door or [pan_deg, tilt_deg]");
+  h.aim = sim::HeadAim::kJoints;
+  h.pan_deg = n.at(0).as_number(-180, 180);
+  h.tilt_deg = n.at(1).as_number(-90, 90);
+  return h;
+}
+
+// [from, to, count] → count values from `from` to `to` inclusive.
+std::vector<double> parse_axis(const YamlNode& n, double lo, double hi) {
+  if (!n.is_sequence() || (n.size() != 3 && n.size() != 1)) n.fail("expected [from, to, count] or [value]");
+  const double from = n.at(0).as_number(lo, hi);
+  if (n.size() == 1) return {from};
+  const double to = n.at(1).as_number(lo, hi);
+  const double count = n.at(2).as_number(1, 1000);
+  if (std::floor(count) != count) n.at(2).fail("expected a whole number of steps");
+  if (to < from) n.at(1).fail("the range's end is below its start");
+  if (count == 1 && to != from) n.at(2).fail("one step cannot span a range: use [value] or a count of at least 2");
+  std::vector<double> out;
+  for (int i = 0; i < static_cast<int>(count); ++i) out.push_back(count == 1 ? from : from + (to - from) * i / (count - 1));
+  return out;
+}
+
+void parse_approach(const YamlNode& n, ScenarioSpec& s) {
+  if (!n.is_map()) n.fail("expected {sweep: {...}} or {poses: [...]}");
+  n.allow_only({"sweep", "poses"});
+  if (n.has("sweep") == n.has("poses")) n.fail("give exactly one of sweep and poses");
+  s.poses.clear();
+  s.pose_yaw_deg.clear();
+  if (n.has("poses")) {
+    const YamlNode p = n["poses"];
+    if (!p.is_sequence() || p.size() == 0) p.fail("expected a list of [distance_m, lateral_m, yaw_deg]");
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const YamlNode q = p.at(i);
+      if (!q.is_sequence() || q.size() != 3) q.fail("expected [distance_m, lateral_m, yaw_deg]");
+      const double yaw_deg = q.at(2).as_number(-80, 80);
+      s.poses.push_back({q.at(0).as_number(0.3, 5.0), q.at(1).as_number(-2.0, 2.0), yaw_deg * M_PI / 180.0});
+      s.pose_yaw_deg.push_back(yaw_deg);
+    }
+    s.is_sweep = false;
+    return;
+  }
+  const YamlNode w = n["sweep"];
+  if (!w.is_map()) w.fail("expected {distance_m: [from, to, count], lateral_m: [...], yaw_deg: [...]}");
+  w.allow_only({"distance_m", "lateral_m", "yaw_deg"});
+  const auto axis = [&](const char* key, double lo, double hi, double fallback) {
+    return w.has(key) ? parse_axis(w[key], lo, hi) : std::vector<double>{fallback};
+  };
+  if (!w.has("distance_m")) w.fail_key("distance_m", "a sweep needs its distances");
+  const auto d = axis("distance_m", 0.3, 5.0, 1.0), l = axis("lateral_m", -2.0, 2.0, 0.0), y = axis("yaw_deg", -80, 80, 0.0);
+  for (double dv : d)
+    for (double yv : y)
+      for (double lv : l) {
+        s.poses.push_back({dv, lv, yv * M_PI / 180.0});
+        s.pose_yaw_deg.push_back(yv);
+      }
+  s.is_sweep = true;
+  s.sweep_distances_m = d;
+  s.sweep_yaws_deg = y;
+}
+
+struct Defaults {
+  std::optional<YamlNode> approach, head;
+  int repeats = 1;
+  Gates gates;
+};
+
+ScenarioSpec parse_scenario(const YamlNode& n, const Defaults& d, const std::string& scene_name, const SuiteSpec& suite) {
+  ScenarioSpec s;
+  if (n.has("spec")) {
+    const YamlNode spec = n["spec"];
+    if (!spec.is_map()) spec.fail("expected an inline scene spec (a map, as in scenes/catalog/*.yaml)");
+    std::stringstream text;
+    text << spec.raw();
+    s.scene = scenes::parse_scene_spec(text.str(), suite.file + ": " + spec.path());
+    s.scene_yaml = text.str();
+    s.scene_ref = "<inline>";
+  } else {
+    s.scene_ref = scene_name;
+    try {
+      s.scene = scenes::resolve_scene(scene_name);
+    } catch (const InputError& e) {
+      n.fail_key(n.has("scene") ? "scene" : "scenes", std::string("'") + scene_name + "': " + e.what());
+    }
+  }
+  s.name = n.has("name") && !n.has("scenes") ? n.string("name") : s.scene.name;
+  if (n.has("approach")) {
+    parse_approach(n["approach"], s);
+  } else if (d.approach) {
+    parse_approach(*d.approach, s);
+  } else {
+    s.poses = {{1.0, 0.0, 0.0}};
+    s.pose_yaw_deg = {0.0};
+  }
+  s.head = n.has("head") ? parse_head(n["head"]) : (d.head ? parse_head(*d.head) : HeadSpec{});
+  s.repeats = n.integer_or("repeats", d.repeats, 1, 10000);
+  s.gates = n.has("gates") ? parse_gates(n["gates"], d.gates) : d.gates;
+  return s;
+}
+
+}  // namespace
+
+SuiteSpec load_suite(const fs::path& file) {
+  const YamlNode root = YamlNode::load_file(file);
+  SuiteSpec suite;
+  suite.file = file.string();
+  {
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string t = text.str();
+    std::uint64_t h = 0;
+    for (char c : t) h = mix64(h ^ static_cast<unsigned char>(c));
+    suite.hash = fmt::format("{:016x}", h);
+  }
+  if (!root.is_map()) root.fail("expected a suite (a map with suite, seed, scenarios, ...)");
+  root.allow_only({"suite", "seed", "sensor", "model", "defaults", "gates", "scenarios", "description"});
+  suite.name = root.string_or("suite", file.stem().string());
+  suite.seed = static_cast<std::uint64_t>(root.number_or("seed", 1, 0, 9e15));
+  suite.sensor = root.string_or("sensor", suite.sensor);
+  suite.model = root.string_or("model", suite.model);
+  if (root.has("gates")) suite.gates = parse_gates(root["gates"], {});
+  Defaults d;
+  if (root.has("defaults")) {
+    const YamlNode dn = root["defaults"];
+    dn.allow_only({"approach", "head", "repeats", "gates"});
+    if (dn.has("approach")) {
+      ScenarioSpec probe;
+      parse_approach(dn["approach"], probe);  // validated once, here
+      d.approach = dn["approach"];
+    }
+    if (dn.has("head")) {
+      parse_head(dn["head"]);
+      d.head = dn["head"];
+    }
+    d.repeats = dn.integer_or("repeats", 1, 1, 10000);
+    if (dn.has("gates")) d.gates = parse_gates(dn["gates"], {});
+  }
+  const YamlNode list = root["scenarios"];
+  if (!list.is_sequence() || list.size() == 0) list.fail("expected a list of scenarios");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YamlNode n = list.at(i);
+    if (!n.is_map()) n.fail("expected a scenario (a map with scene, approach, head, repeats, gates)");
+    n.allow_only({"name", "scene", "scenes", "spec", "approach", "head", "repeats", "gates"});
+    const int given = static_cast<int>(n.has("scene")) + static_cast<int>(n.has("scenes")) + static_cast<int>(n.has("spec"));
+    if (given != 1) n.fail("give exactly one of scene, scenes and spec");
+    if (n.has("scenes")) {
+      const YamlNode names = n["scenes"];
+      if (!names.is_sequence() || names.size() == 0) names.fail("expected a list of scene names");
+      for (std::size_t k = 0; k < names.size(); ++k) {
+        if (!names.at(k).is_scalar()) names.at(k).fail("expected a scene name");
+        suite.scenarios.push_back(parse_scenario(n, d, names.at(k).raw().as<std::string>(), suite));
+      }
+    } else {
+      suite.scenarios.push_back(parse_scenario(n, d, n.has("scene") ? n.string("scene") : "", suite));
+    }
+  }
+  for (std::size_t i = 0; i < suite.scenarios.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (suite.scenarios[i].name == suite.scenarios[j].name) {
+        list.fail("two scenarios are named '" + suite.scenarios[i].name + "': give them distinct names");
+      }
+  return suite;
+}
+
+std::vector<ViewSpec> expand_views(const SuiteSpec& suite) {
+  std::vector<ViewSpec> out;
+  for (std::size_t s = 0; s < suite.scenarios.size(); ++s) {
+    const ScenarioSpec& sc = suite.scenarios[s];
+    std::uint64_t name_hash = 0;
+    for (char c : sc.name) name_hash = mix64(name_hash ^ static_cast<unsigned char>(c));
+    for (std::size_t p = 0; p < sc.poses.size(); ++p)
+      for (int r = 0; r < sc.repeats; ++r) {
+        ViewSpec v;
+        v.index = static_cast<int>(out.size());
+        v.scenario = static_cast<int>(s);
+        v.pose = static_cast<int>(p);
+        v.repeat = r;
+        // A view's seed depends on its scenario's name, pose and repeat, not on what else the
+        // suite holds: adding a scenario leaves the others' views unchanged.
+        v.sensor_seed = hash_of(suite.seed, name_hash, p, static_cast<std::uint64_t>(r));
+        out.push_back(v);
+      }
+  }
+  return out;
+}
+
+std::vector<ViewSpec> shard_views(const std::vector<ViewSpec>& views, int shard, int count) {
+  std::vector<ViewSpec> out;
+  for (const auto& v : views)
+    if (v.index % count == shard) out.push_back(v);
+  return out;
+}
+
+bool name_matches(const std::string& name, const std::string& pattern) {
+  if (pattern.empty()) return true;
+  // Iterative glob with backtracking on the last '*'.
+  std::size_t n = 0, p = 0, star = std::string::npos, mark = 0;
+  while (n < name.size()) {
+    if (p < pattern.size() && (pattern[p] == '?' || pattern[p] == name[n])) {
+      ++n, ++p;
+    } else if (p < pattern.size() && pattern[p] == '*') {
+      star = p++;
+      mark = n;
+    } else if (star != std::string::npos) {
+      p = star + 1;
+      n = ++mark;
+    } else {
+      return false;
+    }
+  }
+  while (p < pattern.size() && pattern[p] == '*') ++p;
+  return p == pattern.size();
+}
+
+}  // namespace doorsim::scenarios

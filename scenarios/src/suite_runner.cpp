@@ -1,0 +1,245 @@
+#include "doorsim/scenarios/suite_runner.h"
+
+#include <fmt/format.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
+
+#include "doorsim/core/atomic_write.h"
+#include "doorsim/core/input_error.h"
+#include "doorsim/perception/detection_io.h"
+#include "doorsim/perception/handle_detector.h"
+#include "doorsim/scenes/scene_builder.h"
+#include "doorsim/sim/frame_io.h"
+#include "doorsim/sim/scene_model.h"
+#include "doorsim/sim/sensor_profile.h"
+
+namespace doorsim::scenarios {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr int kBlock = 12;  // views per rendering context
+
+std::string shard_name(int shard, int count) { return fmt::format("shard-{}-of-{}.jsonl", shard, count); }
+
+nlohmann::json shard_header(const SuiteSpec& suite, const RunOptions& o, std::size_t views) {
+  return {{"format", "doorsim.shard/1"}, {"suite", suite.name}, {"suite_hash", suite.hash}, {"shard", o.shard},
+          {"shard_count", o.shard_count}, {"filter", o.filter}, {"model", o.model}, {"views", views}};
+}
+
+void write_triage(const fs::path& dir, const sim::Frame& frame, const perception::Detection& det,
+                  const std::vector<ensemble::Decision>& decisions, const ViewResult& r, const std::string& command,
+                  const std::string& scene_yaml) {
+  sim::write_frame(dir, frame);
+  std::vector<perception::CandidateMark> marks;
+  nlohmann::json cls = nlohmann::json::array();
+  for (std::size_t i = 0; i < decisions.size(); ++i) {
+    const auto& d = decisions[i];
+    const bool fp = std::find(r.fp_candidates.begin(), r.fp_candidates.end(), static_cast<int>(i)) != r.fp_candidates.end();
+    marks.push_back({fp ? cv::Scalar(40, 40, 255) : (d.is_handle() ? cv::Scalar(60, 220, 60) : cv::Scalar(150, 150, 150)),
+                     fp ? d.label() + " FALSE POSITIVE" : d.label()});
+    cls.push_back({{"index", i}, {"type", d.type}, {"label", d.label()}, {"accepted", d.accepted}, {"margin", d.margin},
+                   {"false_positive", fp}, {"outputs", {d.outputs[0], d.outputs[1], d.outputs[2]}}});
+  }
+  perception::write_detection(dir, *frame.cloud_C, det, frame.X_BC, false, {{"classification", cls}, {"view", r.to_json()}},
+                              &marks);
+  if (!scene_yaml.empty()) write_text_atomically(dir / "scene.yaml", scene_yaml);
+  write_text_atomically(dir / "reproduce.txt", command + "\n");
+}
+
+}  // namespace
+
+ShardOutput run_suite(const SuiteSpec& suite, const ensemble::StackedEnsemble& model, const RunOptions& o, const fs::path& out,
+                      const RunProgress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (o.shard_count < 1 || o.shard < 0 || o.shard >= o.shard_count) {
+    throw InputError("command line", "--shard", fmt::format("{}/{}", o.shard, o.shard_count), "need 0 <= I < N");
+  }
+  std::vector<ViewSpec> all;
+  for (const auto& v : expand_views(suite))
+    if (name_matches(suite.scenarios[v.scenario].name, o.filter)) all.push_back(v);
+  if (all.empty()) throw InputError(suite.file, "--filter", "'" + o.filter + "'", "no scenario of the suite matches");
+  const std::vector<ViewSpec> views = shard_views(all, o.shard, o.shard_count);
+  const sim::SensorProfile sensor = sim::load_sensor_profile(suite.sensor);
+
+  // Finished views of an earlier run of the same suite.
+  const fs::path records = out / ".views";
+  fs::create_directories(records);
+  {
+    std::ifstream in(records / "suite_hash");
+    std::string h;
+    std::getline(in, h);
+    if (h != suite.hash + o.filter + o.model) {
+      fs::remove_all(records);
+      fs::create_directories(records);
+      write_text_atomically(records / "suite_hash", suite.hash + o.filter + o.model + "\n");
+    }
+  }
+  const auto record = [&](int view) { return records / fmt::format("{:07d}.json", view); };
+  ShardOutput result;
+  std::vector<ViewResult> done_views(views.size());
+  std::vector<char> have(views.size(), 0);
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    std::ifstream in(record(views[i].index));
+    if (!in) continue;
+    try {
+      done_views[i] = ViewResult::from_json(nlohmann::json::parse(in));
+      have[i] = 1;
+      ++result.resumed;
+    } catch (const std::exception&) {
+      // a damaged record: the view runs again
+    }
+  }
+  // Blocks of views of one scenario share a rendering context.
+  std::vector<std::vector<std::size_t>> blocks;
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    if (have[i]) continue;
+    if (blocks.empty() || blocks.back().size() >= kBlock || views[blocks.back().front()].scenario != views[i].scenario) {
+      blocks.emplace_back();
+    }
+    blocks.back().push_back(i);
+  }
+  std::atomic<int> done{result.resumed};
+  const int total = static_cast<int>(views.size());
+  if (progress) progress(done, total);
+  auto robot = std::make_shared<robot_model::ReemModel>(robot_model::ReemModel::load_default());
+  const perception::HandleDetector detector;
+  std::map<int, std::shared_ptr<const sim::SceneModel>> models;
+  std::map<int, scenes::SceneTruth> truths;
+  std::mutex models_mutex;
+  const auto scene_of = [&](int s) {
+    std::lock_guard<std::mutex> lock(models_mutex);
+    auto it = models.find(s);
+    if (it == models.end()) {
+      const scenes::SceneBuild build = scenes::build_scene(suite.scenarios[s].scene);
+      it = models.emplace(s, sim::SceneModel::compile(build, robot_model::CameraIntrinsics::xtion())).first;
+    }
+    return it->second;
+  };
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::max(1, o.jobs));
+  tbb::parallel_for(std::size_t{0}, blocks.size(), [&](std::size_t b) {
+    const ScenarioSpec& sc = suite.scenarios[views[blocks[b].front()].scenario];
+    sim::FrameSource source(scene_of(views[blocks[b].front()].scenario), robot, sensor);
+    for (std::size_t i : blocks[b]) {
+      const ViewSpec& vs = views[i];
+      sim::ViewRequest req;
+      req.X_WB = robot_model::base_pose(sc.poses[vs.pose]);
+      req.aim = sc.head.aim;
+      if (sc.head.aim == sim::HeadAim::kJoints) {
+        req.joints.head_1 = sc.head.pan_deg * M_PI / 180.0;
+        req.joints.head_2 = sc.head.tilt_deg * M_PI / 180.0;
+      }
+      req.sensor_seed = vs.sensor_seed;
+      const sim::Frame frame = source.render(req);
+      const perception::Detection det = detector.detect(*frame.cloud_C, frame.X_BC, frame.intrinsics);
+      std::vector<cv::Mat> images;
+      for (const auto& c : det.candidates) images.push_back(c.shadow_image);
+      const std::vector<ensemble::Decision> decisions = model.classify(images);
+      ViewResult r = score_view(det, decisions, frame);
+      r.view = vs.index;
+      r.scenario = sc.name;
+      r.pose = vs.pose;
+      r.repeat = vs.repeat;
+      r.distance_m = sc.poses[vs.pose].distance_m;
+      r.lateral_m = sc.poses[vs.pose].lateral_m;
+      r.yaw_deg = sc.pose_yaw_deg[vs.pose];
+      r.pan_deg = frame.joints.head_1 * 180.0 / M_PI;
+      r.tilt_deg = frame.joints.head_2 * 180.0 / M_PI;
+      r.sensor_seed = vs.sensor_seed;
+      if (r.fp > 0 && o.triage) {
+        r.triage = fmt::format("triage/{}_v{:06d}", sc.name, vs.index);
+        write_triage(out / r.triage, frame, det, decisions, r, reproduce_command(suite, sc, r, o.model, r.triage),
+                     sc.scene_yaml);
+      }
+      write_text_atomically(record(vs.index), r.to_json().dump() + "\n");
+      done_views[i] = std::move(r);
+      if (progress) progress(++done, total);
+    }
+  });
+  result.views = std::move(done_views);
+  std::ostringstream shard;
+  shard << shard_header(suite, o, result.views.size()).dump() << "\n";
+  for (const auto& v : result.views) shard << v.to_json().dump() << "\n";
+  result.shard_file = out / shard_name(o.shard, o.shard_count);
+  write_text_atomically(result.shard_file, shard.str());
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+std::vector<ViewResult> merge_shards(const SuiteSpec& suite, const std::vector<fs::path>& dirs, const fs::path& out,
+                                     std::string* filter, std::string* model) {
+  std::vector<ViewResult> views;
+  std::set<int> shards_seen, view_seen;
+  int count = -1;
+  std::string the_filter, the_model;
+  std::vector<fs::path> files;
+  for (const auto& d : dirs) {
+    if (!fs::is_directory(d)) throw InputError(d.string(), "", "", "not a folder");
+    for (const auto& e : fs::directory_iterator(d)) {
+      const std::string n = e.path().filename().string();
+      if (n.rfind("shard-", 0) == 0 && e.path().extension() == ".jsonl") files.push_back(e.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw InputError(dirs.empty() ? "" : dirs[0].string(), "", "", "no shard-I-of-N.jsonl files");
+  for (const auto& f : files) {
+    std::ifstream in(f);
+    std::string line;
+    nlohmann::json h;
+    try {
+      std::getline(in, line);
+      h = nlohmann::json::parse(line);
+    } catch (const std::exception&) {
+      throw InputError(f.string(), "header", "", "not a doorsim shard file");
+    }
+    if (h.value("format", "") != "doorsim.shard/1") throw InputError(f.string(), "format", "", "not a doorsim shard file");
+    if (h.value("suite_hash", "") != suite.hash) {
+      throw InputError(f.string(), "suite_hash", h.value("suite_hash", ""), "a shard of another suite (or another version of " + suite.file + ")");
+    }
+    const int c = h.value("shard_count", -1), s = h.value("shard", -1);
+    if (count < 0) count = c, the_filter = h.value("filter", ""), the_model = h.value("model", "");
+    if (c != count) throw InputError(f.string(), "shard_count", std::to_string(c), fmt::format("other shards say {}", count));
+    if (h.value("filter", "") != the_filter || h.value("model", "") != the_model) {
+      throw InputError(f.string(), "filter/model", h.value("filter", "") + " " + h.value("model", ""), "differs from the other shards'");
+    }
+    if (!shards_seen.insert(s).second) throw InputError(f.string(), "shard", std::to_string(s), "given twice");
+    std::size_t n = 0;
+    while (std::getline(in, line)) {
+      if (line.empty()) continue;
+      ViewResult v;
+      try {
+        v = ViewResult::from_json(nlohmann::json::parse(line));
+      } catch (const std::exception&) {
+        throw InputError(f.string(), fmt::format("line {}", n + 2), "", "a damaged view record");
+      }
+      if (!view_seen.insert(v.view).second) throw InputError(f.string(), "view", std::to_string(v.view), "in two shards");
+      views.push_back(std::move(v));
+      ++n;
+    }
+    if (n != h.value("views", std::size_t{0})) {
+      throw InputError(f.string(), "views", std::to_string(n), fmt::format("the header says {}: truncated", h.value("views", 0)));
+    }
+    const fs::path triage = f.parent_path() / "triage";
+    if (fs::is_directory(triage) && fs::absolute(triage) != fs::absolute(out / "triage")) {
+      fs::create_directories(out / "triage");
+      fs::copy(triage, out / "triage", fs::copy_options::recursive | fs::copy_options::update_existing);
+    }
+  }
+  for (int s = 0; s < count; ++s)
+    if (!shards_seen.count(s)) {
+      throw InputError(dirs[0].string(), "shards", fmt::format("{} of {}", shards_seen.size(), count),
+                       fmt::format("shard {} of {} is missing", s, count));
+    }
+  std::sort(views.begin(), views.end(), [](const auto& a, const auto& b) { return a.view < b.view; });
+  if (filter) *filter = the_filter;
+  if (model) *model = the_model;
+  return views;
+}
+
+}  // namespace doorsim::scenarios

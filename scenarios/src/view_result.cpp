@@ -1,0 +1,126 @@
+#include "doorsim/scenarios/view_result.h"
+
+#include "doorsim/scenarios/truth_match.h"
+
+namespace doorsim::scenarios {
+
+nlohmann::json ViewResult::to_json() const {
+  return {{"view", view},
+          {"scenario", scenario},
+          {"pose", pose},
+          {"repeat", repeat},
+          {"distance_m", distance_m},
+          {"lateral_m", lateral_m},
+          {"yaw_deg", yaw_deg},
+          {"pan_deg", pan_deg},
+          {"tilt_deg", tilt_deg},
+          {"sensor_seed", sensor_seed},
+          {"handles_in_view", handles_in_view},
+          {"candidates", candidates},
+          {"accepted", accepted},
+          {"tp", tp},
+          {"fp", fp},
+          {"wrong_type", wrong_type},
+          {"misses", misses},
+          {"unsure", unsure},
+          {"grasp_errors_m", grasp_errors_m},
+          {"side_checked", side_checked},
+          {"side_correct", side_correct},
+          {"fp_hits", fp_hits},
+          {"fp_candidates", fp_candidates},
+          {"triage", triage}};
+}
+
+ViewResult ViewResult::from_json(const nlohmann::json& j) {
+  ViewResult r;
+  j.at("view").get_to(r.view);
+  j.at("scenario").get_to(r.scenario);
+  j.at("pose").get_to(r.pose);
+  j.at("repeat").get_to(r.repeat);
+  j.at("distance_m").get_to(r.distance_m);
+  j.at("lateral_m").get_to(r.lateral_m);
+  j.at("yaw_deg").get_to(r.yaw_deg);
+  j.at("pan_deg").get_to(r.pan_deg);
+  j.at("tilt_deg").get_to(r.tilt_deg);
+  j.at("sensor_seed").get_to(r.sensor_seed);
+  j.at("handles_in_view").get_to(r.handles_in_view);
+  j.at("candidates").get_to(r.candidates);
+  j.at("accepted").get_to(r.accepted);
+  j.at("tp").get_to(r.tp);
+  j.at("fp").get_to(r.fp);
+  j.at("wrong_type").get_to(r.wrong_type);
+  j.at("misses").get_to(r.misses);
+  j.at("unsure").get_to(r.unsure);
+  j.at("grasp_errors_m").get_to(r.grasp_errors_m);
+  j.at("side_checked").get_to(r.side_checked);
+  j.at("side_correct").get_to(r.side_correct);
+  j.at("fp_hits").get_to(r.fp_hits);
+  j.at("fp_candidates").get_to(r.fp_candidates);
+  j.at("triage").get_to(r.triage);
+  return r;
+}
+
+bool handle_in_view(const sim::Frame& frame, std::size_t h) {
+  const Eigen::Vector3d p_C = frame.X_WC.inverse() * frame.truth->handles[h].p_WG;
+  if (p_C.z() <= 0.05) return false;
+  const auto uv = frame.intrinsics.project(p_C);
+  if (!uv || !frame.intrinsics.contains(uv->x(), uv->y())) return false;
+  const int u = static_cast<int>(std::lround(uv->x())), v = static_cast<int>(std::lround(uv->y()));
+  for (int dv = -4; dv <= 4; ++dv)
+    for (int du = -4; du <= 4; ++du) {
+      const int x = u + du, y = v + dv;
+      if (x < 0 || y < 0 || x >= frame.labels.cols || y >= frame.labels.rows) continue;
+      const int cls = frame.labels.at<unsigned char>(y, x);
+      if (cls >= 10 && cls < 20) return true;  // a handle's pixels (knob, lever, pull bar)
+    }
+  return false;
+}
+
+ViewResult score_view(const perception::Detection& det, const std::vector<ensemble::Decision>& decisions,
+                      const sim::Frame& frame) {
+  ViewResult r;
+  const TruthMatch match = match_to_truth(det, frame);
+  const auto& handles = frame.truth->handles;
+  r.candidates = static_cast<int>(det.candidates.size());
+  std::vector<int> best_tp(handles.size(), -1);
+  std::vector<double> best_error(handles.size(), 1e9);
+  for (std::size_t c = 0; c < det.candidates.size() && c < decisions.size(); ++c) {
+    const ensemble::Decision& d = decisions[c];
+    if (!d.accepted) ++r.unsure;
+    if (!d.is_handle()) continue;
+    ++r.accepted;
+    const CandidateMatch& m = match.candidates[c];
+    if (m.handle < 0) {
+      ++r.fp;
+      r.fp_hits.push_back(m.hit);
+      r.fp_candidates.push_back(static_cast<int>(c));
+      continue;
+    }
+    if (d.type != handles[m.handle].type) {
+      ++r.wrong_type;
+      continue;
+    }
+    const double e = (handles[m.handle].p_WG - frame.X_WB * det.candidates[c].p_BG).norm();
+    if (e < best_error[m.handle]) best_error[m.handle] = e, best_tp[m.handle] = static_cast<int>(c);
+  }
+  for (std::size_t h = 0; h < handles.size(); ++h) {
+    // A handle found is in view whatever the label test says (recall never exceeds 1).
+    const bool in_view = best_tp[h] >= 0 || handle_in_view(frame, h);
+    if (in_view) ++r.handles_in_view;
+    if (best_tp[h] < 0) {
+      if (in_view) ++r.misses;
+      continue;
+    }
+    // A handle found counts once, however many accepted detections sit on it; further ones are
+    // neither errors nor finds.
+    ++r.tp;
+    r.grasp_errors_m.push_back(best_error[h]);
+    const auto side = det.candidates[best_tp[h]].side;
+    ++r.side_checked;
+    r.side_correct += side != perception::HandleSide::kUnknown &&
+                      ((side == perception::HandleSide::kLeft) == (handles[h].side == scenes::Side::kLeft));
+  }
+  return r;
+}
+
+}  // namespace doorsim::scenarios

@@ -1,0 +1,152 @@
+// doorsim run / doorsim merge: scenario suites through the whole chain, scored, with gates.
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+#include <mutex>
+
+#include "commands.h"
+#include "default_ensemble.h"
+#include "doorsim/core/input_error.h"
+#include "doorsim/scenarios/suite_runner.h"
+
+namespace doorsim::tools {
+namespace {
+
+// "I/N", or the GoogleTest-style GTEST_SHARD_INDEX / GTEST_TOTAL_SHARDS variables.
+void parse_shard(const std::string& text, int& shard, int& count) {
+  if (text.empty()) {
+    const char* index = std::getenv("GTEST_SHARD_INDEX");
+    const char* total = std::getenv("GTEST_TOTAL_SHARDS");
+    if (!index || !total) return;
+    try {
+      shard = std::stoi(index);
+      count = std::stoi(total);
+    } catch (const std::exception&) {
+      throw InputError("environment", "GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS", std::string(index) + "/" + total,
+                       "expected whole numbers");
+    }
+  } else {
+    const auto slash = text.find('/');
+    try {
+      if (slash == std::string::npos) throw std::invalid_argument("no slash");
+      std::size_t a = 0, b = 0;
+      shard = std::stoi(text.substr(0, slash), &a);
+      count = std::stoi(text.substr(slash + 1), &b);
+      if (a != slash || b != text.size() - slash - 1) throw std::invalid_argument("trailing text");
+    } catch (const std::exception&) {
+      throw InputError("command line", "--shard", "'" + text + "'", "expected I/N, e.g. 0/4");
+    }
+  }
+  if (count < 1 || shard < 0 || shard >= count) {
+    throw InputError("command line", "--shard", fmt::format("{}/{}", shard, count), "need 0 <= I < N");
+  }
+}
+
+int finish(const scenarios::SuiteSpec& suite, const std::vector<scenarios::ViewResult>& views, const std::string& model,
+           const std::string& filter, const std::string& out) {
+  const auto report = scenarios::build_report(suite, views, model, filter);
+  scenarios::write_reports(report, suite, views, out);
+  const auto& t = report.total;
+  std::cout << fmt::format("suite {}: {} — {} views, {} handles in view\n", report.suite, report.pass ? "PASS" : "FAIL",
+                           t.views, t.handles);
+  std::cout << fmt::format("  false positives: {} in {} views (rate {:.4f}, 95% upper bound {:.4f})\n", t.fp, t.fp_views,
+                           t.fp_rate, t.fp_rate_upper95);
+  std::cout << fmt::format("  recall {:.4f} ({}/{}), wrong type {}, unsure {}, grasp error median {:.1f} mm p95 {:.1f} mm, "
+                           "side {:.3f}\n",
+                           t.recall, t.tp, t.handles, t.wrong_type, t.unsure, t.grasp_median_m * 1e3, t.grasp_p95_m * 1e3,
+                           t.side_accuracy);
+  for (const auto& g : report.scenarios)
+    for (const auto& c : g.gates)
+      if (!c.pass) std::cout << fmt::format("  FAIL {} {}: {}\n", g.name, c.gate, c.reason);
+  for (const auto& c : t.gates)
+    if (!c.pass) std::cout << fmt::format("  FAIL suite {}: {}\n", c.gate, c.reason);
+  std::cout << fmt::format("  reports: {0}/summary.md, {0}/report.json, {0}/junit.xml, {0}/views.csv\n", out);
+  return report.pass ? 0 : 1;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, Runner& run) {
+  struct Args {
+    std::string suite, out, shard, filter, model;
+    int jobs = 2;
+    bool no_triage = false;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "run", "Run a scenario suite: render, sensor, detect, classify and score every view; gates decide the exit "
+             "status (0 all hold, 1 a gate failed, 2 bad input)");
+  cmd->add_option("suite", a->suite, "Suite YAML (scenarios/suites/smoke.yaml, safety.yaml, sweep.yaml)")->required();
+  cmd->add_option("--out", a->out, "Output folder (default: out/runs/<suite>)");
+  cmd->add_option("--jobs", a->jobs, "Worker threads (the results do not depend on it)")->capture_default_str()->check(CLI::Range(1, 64));
+  cmd->add_option("--shard", a->shard,
+                  "Run shard I of N (\"I/N\"; default from GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS); `doorsim merge` "
+                  "combines the shards' outputs");
+  cmd->add_option("--filter", a->filter, "Only scenarios whose name matches this glob (* and ?)");
+  cmd->add_option("--model", a->model, "Ensemble file (default: the suite's model; \"default\": the default ensemble)");
+  cmd->add_flag("--no-triage", a->no_triage, "Do not write triage folders for false positives");
+  cmd->callback([&run, a] {
+    run = [a] {
+      const scenarios::SuiteSpec suite = scenarios::load_suite(a->suite);
+      scenarios::RunOptions o;
+      parse_shard(a->shard, o.shard, o.shard_count);
+      o.jobs = a->jobs;
+      o.filter = a->filter;
+      o.triage = !a->no_triage;
+      o.model = a->model.empty() ? suite.model : a->model;
+      const std::string out = a->out.empty() ? "out/runs/" + suite.name : a->out;
+      const ensemble::StackedEnsemble model = load_model_or_default(o.model == "default" ? "" : o.model, true, o.jobs);
+      const bool tty = isatty(fileno(stderr));
+      std::mutex m;
+      auto last = std::chrono::steady_clock::now();
+      const auto progress = [&](int done, int total) {
+        std::lock_guard<std::mutex> lock(m);
+        const auto now = std::chrono::steady_clock::now();
+        if (tty) {
+          const int width = 40, filled = total ? width * done / total : width;
+          std::fprintf(stderr, "\r[%s%s] %d/%d views", std::string(filled, '#').c_str(),
+                       std::string(width - filled, '.').c_str(), done, total);
+          if (done == total) std::fprintf(stderr, "\n");
+        } else if (done == total || now - last > std::chrono::seconds(10)) {
+          std::fprintf(stderr, "doorsim: run: %d/%d views\n", done, total);
+          last = now;
+        }
+      };
+      const auto shard = scenarios::run_suite(suite, model, o, out, progress);
+      const int ran = static_cast<int>(shard.views.size()) - shard.resumed;
+      std::cout << fmt::format("{} views in {:.1f} s ({:.1f} views/s{})\n", shard.views.size(), shard.seconds,
+                               shard.seconds > 0 ? ran / shard.seconds : 0.0,
+                               shard.resumed ? fmt::format(", {} finished by an earlier run", shard.resumed) : "");
+      if (o.shard_count > 1) {
+        std::cout << fmt::format("shard {} of {} written to {}; combine the shards with `doorsim merge {} DIR... --out DIR`\n",
+                                 o.shard, o.shard_count, shard.shard_file.string(), a->suite);
+        return 0;
+      }
+      return finish(suite, shard.views, o.model, o.filter, out);
+    };
+  });
+
+  auto suite_file = std::make_shared<std::string>();
+  auto dirs = std::make_shared<std::vector<std::string>>();
+  auto merged_out = std::make_shared<std::string>();
+  CLI::App* merge = app.add_subcommand(
+      "merge", "Combine the shard outputs of `doorsim run --shard I/N` into the report one run would give");
+  merge->add_option("suite", *suite_file, "The suite YAML the shards ran")->required();
+  merge->add_option("dirs", *dirs, "Output folders holding shard-I-of-N.jsonl files")->required();
+  merge->add_option("--out", *merged_out, "Folder for the merged report")->required();
+  merge->callback([&run, suite_file, dirs, merged_out] {
+    run = [suite_file, dirs, merged_out] {
+      const scenarios::SuiteSpec suite = scenarios::load_suite(*suite_file);
+      std::vector<std::filesystem::path> paths(dirs->begin(), dirs->end());
+      std::string filter, model;
+      const auto views = scenarios::merge_shards(suite, paths, *merged_out, &filter, &model);
+      return finish(suite, views, model, filter, *merged_out);
+    };
+  });
+}
+
+}  // namespace doorsim::tools

@@ -9,6 +9,7 @@ function(doorsim_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE DOORSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     DOORSIM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
@@ -35,5 +36,7 @@ doorsim_test(perception_test SOURCES perception/detector_stages_test.cpp percept
   LIBS doorsim::perception LABELS quick)
 doorsim_test(ensemble_test SOURCES ensemble/features_test.cpp ensemble/classifier_test.cpp ensemble/model_file_test.cpp
   ensemble/selection_stats_test.cpp ensemble/stacked_ensemble_test.cpp LIBS doorsim::ensemble opencv_imgproc LABELS quick)
+doorsim_test(suite_test SOURCES scenarios/suite_test.cpp LIBS doorsim::scenarios opencv_imgproc LABELS quick)
+doorsim_test(suite_run_test SOURCES scenarios/suite_run_test.cpp LIBS doorsim::scenarios LABELS integration)
 doorsim_test(dataset_test SOURCES scenarios/dataset_test.cpp scenarios/train_end_to_end_test.cpp scenarios/ensemble_end_to_end_test.cpp
   LIBS doorsim::scenarios doorsim::ensemble LABELS integration)

@@ -217,6 +217,11 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
       for (std::size_t c = 0; c < det.candidates.size(); ++c) {
         const int type = match.candidates[c].type;
         const double nearest = match.candidates[c].nearest_m;
+        // A candidate whose pixels show a handle but whose grasp point is more than 5 cm from it
+        // is neither a handle nor a hard negative (it is the handle, badly located): labelling
+        // it Type 0 would teach the classifiers that handles are not handles. Left out.
+        const std::string& hit = match.candidates[c].hit;
+        if (type == 0 && (hit == "knob" || hit == "lever" || hit == "pull_bar")) continue;
         const std::string label = "type" + std::to_string(type);
         const std::string name = fmt::format("{}_v{}_{:06d}_c{}.png", t.scene, t.variant, view_index, c);
         const fs::path rel = fs::path(t.split) / label / name;

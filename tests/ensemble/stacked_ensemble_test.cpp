@@ -8,6 +8,7 @@
 
 #include "doorsim/core/input_error.h"
 #include "doorsim/ensemble/stacked_ensemble.h"
+#include "synthetic_ensemble.h"
 
 namespace doorsim::ensemble {
 namespace {
@@ -87,36 +88,8 @@ TEST(RejectOption, NeverLetsABelowThresholdAnswerThrough) {
   for (const Decision& d : decide(outputs, impossible)) EXPECT_FALSE(d.is_handle());
 }
 
-// Candidate-like images: Type 0 thin vertical bars (casing edges), Type 1 blobs, Type 2 bars.
-LabelledSet images(int n, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  LabelledSet s;
-  for (int i = 0; i < n; ++i) {
-    cv::Mat img(150, 150, CV_8UC1, cv::Scalar(0));
-    const int t = i % 3;
-    const int cx = 60 + static_cast<int>(rng() % 30), cy = 60 + static_cast<int>(rng() % 30);
-    if (t == 0) cv::rectangle(img, {cx, 0}, {cx + 6 + static_cast<int>(rng() % 8), 149}, cv::Scalar(255), cv::FILLED);
-    if (t == 1) cv::circle(img, {cx, cy}, 12 + static_cast<int>(rng() % 8), cv::Scalar(255), cv::FILLED);
-    if (t == 2) cv::rectangle(img, {cx - 40, cy - 5}, {cx + 20, cy + 5}, cv::Scalar(255), cv::FILLED);
-    s.images.push_back(img);
-    s.types.push_back(t);
-  }
-  return s;
-}
-
-StackedEnsemble small_ensemble() {
-  const LabelledSet train = images(90, 1), stack = images(60, 2);
-  std::vector<MemberSpec> specs;
-  for (int t = 0; t < 3; ++t) specs.push_back({t, FeatureKind::kCovariance, 0.85, *classifier_from_name("KNN-3")});
-  specs.push_back({1, FeatureKind::kCovariance, 0.85, *classifier_from_name("RT-7")});
-  MemberBank bank = MemberBank::train(specs, train, 7);
-  const cv::Mat scores = bank.scores(stack.images);
-  StackedEnsemble::Options o;
-  o.hidden_layers = 1;
-  o.folds = 3;
-  o.min_precision = 0.95;
-  return StackedEnsemble::assemble(std::move(bank), stack, scores, o, "cafe");
-}
+LabelledSet images(int n, std::uint64_t seed) { return testing::synthetic_images(n, seed); }
+StackedEnsemble small_ensemble() { return testing::synthetic_ensemble(); }
 
 std::string error_of(const fs::path& p) {
   try {

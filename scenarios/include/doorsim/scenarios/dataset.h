@@ -1,7 +1,8 @@
 #pragma once
 // Synthetic training data (thesis 6.2, 7.1): render catalog scenes through the sensor model from
 // poses over an approach envelope, run the detector, label every candidate from scene truth
-// (Type 1 or 2 within 5 cm of a handle of that type, Type 0 otherwise) and write its shadow image
+// (Type 1 or 2 within 5 cm of a handle of that type, Type 0 otherwise; a candidate on a handle but
+// more than 5 cm from its grasp point is left out) and write its shadow image
 // into OUT/{train,val,test}/{type0,type1,type2}/, with a manifest row per image.
 //
 // Deterministic from the config's seed whatever the thread count (every view's draws come from

@@ -24,7 +24,7 @@ target_include_directories(sim_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 doorsim_test(cli_test SOURCES tools/cli_test.cpp
   LIBS mujoco::mujoco ${PCL_LIBRARIES} opencv_imgcodecs nlohmann_json::nlohmann_json LABELS cli)
 target_include_directories(cli_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-target_compile_definitions(cli_test PRIVATE DOORSIM_EXE="$<TARGET_FILE:doorsim>")
+target_compile_definitions(cli_test PRIVATE DOORSIM_EXE="$<TARGET_FILE:doorsim>" DOORSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_test doorsim)
 add_subdirectory(bench)
 # The sensor model against the published figures (renders ~100 calibration views: not `quick`).
@@ -40,3 +40,12 @@ doorsim_test(suite_test SOURCES scenarios/suite_test.cpp LIBS doorsim::scenarios
 doorsim_test(suite_run_test SOURCES scenarios/suite_run_test.cpp LIBS doorsim::scenarios LABELS integration)
 doorsim_test(dataset_test SOURCES scenarios/dataset_test.cpp scenarios/train_end_to_end_test.cpp scenarios/ensemble_end_to_end_test.cpp
   LIBS doorsim::scenarios doorsim::ensemble LABELS integration)
+
+# The default ensemble, built once (from the default dataset) for the tests that use it, and the
+# smoke suite as a gate: CI fails when false positives appear or recall drops.
+add_test(NAME default_ensemble COMMAND doorsim ensemble --if-missing)
+set_tests_properties(default_ensemble PROPERTIES FIXTURES_SETUP default_ensemble LABELS integration TIMEOUT 900)
+add_test(NAME smoke_suite COMMAND doorsim run ${PROJECT_SOURCE_DIR}/scenarios/suites/smoke.yaml
+  --out ${CMAKE_BINARY_DIR}/smoke_suite)
+set_tests_properties(smoke_suite PROPERTIES FIXTURES_REQUIRED default_ensemble LABELS integration)
+set_tests_properties(cli_test PROPERTIES FIXTURES_REQUIRED default_ensemble)

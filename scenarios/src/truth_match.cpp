@@ -14,7 +14,7 @@ TruthMatch match_to_truth(const perception::Detection& det, const sim::Frame& fr
     const Eigen::Vector3d p_WG = frame.X_WB * c.p_BG;
     CandidateMatch m;
     for (std::size_t h = 0; h < handles.size(); ++h) {
-      const double d = (handles[h].p_WG - p_WG).norm();
+      const double d = handles[h].distance_m(p_WG);
       if (m.nearest_m < 0 || d < m.nearest_m) {
         m.nearest_m = d;
         if (d < kMatchRadiusM) {

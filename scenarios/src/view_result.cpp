@@ -100,7 +100,7 @@ ViewResult score_view(const perception::Detection& det, const std::vector<ensemb
       ++r.wrong_type;
       continue;
     }
-    const double e = (handles[m.handle].p_WG - frame.X_WB * det.candidates[c].p_BG).norm();
+    const double e = handles[m.handle].distance_m(frame.X_WB * det.candidates[c].p_BG);
     if (e < best_error[m.handle]) best_error[m.handle] = e, best_tp[m.handle] = static_cast<int>(c);
   }
   for (std::size_t h = 0; h < handles.size(); ++h) {

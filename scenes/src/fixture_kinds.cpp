@@ -75,6 +75,7 @@ FixtureGeometry pull_bar(const FixtureSpec& f) {
   }
   g.p_FG = Eigen::Vector3d(standoff, 0, 0);
   g.axis_F = Eigen::Vector3d::UnitY();
+  g.grip_half_length_m = std::max(0.0, post_y - p(f, "post_diameter") / 2);
   return g;
 }
 

@@ -235,6 +235,7 @@ SceneBuild build_scene(const SceneSpec& spec) {
       h.material = f.material;
       h.p_WG = X_WF * *fg.p_FG;
       h.axis_W = X_WF.linear() * fg.axis_F;
+      h.grip_half_length_m = fg.grip_half_length_m;
       const bool on_latch_half = along > door.width_m / 2;
       const bool hinge_left = door.hinge_side == HingeSide::kLeft;
       h.side = (on_latch_half != hinge_left) ? Side::kLeft : Side::kRight;

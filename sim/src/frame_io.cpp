@@ -73,7 +73,7 @@ nlohmann::json truth_json(const Frame& f) {
                          {"material", scenes::to_string(h.material)},
                          {"p_WG", vec(h.p_WG)},
                          {"p_CG", vec(p_CG)},
-                         {"axis_W", vec(h.axis_W)}};
+                         {"axis_W", vec(h.axis_W)}, {"grip_half_length_m", h.grip_half_length_m}};
     const auto uv = k.project(p_CG);
     if (uv && k.contains(uv->x(), uv->y())) {
       jh["pixel"] = {uv->x(), uv->y()};

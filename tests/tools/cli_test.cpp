@@ -44,11 +44,12 @@ int line_count(const std::string& s) { return static_cast<int>(std::count(s.begi
 TEST(Cli, HelpExplainsEverySubcommand) {
   const Result r = run("--help");
   EXPECT_EQ(r.status, 0);
-  for (const char* sub : {"demo", "scenes", "render", "detect", "sensor-check", "dataset", "train"}) {
+  for (const char* sub : {"demo", "scenes", "render", "detect", "sensor-check", "dataset", "train", "ensemble", "classify",
+                          "run", "merge"}) {
     EXPECT_NE(r.out.find(sub), std::string::npos) << sub;
   }
   for (const char* sub : {"demo", "scenes", "render", "scenes list", "scenes export", "detect", "sensor-check",
-                          "dataset", "train"}) {
+                          "dataset", "train", "ensemble", "classify", "run", "merge"}) {
     const Result h = run(std::string(sub) + " --help");
     EXPECT_EQ(h.status, 0) << sub;
     EXPECT_NE(h.out.find("Usage"), std::string::npos) << sub;
@@ -102,6 +103,12 @@ TEST(Cli, BadInputIsOneLineAndExitTwo) {
   const fs::path out = temp_dir("bad");
   const fs::path spec = fs::temp_directory_path() / "doorsim_cli_bad_spec.yaml";
   std::ofstream(spec) << "family: t\ndoor: {width: 0.9}\nfixtures:\n  - {kind: lever, backset: 2.0}\n";
+  const fs::path suite = fs::path(DOORSIM_SOURCE_DIR) / "scenarios" / "suites" / "smoke.yaml";
+  const fs::path bad_suite = fs::temp_directory_path() / "doorsim_cli_bad_suite.yaml";
+  std::ofstream(bad_suite) << "scenarios:\n  - scene: oak_lever_matte\n    approach: {sweep: {distance_m: [1, 1.2, 2], yaw_deg: [20, -20, 3]}}\n";
+  const fs::path bad_ensemble = fs::temp_directory_path() / "doorsim_cli_bad_ensemble.yaml";
+  std::ofstream(bad_ensemble) << "members: [T9-HOG-75-KNN-3]\n";
+  fs::create_directories(out);
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"render --scene no_such_scene --out " + out.string(), "no_such_scene"},
       {"render --scene oak_lever_matte --approach \"1 0\" --out " + out.string(), "--approach"},
@@ -112,6 +119,15 @@ TEST(Cli, BadInputIsOneLineAndExitTwo) {
       {"render --scene oak_lever_matte --bogus-option --out " + out.string(), "bogus"},
       {"scenes export no_such_scene --out " + out.string() + "/x.xml", "no_such_scene"},
       {"demo --set /nonexistent/set.yaml --out " + out.string(), "set.yaml"},
+      {"run /nonexistent/suite.yaml --out " + out.string(), "/nonexistent/suite.yaml"},
+      {"run " + suite.string() + " --shard 3/2 --out " + out.string(), "--shard"},
+      {"run " + suite.string() + " --shard two --out " + out.string(), "--shard"},
+      {"run " + suite.string() + " --filter 'zzz*' --model " + out.string() + "/none.yml.gz --out " + out.string(), "none.yml.gz"},
+      {"run " + bad_suite.string() + " --out " + out.string(), "scenarios[0].approach.sweep.yaw_deg[1]"},
+      {"merge " + suite.string() + " " + out.string() + " --out " + out.string(), "shard"},
+      {"classify --model /nonexistent/e.yml.gz x.png", "/nonexistent/e.yml.gz"},
+      {"ensemble --config " + bad_ensemble.string() + " --out " + out.string() + "/e.yml.gz", "members[0]"},
+      {"train --data /tmp --grid-results /tmp --out " + out.string(), "--grid-results"},
   };
   for (const auto& [args, needle] : cases) {
     const Result r = run(args);
@@ -234,6 +250,34 @@ TEST(Cli, DemoRendersTheDemoSet) {
   }
   EXPECT_GE(frames, 8);
   EXPECT_NE(r.out.find(out.string()), std::string::npos);
+  fs::remove_all(out);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Cli, DefaultEnsembleClassifiesCandidatesInDetect) {
+  // The default ensemble is built by the ctest fixture `default_ensemble` (doorsim ensemble).
+  const fs::path out = temp_dir("detect_model");
+  const Result r = run("detect --scene oak_lever_matte --approach \"1.0 0.05 5\" --seed 2 --model default --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::ifstream jf(out / "candidates.json");
+  const nlohmann::json j = nlohmann::json::parse(jf);
+  ASSERT_TRUE(j.contains("classification")) << j.dump(1);
+  ASSERT_EQ(j["classification"].size(), j["candidates"].size());
+  bool lever = false;
+  for (const auto& c : j["classification"]) {
+    EXPECT_EQ(c["outputs"].size(), 3u);
+    const std::string label = c["label"];
+    EXPECT_TRUE(label == "type0" || label == "type1" || label == "type2" || label == "unsure") << label;
+    lever = lever || (c["handle"].get<bool>() && c["type"].get<int>() == 2);
+  }
+  EXPECT_TRUE(lever) << r.out;  // the matte lever, head on, a metre away
+  const Result c = run("classify " + (out / "shadow_00.png").string());
+  ASSERT_EQ(c.status, 0) << c.out;
+  EXPECT_NE(c.out.find("shadow_00.png: "), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("margin"), std::string::npos) << c.out;
   fs::remove_all(out);
 }
 

@@ -13,6 +13,7 @@ void add_ensemble_command(CLI::App& app, Runner& run) {
   auto data = std::make_shared<std::string>(default_dataset_dir().string());
   auto out = std::make_shared<std::string>(ensemble::default_ensemble_path().string());
   auto jobs = std::make_shared<int>(2);
+  auto if_missing = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand(
       "ensemble", "Build a stacked ensemble from a configuration (members, hidden layers, seed): the members on "
                   "the dataset's train split, the MLP and the safety margins on val, the evaluation on test. "
@@ -23,8 +24,13 @@ void add_ensemble_command(CLI::App& app, Runner& run) {
       ->capture_default_str();
   cmd->add_option("--out", *out, "Ensemble file to write")->capture_default_str();
   cmd->add_option("--jobs", *jobs, "Worker threads (the result does not depend on it)")->capture_default_str()->check(CLI::Range(1, 64));
-  cmd->callback([&run, config, data, out, jobs] {
-    run = [config, data, out, jobs] {
+  cmd->add_flag("--if-missing", *if_missing, "Do nothing when the output file already exists");
+  cmd->callback([&run, config, data, out, jobs, if_missing] {
+    run = [config, data, out, jobs, if_missing] {
+      if (*if_missing && std::filesystem::exists(*out)) {
+        std::cout << "ensemble " << *out << " exists: kept (run without --if-missing to rebuild it)\n";
+        return 0;
+      }
       const auto ev = build_ensemble_file(*config, *data, *out, *jobs);
       std::cout << fmt::format("ensemble written to {} ({:.1f} MB)\n", *out, std::filesystem::file_size(*out) / 1e6);
       std::cout << fmt::format("  test split: F0.5 {:.3f} (argmax), {:.3f} at the safety operating point\n",

@@ -1,6 +1,7 @@
 #pragma once
 // Matching detector candidates to a rendered frame's truth: a candidate is a handle when its
-// grasp point lies within 5 cm of a truth handle's; what a candidate "hit" is the class its pixels
+// grasp point lies within 5 cm of a truth handle's grasp point (of the span between a pull bar's
+// posts: anywhere along it is a grasp); what a candidate "hit" is the class its pixels
 // mostly show (a fixture's kind when any fixture is in its box, else wall/door/frame/floor/none).
 #include <nlohmann/json.hpp>
 #include <string>

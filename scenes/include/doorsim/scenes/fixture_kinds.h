@@ -30,6 +30,9 @@ struct FixtureGeometry {
   /// and bars, the spindle direction for knobs).
   std::optional<Eigen::Vector3d> p_FG;
   Eigen::Vector3d axis_F = Eigen::Vector3d::UnitX();
+  /// Half the length of the graspable span along axis_F around p_FG (pull bars: between the
+  /// posts); 0 for a grasp point (knobs, levers).
+  double grip_half_length_m = 0.0;
 };
 
 struct ParamDef {

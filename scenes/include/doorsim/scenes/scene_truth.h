@@ -2,6 +2,7 @@
 // Scene truth: what a perfect detector would report, and what every geom in the scene is.
 // All poses and points are in the world frame W (DESIGN.md).
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,14 @@ struct HandleTruth {
   Material material = Material::kMatte;
   Eigen::Vector3d p_WG = Eigen::Vector3d::Zero();    ///< grasp point
   Eigen::Vector3d axis_W = Eigen::Vector3d::UnitX(); ///< bar direction (levers, bars); spindle (knobs)
+  /// The graspable span is p_WG ± grip_half_length_m · axis_W (pull bars, between their posts);
+  /// 0: a grasp point. A detection is on the handle when it is within 5 cm of that span.
+  double grip_half_length_m = 0.0;
+  /// Distance from a point to the graspable span, m.
+  double distance_m(const Eigen::Vector3d& p_W) const {
+    const double t = std::clamp((p_W - p_WG).dot(axis_W.normalized()), -grip_half_length_m, grip_half_length_m);
+    return (p_W - (p_WG + t * axis_W.normalized())).norm();
+  }
 };
 
 struct FixtureTruth {

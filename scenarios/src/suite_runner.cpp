@@ -24,7 +24,7 @@ namespace doorsim::scenarios {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr int kBlock = 12;  // views per rendering context
+constexpr int kBlock = 32;  // views per rendering context (each new one JIT-compiles llvmpipe shaders)
 
 std::string shard_name(int shard, int count) { return fmt::format("shard-{}-of-{}.jsonl", shard, count); }
 

@@ -1,5 +1,6 @@
 // doorsim: headless simulated-robot test harness for door-handle perception.
 #include <pcl/console/print.h>
+#include <malloc.h>
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -9,6 +10,12 @@
 #include "doorsim/core/input_error.h"
 
 int main(int argc, char** argv) {
+  // Every view allocates and frees tens of MB of frame buffers (clouds, depth, labels, projector
+  // renders). By default glibc hands such blocks back to the kernel (mmap, heap trimming) and
+  // faults them in again, zeroed, on the next view: perf showed page faults and memset at 25–30%
+  // of a `doorsim run`. Keeping them in the heap: 14–16 → 20–23 views/s on one thread.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{
       "doorsim: renders MuJoCo door scenes from REEM's head camera, for door-handle perception "
       "tests.\nRun `doorsim SUBCOMMAND --help` for each subcommand."};

@@ -1,0 +1,68 @@
+// Classifying one candidate with the default ensemble (features, normalization + PCA, binary
+// members, MLP), on one core. Target: <= 3 ms median. Run:
+//   build/tests/bench/classify_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// The default ensemble must exist (`doorsim ensemble`); without it the benchmark reports an error.
+#include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
+
+#include <filesystem>
+
+#include "doorsim/ensemble/ensemble_protocol.h"
+#include "doorsim/perception/handle_detector.h"
+#include "doorsim/robot_model/base_pose.h"
+#include "doorsim/scenes/catalog.h"
+#include "doorsim/sim/frame_source.h"
+
+namespace {
+
+using namespace doorsim;
+
+// The shadow images of a typical frame's candidates (a chrome lever with a deadbolt, a card
+// reader and a sign beside it).
+const std::vector<cv::Mat>& candidate_images() {
+  static const std::vector<cv::Mat> images = [] {
+    auto scene = sim::SceneModel::compile(scenes::build_scene(scenes::load_catalog_scene("hotel_lever_chrome")),
+                                          robot_model::CameraIntrinsics::xtion());
+    auto robot = std::make_shared<robot_model::ReemModel>(robot_model::ReemModel::load_default());
+    sim::FrameSource source(scene, robot, sim::load_sensor_profile("xtion"));
+    sim::ViewRequest view;
+    view.X_WB = robot_model::base_pose({1.1, 0.0, 0.3});
+    view.aim = sim::HeadAim::kLookAtHandle;
+    view.sensor_seed = 7;
+    const sim::Frame f = source.render(view);
+    std::vector<cv::Mat> out;
+    for (const auto& c : perception::HandleDetector().detect(*f.cloud_C, f.X_BC, f.intrinsics).candidates)
+      out.push_back(c.shadow_image);
+    return out;
+  }();
+  return images;
+}
+
+void BM_ClassifyOneCandidate(benchmark::State& state) {
+  const auto file = ensemble::default_ensemble_path();
+  if (!std::filesystem::exists(file)) {
+    state.SkipWithError("no default ensemble: run `doorsim ensemble` first");
+    return;
+  }
+  const ensemble::StackedEnsemble e = ensemble::StackedEnsemble::load(file);
+  const auto& images = candidate_images();
+  if (images.empty()) {
+    state.SkipWithError("the frame gave no candidate");
+    return;
+  }
+  tbb::global_control one_core(tbb::global_control::max_allowed_parallelism, 1);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto d = e.classify({images[i++ % images.size()]});
+    benchmark::DoNotOptimize(d.data());
+  }
+  state.counters["members"] = static_cast<double>(e.members().specs().size());
+  state.counters["memory_MB"] = e.memory_bytes() / 1e6;
+  state.counters["file_MB"] = std::filesystem::file_size(file) / 1e6;
+  state.SetLabel(file.filename().string());
+}
+BENCHMARK(BM_ClassifyOneCandidate)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <opencv2/imgcodecs.hpp>
 #include <sys/wait.h>
 
@@ -22,8 +23,8 @@ struct Result {
   std::string out;  // stdout and stderr
 };
 
-Result run(const std::string& args) {
-  const std::string cmd = std::string(DOORSIM_EXE) + " " + args + " 2>&1";
+Result run(const std::string& args, const std::string& env = "") {
+  const std::string cmd = env + std::string(DOORSIM_EXE) + " " + args + " 2>&1";
   Result r;
   FILE* pipe = popen(cmd.c_str(), "r");
   std::array<char, 4096> buf{};
@@ -279,6 +280,48 @@ TEST(Cli, DefaultEnsembleClassifiesCandidatesInDetect) {
   EXPECT_NE(c.out.find("shadow_00.png: "), std::string::npos) << c.out;
   EXPECT_NE(c.out.find("margin"), std::string::npos) << c.out;
   fs::remove_all(out);
+}
+
+}  // namespace
+
+namespace {
+
+std::string slurp_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Cli, RunShardsFromTheEnvironmentThenMerge) {
+  const fs::path dir = temp_dir("run_shards");
+  fs::create_directories(dir);
+  std::ofstream(dir / "s.yaml") << "suite: s\nseed: 4\ndefaults: {approach: {poses: [[1.0, 0, 0], [1.2, 0.1, 15]]}}\n"
+                                   "gates: {max_fp_rate: 1.0}\nscenarios:\n  - scenes: [oak_lever_matte, wall_coat_hooks]\n";
+  const std::string suite = (dir / "s.yaml").string();
+  const Result single = run("run " + suite + " --out " + (dir / "single").string());
+  ASSERT_EQ(single.status, 0) << single.out;
+  EXPECT_NE(single.out.find("suite s: PASS"), std::string::npos) << single.out;
+  for (int i = 0; i < 2; ++i) {
+    const Result r = run("run " + suite + " --out " + (dir / ("part" + std::to_string(i))).string() +
+                         " --jobs 1", "GTEST_SHARD_INDEX=" + std::to_string(i) + " GTEST_TOTAL_SHARDS=2 ");
+    ASSERT_EQ(r.status, 0) << r.out;
+    EXPECT_NE(r.out.find("shard " + std::to_string(i) + " of 2"), std::string::npos) << r.out;
+    EXPECT_TRUE(fs::exists(dir / ("part" + std::to_string(i)) / ("shard-" + std::to_string(i) + "-of-2.jsonl")));
+  }
+  const Result m = run("merge " + suite + " " + (dir / "part0").string() + " " + (dir / "part1").string() + " --out " +
+                       (dir / "merged").string());
+  ASSERT_EQ(m.status, 0) << m.out;
+  for (const char* f : {"report.json", "junit.xml", "summary.md", "views.csv"}) {
+    EXPECT_TRUE(slurp_file(dir / "single" / f) == slurp_file(dir / "merged" / f)) << f;
+  }
+  // A gate that cannot hold: exit status 1, the reason in junit.xml.
+  std::ofstream(dir / "strict.yaml") << "suite: strict\nseed: 4\ngates: {max_fp_rate: 0.001}\nscenarios:\n  - scene: wall_plain\n";
+  const Result strict = run("run " + (dir / "strict.yaml").string() + " --out " + (dir / "strict").string());
+  EXPECT_EQ(strict.status, 1) << strict.out;
+  EXPECT_NE(slurp_file(dir / "strict" / "junit.xml").find("<failure message=\"max_fp_rate"), std::string::npos);
+  EXPECT_NE(strict.out.find("2995"), std::string::npos) << strict.out;  // views a 0.1% limit needs
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -51,7 +51,7 @@ struct Classified {
   nlohmann::json json;
 };
 
-Classified classify(const ensemble::StackedEnsemble& e, const std::string& model_file, const perception::Detection& det) {
+Classified classify(const ensemble::StackedEnsemble& e, const perception::Detection& det) {
   Classified c;
   std::vector<cv::Mat> images;
   for (const auto& cand : det.candidates) images.push_back(cand.shadow_image);
@@ -66,7 +66,6 @@ Classified classify(const ensemble::StackedEnsemble& e, const std::string& model
                       {"handle", d.is_handle()}, {"margin", d.margin},
                       {"outputs", {d.outputs[0], d.outputs[1], d.outputs[2]}}});
   }
-  (void)model_file;
   return c;
 }
 
@@ -153,7 +152,7 @@ void add_detect_command(CLI::App& app, Runner& run) {
       if (!a->model.empty()) model = load_model_or_default(a->model == "default" ? "" : a->model, false, 2);
       const auto classified = [&](const perception::Detection& det) -> std::optional<Classified> {
         if (!model) return std::nullopt;
-        return classify(*model, a->model, det);
+        return classify(*model, det);
       };
 
       if (!a->cloud.empty()) {

@@ -1,5 +1,6 @@
 #include "doorsim/perception/detection_io.h"
 
+#include <algorithm>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -95,7 +96,11 @@ cv::Mat overlay_image(const CloudC& cloud, const Detection& d, bool has_colour, 
     cv::rectangle(img, box, colour, 2);
     const char side = c.side == HandleSide::kLeft ? 'L' : (c.side == HandleSide::kRight ? 'R' : '?');
     const std::string text = fmt::format("#{} {}", i, side) + (marked ? " " + (*marks)[i].text : "");
-    cv::putText(img, text, box.tl() + cv::Point(0, -4), cv::FONT_HERSHEY_SIMPLEX, 0.5,
+    // Keep the label inside the image (candidates near the right or top edge).
+    int baseline = 0;
+    const cv::Size ts = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, 0.5, 1, &baseline);
+    const cv::Point at(std::clamp(box.x, 0, std::max(0, img.cols - ts.width)), std::max(ts.height + 2, box.y - 4));
+    cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.5,
                 colour, 1);
   }
   return img;

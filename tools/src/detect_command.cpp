@@ -217,8 +217,10 @@ void add_detect_command(CLI::App& app, Runner& run) {
       print_frame_summary(std::cout, frame);
       print_detection(det, &frame.X_WB, cls ? &*cls : nullptr);
       for (const auto& m : truth["candidates"]) {
-        std::cout << fmt::format("  #{}: {} ({:.3f} m from the nearest handle)\n", m["index"].get<int>(),
-                                 m["hit"].get<std::string>(), m["distance_m"].get<double>());
+        const double d = m["distance_m"].get<double>();
+        std::cout << fmt::format("  #{}: {} ({})\n", m["index"].get<int>(), m["hit"].get<std::string>(),
+                                 d < 0 ? std::string("the scene has no handle")
+                                       : fmt::format("{:.3f} m from the nearest handle", d));
       }
       return 0;
     };

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
@@ -206,6 +207,10 @@ std::vector<ConfigResult> run_grid(const fs::path& dataset, const Grid& grid, co
         for (const auto& c : grid.classifiers) work.push_back({t, f, grid.retained_variance[p], p, c});
   std::vector<CvResult> results(work.size());
   std::vector<double> seconds(work.size(), 0.0);
+  std::mutex finished_mutex;
+  std::ostringstream finished;
+  finished << "type,feature,pca,classifier,f05_mean,f05_std,seconds\n";
+  write_text_atomically(out / "finished.csv", finished.str());
   std::atomic<int> done{0};
   for (FeatureKind f : grid.features) {
     const auto reduced = reduce_folds(features.at(f), fold, grid.folds, grid.retained_variance);
@@ -219,6 +224,15 @@ std::vector<ConfigResult> run_grid(const fs::path& dataset, const Grid& grid, co
       const auto t0 = std::chrono::steady_clock::now();
       results[mine[m]] = cross_validate(reduced[w.pca_index], y, w.clf, grid.seed);
       seconds[mine[m]] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      {
+        // What has finished so far, rewritten (atomically) as each configuration ends: an
+        // interrupted grid still shows its results and what each configuration cost.
+        std::lock_guard<std::mutex> lock(finished_mutex);
+        finished << fmt::format("{},{},{},{},{:.4f},{:.4f},{:.2f}\n", w.type, to_string(w.feature),
+                                static_cast<int>(w.pca * 100), w.clf.name(), results[mine[m]].mean.f05,
+                                results[mine[m]].stddev.f05, seconds[mine[m]]);
+        write_text_atomically(out / "finished.csv", finished.str());
+      }
       if (progress) progress(++done, static_cast<int>(work.size()));
     });
   }

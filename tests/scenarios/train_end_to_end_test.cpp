@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "doorsim/ensemble/training_run.h"
 #include "doorsim/scenarios/dataset.h"
@@ -31,7 +32,12 @@ TEST(TrainEndToEnd, SmallDatasetThenGridBeatsChance) {
     EXPECT_FALSE(r.single_class) << r.classifier.name();
     EXPECT_GT(r.mean_f05, r.type == 2 ? 0.7 : 0.85) << "type " << r.type << " " << r.classifier.name();
   }
-  for (const char* f : {"results.csv", "summary.csv", "tables.md", "misclassified.csv"}) EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
+  for (const char* f : {"results.csv", "summary.csv", "tables.md", "misclassified.csv", "finished.csv"}) EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
+  // finished.csv: a header and one row per configuration, as they finished.
+  std::ifstream finished(dir / "out" / "finished.csv");
+  int rows = 0;
+  for (std::string line; std::getline(finished, line);) rows += !line.empty();
+  EXPECT_EQ(rows, 1 + 4);
   fs::remove_all(dir);
 }
 

@@ -108,6 +108,18 @@ cv::Mat BinaryClassifier::scores(const cv::Mat& samples) const { return classifi
 
 std::size_t BinaryClassifier::memory_bytes() const { return classifier_memory_bytes(spec_.family, *model_, training_rows_); }
 
+cv::Ptr<cv::ml::StatModel> empty_classifier(ClassifierFamily family) {
+  switch (family) {
+    case ClassifierFamily::kKnn: return cv::ml::KNearest::create();
+    case ClassifierFamily::kSvmLinear:
+    case ClassifierFamily::kSvmRbf: return cv::ml::SVM::create();
+    case ClassifierFamily::kAdaDiscrete:
+    case ClassifierFamily::kAdaReal: return cv::ml::Boost::create();
+    case ClassifierFamily::kRandomTrees: return cv::ml::RTrees::create();
+  }
+  return {};
+}
+
 cv::Mat classifier_scores(ClassifierFamily family, const cv::ml::StatModel& model, const cv::Mat& samples) {
   cv::Mat out(samples.rows, 1, CV_32F);
   if (samples.rows == 0) return out;

@@ -1,5 +1,7 @@
 #include "doorsim/ensemble/features.h"
 
+#include <tbb/parallel_for.h>
+
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
@@ -45,6 +47,14 @@ int feature_length(FeatureKind kind) {
     case FeatureKind::kCannyPixels: return 100 * 100;
   }
   return 0;
+}
+
+cv::Mat feature_matrix(const std::vector<cv::Mat>& images, FeatureKind kind) {
+  cv::Mat X(static_cast<int>(images.size()), feature_length(kind), CV_32F);
+  tbb::parallel_for(std::size_t{0}, images.size(), [&](std::size_t i) {
+    extract_features(images[i], kind).copyTo(X.row(static_cast<int>(i)));
+  });
+  return X;
 }
 
 cv::Mat extract_features(const cv::Mat& image, FeatureKind kind) {

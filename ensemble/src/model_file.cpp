@@ -10,24 +10,6 @@
 namespace doorsim::ensemble {
 namespace {
 
-cv::Mat feature_rows(const std::vector<cv::Mat>& images, FeatureKind kind) {
-  cv::Mat X(static_cast<int>(images.size()), feature_length(kind), CV_32F);
-  for (std::size_t i = 0; i < images.size(); ++i) extract_features(images[i], kind).copyTo(X.row(static_cast<int>(i)));
-  return X;
-}
-
-cv::Ptr<cv::ml::StatModel> empty_model(ClassifierFamily family) {
-  switch (family) {
-    case ClassifierFamily::kKnn: return cv::ml::KNearest::create();
-    case ClassifierFamily::kSvmLinear:
-    case ClassifierFamily::kSvmRbf: return cv::ml::SVM::create();
-    case ClassifierFamily::kAdaDiscrete:
-    case ClassifierFamily::kAdaReal: return cv::ml::Boost::create();
-    case ClassifierFamily::kRandomTrees: return cv::ml::RTrees::create();
-  }
-  return {};
-}
-
 void write_all(const TrainedModel& m, cv::FileStorage& fs, const FeatureReduction& reduction,
                const cv::Ptr<cv::ml::StatModel>& model) {
   fs << "format" << "doorsim.model" << "format_version" << kModelFormatVersion << "type" << m.type()
@@ -63,7 +45,7 @@ TrainedModel TrainedModel::train(const std::vector<cv::Mat>& images, const std::
   m.feature_ = feature;
   m.spec_ = spec;
   m.manifest_hash_ = manifest_hash;
-  const cv::Mat X = feature_rows(images, feature);
+  const cv::Mat X = feature_matrix(images, feature);
   m.reduction_ = FeatureReduction::fit(X, retained_variance);
   cv::Mat y(static_cast<int>(types.size()), 1, CV_32S);
   for (std::size_t i = 0; i < types.size(); ++i) y.at<int>(static_cast<int>(i)) = types[i] == type ? 1 : 0;
@@ -72,7 +54,7 @@ TrainedModel TrainedModel::train(const std::vector<cv::Mat>& images, const std::
 }
 
 std::vector<int> TrainedModel::predict(const std::vector<cv::Mat>& images) const {
-  const cv::Mat s = classifier_scores(spec_.family, *model_, reduction_.apply(feature_rows(images, feature_)));
+  const cv::Mat s = classifier_scores(spec_.family, *model_, reduction_.apply(feature_matrix(images, feature_)));
   std::vector<int> out(images.size());
   for (std::size_t i = 0; i < images.size(); ++i) out[i] = s.at<float>(static_cast<int>(i)) > 0.0f ? 1 : 0;
   return out;
@@ -136,7 +118,7 @@ TrainedModel TrainedModel::load(const std::filesystem::path& file) {
       throw InputError(name, "reduction", std::to_string(m.reduction_.input_dim()) + " inputs",
                        "normalization does not match the feature length");
     }
-    m.model_ = empty_model(m.spec_.family);
+    m.model_ = empty_classifier(m.spec_.family);
     m.model_->read(fs["model"]);
     if (!m.model_->isTrained()) throw InputError(name, "model", "", "classifier missing or incomplete");
   } catch (const cv::Exception& e) {

@@ -14,30 +14,6 @@
 #include "doorsim/ensemble/cross_validation.h"
 
 namespace doorsim::ensemble {
-namespace {
-
-cv::Ptr<cv::ml::StatModel> empty_model(ClassifierFamily family) {
-  switch (family) {
-    case ClassifierFamily::kKnn: return cv::ml::KNearest::create();
-    case ClassifierFamily::kSvmLinear:
-    case ClassifierFamily::kSvmRbf: return cv::ml::SVM::create();
-    case ClassifierFamily::kAdaDiscrete:
-    case ClassifierFamily::kAdaReal: return cv::ml::Boost::create();
-    case ClassifierFamily::kRandomTrees: return cv::ml::RTrees::create();
-  }
-  return {};
-}
-
-cv::Mat feature_rows(const std::vector<cv::Mat>& images, FeatureKind kind) {
-  cv::Mat X(static_cast<int>(images.size()), feature_length(kind), CV_32F);
-  tbb::parallel_for(std::size_t{0}, images.size(), [&](std::size_t i) {
-    extract_features(images[i], kind).copyTo(X.row(static_cast<int>(i)));
-  });
-  return X;
-}
-
-}  // namespace
-
 std::string MemberSpec::id() const {
   return fmt::format("T{}-{}-{}-{}", type, to_string(feature), static_cast<int>(std::lround(retained_variance * 100)),
                      classifier.name());
@@ -54,7 +30,7 @@ MemberBank MemberBank::train(const std::vector<MemberSpec>& specs, const Labelle
   std::map<FeatureKind, cv::Mat> features;
   std::map<std::pair<FeatureKind, double>, int> reduction_index;
   for (const auto& s : specs) {
-    if (!features.count(s.feature)) features[s.feature] = feature_rows(train.images, s.feature);
+    if (!features.count(s.feature)) features[s.feature] = feature_matrix(train.images, s.feature);
     const auto key = std::make_pair(s.feature, s.retained_variance);
     if (!reduction_index.count(key)) {
       reduction_index[key] = static_cast<int>(bank.reductions_.size());
@@ -85,7 +61,7 @@ cv::Mat MemberBank::scores(const std::vector<cv::Mat>& images) const {
   cv::Mat out(static_cast<int>(images.size()), static_cast<int>(specs_.size()), CV_32F);
   std::map<FeatureKind, cv::Mat> features;
   for (const auto& s : specs_)
-    if (!features.count(s.feature)) features[s.feature] = feature_rows(images, s.feature);
+    if (!features.count(s.feature)) features[s.feature] = feature_matrix(images, s.feature);
   std::vector<cv::Mat> reduced(reductions_.size());
   for (std::size_t m = 0; m < specs_.size(); ++m) {
     const int r = reduction_of_[m];
@@ -170,7 +146,7 @@ MemberBank MemberBank::read(const cv::FileNode& root) {
     if (r < 0 || r >= static_cast<int>(b.reductions_.size()) || b.reductions_[r].input_dim() != length) {
       throw std::runtime_error(where + ".reduction: missing or does not fit the feature");
     }
-    auto model = empty_model(s.classifier.family);
+    auto model = empty_classifier(s.classifier.family);
     model->read(n["model"]);
     if (!model->isTrained() || model->getVarCount() != b.reductions_[r].output_dim()) {
       throw std::runtime_error(where + ".model: classifier missing, incomplete or of the wrong size");

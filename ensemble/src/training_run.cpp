@@ -181,13 +181,7 @@ std::vector<ConfigResult> run_grid(const fs::path& dataset, const Grid& grid, co
     if (images[i].empty()) throw InputError((dataset / train.files[i]).string(), "", "", "unreadable image");
   }
   std::map<FeatureKind, cv::Mat> features;
-  for (FeatureKind k : grid.features) {
-    cv::Mat X(static_cast<int>(images.size()), feature_length(k), CV_32F);
-    tbb::parallel_for(std::size_t{0}, images.size(), [&](std::size_t i) {
-      extract_features(images[i], k).copyTo(X.row(static_cast<int>(i)));
-    });
-    features[k] = X;
-  }
+  for (FeatureKind k : grid.features) features[k] = feature_matrix(images, k);
   // One fold assignment, stratified by type, for every problem; per feature, the reductions of
   // each fold are fitted once (all components) and shared by every type and classifier.
   cv::Mat types(static_cast<int>(train.types.size()), 1, CV_32S);

@@ -10,6 +10,7 @@
 
 #include "doorsim/core/atomic_write.h"
 #include "doorsim/core/image_write.h"
+#include "doorsim/core/xml_escape.h"
 #include "doorsim/scenarios/rate_stats.h"
 
 namespace doorsim::scenarios {
@@ -128,21 +129,6 @@ nlohmann::json group_json(const GroupStats& g) {
           {"side_accuracy", g.side_accuracy},
           {"gates", gates},
           {"pass", g.pass}};
-}
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
 }
 
 std::string shell_quote(const std::string& s) {

@@ -3,6 +3,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "doorsim/core/xml_escape.h"
 #include "doorsim/scenes/scene_builder.h"
 
 namespace doorsim::scenes {
@@ -40,20 +41,6 @@ std::pair<double, double> specular_shininess(Material m) {
     case Material::kChrome: return {1.0, 1.0};
   }
   return {0.2, 0.2};
-}
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
 }
 
 }  // namespace

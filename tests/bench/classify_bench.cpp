@@ -9,27 +9,16 @@
 
 #include "doorsim/ensemble/ensemble_protocol.h"
 #include "doorsim/perception/handle_detector.h"
-#include "doorsim/robot_model/base_pose.h"
-#include "doorsim/scenes/catalog.h"
-#include "doorsim/sim/frame_source.h"
+#include "typical_frame.h"
 
 namespace {
 
 using namespace doorsim;
 
-// The shadow images of a typical frame's candidates (a chrome lever with a deadbolt, a card
-// reader and a sign beside it).
 const std::vector<cv::Mat>& candidate_images() {
   static const std::vector<cv::Mat> images = [] {
-    auto scene = sim::SceneModel::compile(scenes::build_scene(scenes::load_catalog_scene("hotel_lever_chrome")),
-                                          robot_model::CameraIntrinsics::xtion());
-    auto robot = std::make_shared<robot_model::ReemModel>(robot_model::ReemModel::load_default());
-    sim::FrameSource source(scene, robot, sim::load_sensor_profile("xtion"));
-    sim::ViewRequest view;
-    view.X_WB = robot_model::base_pose({1.1, 0.0, 0.3});
-    view.aim = sim::HeadAim::kLookAtHandle;
-    view.sensor_seed = 7;
-    const sim::Frame f = source.render(view);
+    // The shadow images of the typical frame's candidates.
+    const sim::Frame& f = bench::typical_frame();
     std::vector<cv::Mat> out;
     for (const auto& c : perception::HandleDetector().detect(*f.cloud_C, f.X_BC, f.intrinsics).candidates)
       out.push_back(c.shadow_image);

@@ -4,32 +4,15 @@
 
 #include "doorsim/perception/handle_detector.h"
 #include "doorsim/perception/stages.h"
-#include "doorsim/robot_model/base_pose.h"
-#include "doorsim/scenes/catalog.h"
-#include "doorsim/sim/frame_source.h"
+#include "typical_frame.h"
 
 namespace {
 
 using namespace doorsim;
 
-// A typical sensor frame: a chrome lever, a deadbolt, a card reader and a sign, 1.1 m away.
-const sim::Frame& frame() {
-  static const sim::Frame f = [] {
-    auto scene = sim::SceneModel::compile(scenes::build_scene(scenes::load_catalog_scene("hotel_lever_chrome")),
-                                          robot_model::CameraIntrinsics::xtion());
-    auto robot = std::make_shared<robot_model::ReemModel>(robot_model::ReemModel::load_default());
-    sim::FrameSource source(scene, robot, sim::load_sensor_profile("xtion"));
-    sim::ViewRequest view;
-    view.X_WB = robot_model::base_pose({1.1, 0.0, 0.3});
-    view.aim = sim::HeadAim::kLookAtHandle;
-    view.sensor_seed = 7;
-    return source.render(view);
-  }();
-  return f;
-}
 
 void BM_DetectFull(benchmark::State& state) {
-  const sim::Frame& f = frame();
+  const sim::Frame& f = bench::typical_frame();
   const perception::HandleDetector detector;
   perception::StageTimes sum;
   for (auto _ : state) {
@@ -55,7 +38,7 @@ void BM_DetectFull(benchmark::State& state) {
 BENCHMARK(BM_DetectFull)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_HeightBand(benchmark::State& state) {
-  const sim::Frame& f = frame();
+  const sim::Frame& f = bench::typical_frame();
   for (auto _ : state) {
     auto band = perception::height_band(*f.cloud_C, f.X_BC, 0.7, 1.1);
     benchmark::DoNotOptimize(band.points_B.get());
@@ -64,7 +47,7 @@ void BM_HeightBand(benchmark::State& state) {
 BENCHMARK(BM_HeightBand)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_VoxelGrid(benchmark::State& state) {
-  const sim::Frame& f = frame();
+  const sim::Frame& f = bench::typical_frame();
   const auto band = perception::height_band(*f.cloud_C, f.X_BC, 0.7, 1.1);
   for (auto _ : state) {
     auto v = perception::voxel_downsample(*band.points_B, 0.01);
@@ -74,7 +57,7 @@ void BM_VoxelGrid(benchmark::State& state) {
 BENCHMARK(BM_VoxelGrid)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_DoorPlanes(benchmark::State& state) {
-  const sim::Frame& f = frame();
+  const sim::Frame& f = bench::typical_frame();
   const auto band = perception::height_band(*f.cloud_C, f.X_BC, 0.7, 1.1);
   const auto voxels = perception::voxel_downsample(*band.points_B, 0.01);
   const perception::DetectorParams p;

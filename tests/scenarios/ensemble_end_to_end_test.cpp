@@ -2,6 +2,8 @@
 // configuration the protocol wrote gives the same file, byte for byte.
 #include <gtest/gtest.h>
 
+#include "file_bytes.h"
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -14,13 +16,6 @@ namespace doorsim {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST(EnsembleEndToEnd, ProtocolThenReproducibleRebuild) {
   const fs::path dir = fs::temp_directory_path() / "doorsim_ens_e2e";
@@ -56,8 +51,8 @@ TEST(EnsembleEndToEnd, ProtocolThenReproducibleRebuild) {
   EXPECT_EQ(c.members.size(), r.config.members.size());
   ensemble::build_ensemble(splits, c, nullptr).save(dir / "a.yml.gz");
   ensemble::build_ensemble(splits, c, nullptr).save(dir / "b.yml.gz");
-  EXPECT_TRUE(slurp(dir / "a.yml.gz") == slurp(dir / "b.yml.gz"));
-  EXPECT_TRUE(slurp(dir / "a.yml.gz") == slurp(dir / "out" / "ensemble.yml.gz"));
+  EXPECT_TRUE(testing::file_bytes(dir / "a.yml.gz") == testing::file_bytes(dir / "b.yml.gz"));
+  EXPECT_TRUE(testing::file_bytes(dir / "a.yml.gz") == testing::file_bytes(dir / "out" / "ensemble.yml.gz"));
   const auto loaded = ensemble::StackedEnsemble::load(dir / "a.yml.gz");
   EXPECT_EQ(loaded.members().specs().size(), c.members.size());
   if (!HasFailure()) fs::remove_all(dir);

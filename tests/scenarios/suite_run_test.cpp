@@ -3,6 +3,8 @@
 // changes nothing; an interrupted run resumes.
 #include <gtest/gtest.h>
 
+#include "file_bytes.h"
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -15,13 +17,6 @@ namespace doorsim::scenarios {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 const char* kSuite = R"(
 suite: tiny
@@ -71,7 +66,7 @@ TEST(SuiteRun, ShardsMergeToTheSingleRunByteForByte) {
   for (const char* f : {"report.json", "junit.xml", "summary.md", "views.csv", "heatmap_knob_sweep_recall.png",
                         "heatmap_knob_sweep_fp.png"}) {
     ASSERT_TRUE(fs::exists(dir / "merged" / f)) << f;
-    EXPECT_TRUE(slurp(dir / "single" / f) == slurp(dir / "merged" / f)) << f;
+    EXPECT_TRUE(testing::file_bytes(dir / "single" / f) == testing::file_bytes(dir / "merged" / f)) << f;
   }
   // A missing shard, a shard of another suite: input errors naming the file.
   EXPECT_THROW(merge_shards(suite, {dir / "shard0", dir / "shard2"}, dir / "bad", nullptr, nullptr), InputError);

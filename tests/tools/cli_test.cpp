@@ -1,5 +1,7 @@
 // End-to-end tests of the doorsim command line, as a user runs it.
 #include <gtest/gtest.h>
+
+#include "file_bytes.h"
 #include <mujoco/mujoco.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_cloud.h>
@@ -286,13 +288,6 @@ TEST(Cli, DefaultEnsembleClassifiesCandidatesInDetect) {
 
 namespace {
 
-std::string slurp_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(Cli, RunShardsFromTheEnvironmentThenMerge) {
   const fs::path dir = temp_dir("run_shards");
   fs::create_directories(dir);
@@ -313,13 +308,13 @@ TEST(Cli, RunShardsFromTheEnvironmentThenMerge) {
                        (dir / "merged").string());
   ASSERT_EQ(m.status, 0) << m.out;
   for (const char* f : {"report.json", "junit.xml", "summary.md", "views.csv"}) {
-    EXPECT_TRUE(slurp_file(dir / "single" / f) == slurp_file(dir / "merged" / f)) << f;
+    EXPECT_TRUE(doorsim::testing::file_bytes(dir / "single" / f) == doorsim::testing::file_bytes(dir / "merged" / f)) << f;
   }
   // A gate that cannot hold: exit status 1, the reason in junit.xml.
   std::ofstream(dir / "strict.yaml") << "suite: strict\nseed: 4\ngates: {max_fp_rate: 0.001}\nscenarios:\n  - scene: wall_plain\n";
   const Result strict = run("run " + (dir / "strict.yaml").string() + " --out " + (dir / "strict").string());
   EXPECT_EQ(strict.status, 1) << strict.out;
-  EXPECT_NE(slurp_file(dir / "strict" / "junit.xml").find("<failure message=\"max_fp_rate"), std::string::npos);
+  EXPECT_NE(doorsim::testing::file_bytes(dir / "strict" / "junit.xml").find("<failure message=\"max_fp_rate"), std::string::npos);
   EXPECT_NE(strict.out.find("2995"), std::string::npos) << strict.out;  // views a 0.1% limit needs
   fs::remove_all(dir);
 }

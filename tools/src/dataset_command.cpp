@@ -1,13 +1,12 @@
 // doorsim dataset: synthetic training data — shadow images labelled from scene truth.
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
 #include <iostream>
-#include <mutex>
 
 #include "commands.h"
+#include "progress_bar.h"
 #include "doorsim/scenarios/dataset.h"
 
 namespace doorsim::tools {
@@ -25,23 +24,9 @@ void add_dataset_command(CLI::App& app, Runner& run) {
   cmd->callback([&run, config, out, jobs] {
     run = [config, out, jobs] {
       const scenarios::DatasetConfig c = scenarios::load_dataset_config(*config);
-      const bool tty = isatty(fileno(stderr));
-      std::mutex m;
-      auto last = std::chrono::steady_clock::now();
-      const auto progress = [&](int done, int total) {
-        std::lock_guard<std::mutex> lock(m);
-        const auto now = std::chrono::steady_clock::now();
-        if (tty) {
-          const int width = 40, filled = total ? width * done / total : width;
-          std::fprintf(stderr, "\r[%s%s] %d/%d views", std::string(filled, '#').c_str(),
-                       std::string(width - filled, '.').c_str(), done, total);
-          if (done == total) std::fprintf(stderr, "\n");
-        } else if (done == total || now - last > std::chrono::seconds(10)) {
-          std::fprintf(stderr, "doorsim: dataset: %d/%d views\n", done, total);
-          last = now;
-        }
-      };
-      const scenarios::DatasetSummary s = scenarios::generate_dataset(c, *out, *jobs, progress);
+      ProgressBar bar("dataset", "views");
+      const scenarios::DatasetSummary s =
+          scenarios::generate_dataset(c, *out, *jobs, [&](int done, int total) { bar(done, total); });
       std::cout << fmt::format("dataset in {}/: {} images from {} views ({} done by an earlier run) in {:.1f} s\n", *out,
                                s.images, s.views, s.views_resumed, s.seconds);
       std::cout << fmt::format("  {:<6} {:>7} {:>7} {:>7}\n", "split", "type0", "type1", "type2");

@@ -1,14 +1,13 @@
 // doorsim run / doorsim merge: scenario suites through the whole chain, scored, with gates.
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
-#include <mutex>
 
 #include "commands.h"
+#include "progress_bar.h"
 #include "default_ensemble.h"
 #include "doorsim/core/input_error.h"
 #include "doorsim/scenarios/suite_runner.h"
@@ -100,23 +99,8 @@ void add_run_command(CLI::App& app, Runner& run) {
       o.model = a->model.empty() ? suite.model : a->model;
       const std::string out = a->out.empty() ? "out/runs/" + suite.name : a->out;
       const ensemble::StackedEnsemble model = load_model_or_default(o.model == "default" ? "" : o.model, true, o.jobs);
-      const bool tty = isatty(fileno(stderr));
-      std::mutex m;
-      auto last = std::chrono::steady_clock::now();
-      const auto progress = [&](int done, int total) {
-        std::lock_guard<std::mutex> lock(m);
-        const auto now = std::chrono::steady_clock::now();
-        if (tty) {
-          const int width = 40, filled = total ? width * done / total : width;
-          std::fprintf(stderr, "\r[%s%s] %d/%d views", std::string(filled, '#').c_str(),
-                       std::string(width - filled, '.').c_str(), done, total);
-          if (done == total) std::fprintf(stderr, "\n");
-        } else if (done == total || now - last > std::chrono::seconds(10)) {
-          std::fprintf(stderr, "doorsim: run: %d/%d views\n", done, total);
-          last = now;
-        }
-      };
-      const auto shard = scenarios::run_suite(suite, model, o, out, progress);
+      ProgressBar bar("run", "views");
+      const auto shard = scenarios::run_suite(suite, model, o, out, [&](int done, int total) { bar(done, total); });
       const int ran = static_cast<int>(shard.views.size()) - shard.resumed;
       std::cout << fmt::format("{} views in {:.1f} s ({:.1f} views/s{})\n", shard.views.size(), shard.seconds,
                                shard.seconds > 0 ? ran / shard.seconds : 0.0,

@@ -44,6 +44,9 @@ class BinaryClassifier {
   int training_rows_ = 0;
 };
 
+/// An untrained model of the family's cv::ml class, to read a saved one into.
+cv::Ptr<cv::ml::StatModel> empty_classifier(ClassifierFamily family);
+
 /// Continuous outputs of a trained binary model, in [−1, 1] and positive exactly when the model
 /// predicts class 1: KNN 2·(share of the k neighbours voting 1) − 1; SVM tanh of the decision
 /// value; AdaBoost tanh of the weighted vote sum (Real AdaBoost's sum is half the log-odds, so

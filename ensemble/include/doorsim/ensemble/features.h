@@ -22,6 +22,8 @@ std::optional<FeatureKind> feature_from_string(const std::string& name);
 int feature_length(FeatureKind kind);
 
 cv::Mat extract_features(const cv::Mat& image, FeatureKind kind);
+/// One row of features per image (N×D CV_32F), extracted in parallel.
+cv::Mat feature_matrix(const std::vector<cv::Mat>& images, FeatureKind kind);
 
 cv::Mat hog_features(const cv::Mat& image);
 cv::Mat covariance_features(const cv::Mat& image);

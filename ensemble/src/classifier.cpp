@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "doorsim/ensemble/svm_search.h"
+
 namespace doorsim::ensemble {
 
 std::string ClassifierSpec::name() const {
@@ -59,16 +61,14 @@ BinaryClassifier BinaryClassifier::train(const ClassifierSpec& spec, const cv::M
       const bool rbf = spec.family == ClassifierFamily::kSvmRbf;
       svm->setKernel(rbf ? cv::ml::SVM::RBF : cv::ml::SVM::LINEAR);
       svm->setTermCriteria({cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 2000, 1e-4});
-      // A bounded automatic search, 3 folds: C over 10^-2 … 10^3 (linear) or 10^-1 … 10^3 (RBF);
-      // gamma 0.1/D, 1/D, 10/D for D features. The features are z-scored (and rotated by PCA),
-      // so the squared distance between two samples is about 2·D·(retained variance): gamma
-      // near 1/D is the kernel's natural scale, and a grid around it needs 3 values, not 6.
-      const double dim = std::max(1, samples.cols);
-      const cv::ml::ParamGrid c_grid = rbf ? cv::ml::ParamGrid(0.1, 1e4, 10) : cv::ml::ParamGrid(0.01, 1e4, 10);
-      const cv::ml::ParamGrid gamma_grid(0.1 / dim, 100.0 / dim, 10);
-      svm->trainAuto(data, 3, c_grid, rbf ? gamma_grid : cv::ml::ParamGrid(1, 1, 0),
-                     cv::ml::ParamGrid(0, 0, 0), cv::ml::ParamGrid(0, 0, 0), cv::ml::ParamGrid(0, 0, 0),
-                     cv::ml::ParamGrid(0, 0, 0), true);
+      // A bounded search over C and γ on 3 stratified inner folds (svm_search.h), then the model
+      // on every row with the pair chosen.
+      const SvmKernel kernel = rbf ? SvmKernel::kRbf : SvmKernel::kLinear;
+      const SvmParameters best = search_svm_parameters(kernel, samples, labels, svm_c_values(kernel),
+                                                       svm_gamma_values(kernel, samples.cols), 3, seed);
+      svm->setC(best.c);
+      if (rbf) svm->setGamma(best.gamma);
+      svm->train(data);
       c.model_ = svm;
       break;
     }

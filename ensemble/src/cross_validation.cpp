@@ -41,11 +41,20 @@ std::vector<std::vector<ReducedFold>> reduce_folds(const cv::Mat& features, cons
     bool any_pca = false;
     for (double r : retained_variances) any_pca = any_pca || r < 1.0;
     const FeatureReduction full = any_pca ? FeatureReduction::fit_all_components(Xtr) : FeatureReduction::fit(Xtr, 1.0);
+    // Each retained variance keeps the leading components: project once onto all of them, then
+    // take the leading columns.
+    cv::Mat all_train, all_validation;
     for (std::size_t p = 0; p < retained_variances.size(); ++p) {
       const FeatureReduction r = full.truncated(retained_variances[p]);
       ReducedFold& rf = out[p][f];
-      rf.train = r.apply(Xtr);
-      rf.validation = r.apply(Xva);
+      if (r.uses_pca()) {
+        if (all_train.empty()) all_train = full.apply(Xtr), all_validation = full.apply(Xva);
+        rf.train = all_train.colRange(0, r.output_dim()).clone();
+        rf.validation = all_validation.colRange(0, r.output_dim()).clone();
+      } else {
+        rf.train = r.apply(Xtr);
+        rf.validation = r.apply(Xva);
+      }
       rf.train_index = tr;
       rf.validation_index = va;
     }

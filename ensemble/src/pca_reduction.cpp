@@ -110,9 +110,20 @@ FeatureReduction FeatureReduction::fit(const cv::Mat& train, double retained_var
 cv::Mat FeatureReduction::apply(const cv::Mat& rows) const {
   if (rows.cols != mean_.cols) throw std::invalid_argument("FeatureReduction: wrong feature length");
   cv::Mat z(rows.size(), CV_32F);
-  for (int i = 0; i < rows.rows; ++i) z.row(i) = (rows.row(i) - mean_).mul(inv_std_);
+  const bool centred = pca_.mean.empty() || cv::countNonZero(pca_.mean) == 0;
+  for (int i = 0; i < rows.rows; ++i) {
+    z.row(i) = (rows.row(i) - mean_).mul(inv_std_);
+    if (use_pca_ && !centred) z.row(i) -= pca_.mean;
+  }
   if (!use_pca_) return z;
-  return pca_.project(z);
+  // The projection through Eigen, not cv::PCA::project: OpenCV's gemm goes to the system BLAS,
+  // here the reference one, 10× slower on these sizes (docs/PERFORMANCE.md).
+  using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const cv::Mat e = pca_.eigenvectors.isContinuous() ? pca_.eigenvectors : pca_.eigenvectors.clone();
+  cv::Mat out(rows.rows, e.rows, CV_32F);
+  Eigen::Map<RowMajor>(out.ptr<float>(), out.rows, out.cols).noalias() =
+      Eigen::Map<const RowMajor>(z.ptr<float>(), z.rows, z.cols) * Eigen::Map<const RowMajor>(e.ptr<float>(), e.rows, e.cols).transpose();
+  return out;
 }
 
 int FeatureReduction::output_dim() const { return use_pca_ ? pca_.eigenvectors.rows : mean_.cols; }

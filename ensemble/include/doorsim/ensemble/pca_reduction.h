@@ -25,6 +25,8 @@ class FeatureReduction {
   cv::Mat apply(const cv::Mat& rows) const;
   int input_dim() const { return mean_.cols; }
   int output_dim() const;
+  /// False for the identity rotation (normalization only).
+  bool uses_pca() const { return use_pca_; }
   double retained_variance() const { return retained_; }
 
   void write(cv::FileStorage& fs, const std::string& name) const;

@@ -1,0 +1,39 @@
+#pragma once
+// The SVMs' parameter search (the thesis used cv::ml::SVM::trainAuto): the (C, γ) pair with the
+// fewest misclassified held-out rows over stratified inner folds of the training rows.
+//
+// trainAuto evaluates every kernel value from the feature vectors, for every pair and inner fold:
+// at PCA-99/100 (1,300–2,100 values) that was 43% of the thesis grid. Every pair and inner fold
+// uses the same kernel matrix up to γ, so this search computes the rows' Gram matrix once (one
+// matrix product), and the SVMs it trains look their kernel values up in it (a cv::ml::SVM
+// custom kernel over row indices). Only the final model, trained by the caller with the chosen
+// pair and OpenCV's own kernel, touches the features again.
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <vector>
+
+namespace doorsim::ensemble {
+
+enum class SvmKernel { kLinear, kRbf };
+
+struct SvmParameters {
+  double c = 1.0;
+  double gamma = 1.0;  ///< unused for the linear kernel
+  int errors = 0;      ///< misclassified held-out rows over all inner folds, for the chosen pair
+};
+
+/// C values searched: 10^-2 … 10^3 (linear) or 10^-1 … 10^3 (RBF).
+std::vector<double> svm_c_values(SvmKernel kernel);
+/// γ values searched for `dims` features: 0.1/D, 1/D, 10/D. The features are z-scored (and rotated
+/// by PCA), so the squared distance between two rows is about 2·D·(retained variance): γ near 1/D
+/// is the kernel's natural scale. One value (1) for the linear kernel.
+std::vector<double> svm_gamma_values(SvmKernel kernel, int dims);
+
+/// `samples` N×D CV_32F, `labels` N×1 CV_32S of 0/1 with both classes present. Inner folds are
+/// stratified (deterministic from `seed`); ties go to the smaller γ, then the smaller C (the
+/// smoother model).
+SvmParameters search_svm_parameters(SvmKernel kernel, const cv::Mat& samples, const cv::Mat& labels,
+                                    const std::vector<double>& c_values, const std::vector<double>& gamma_values,
+                                    int folds, std::uint64_t seed);
+
+}  // namespace doorsim::ensemble

@@ -45,6 +45,11 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"side_min_step_m", &p.side_min_step_m, 0.002, 0.2, 1.0},
       {"image_scale_m_per_px", &p.image_scale_m_per_px, 0.0005, 0.01, 1.0},
       {"image_plane_band_m", &p.image_plane_band_m, 0.001, 0.1, 1.0},
+      {"knob_min_width_m", &p.knob_min_width_m, 0.0, 0.5, 1.0},
+      {"knob_max_width_m", &p.knob_max_width_m, 0.01, 2.0, 1.0},
+      {"lever_min_width_m", &p.lever_min_width_m, 0.0, 2.0, 1.0},
+      {"bar_min_height_m", &p.bar_min_height_m, 0.0, 2.0, 1.0},
+      {"handle_min_depth_m", &p.handle_min_depth_m, 0.0, 0.5, 1.0},
   };
   struct Integer {
     const char* key;
@@ -62,7 +67,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"side_hough_threshold", &p.side_hough_threshold, 1, 1000},
       {"image_size_px", &p.image_size_px, 16, 1024},
   };
-  std::vector<std::string> keys = {"detect_specular", "extra_images"};
+  std::vector<std::string> keys = {"detect_specular", "extra_images", "geometry_gate"};
   for (const auto& n : numbers) keys.push_back(n.key);
   for (const auto& n : integers) keys.push_back(n.key);
   root.allow_only(keys);
@@ -72,6 +77,8 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
   for (const auto& n : integers) *n.value = root.integer_or(n.key, *n.value, n.lo, n.hi);
   p.detect_specular = root.boolean_or("detect_specular", p.detect_specular);
   p.extra_images = root.boolean_or("extra_images", p.extra_images);
+  p.geometry_gate = root.boolean_or("geometry_gate", p.geometry_gate);
+  if (p.knob_max_width_m <= p.knob_min_width_m) root.fail_key("knob_max_width_m", "must exceed knob_min_width_m");
   if (p.max_height_m <= p.min_height_m) root.fail_key("max_height_m", "must exceed min_height_m");
   if (p.prism_max_height_m <= p.prism_min_height_m) root.fail_key("prism_max_height_m", "must exceed prism_min_height_m");
   if (p.cluster_max_extent_m <= p.cluster_min_extent_m) root.fail_key("cluster_max_extent_m", "must exceed cluster_min_extent_m");

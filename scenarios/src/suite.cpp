@@ -172,7 +172,21 @@ SuiteSpec load_suite(const fs::path& file) {
     suite.hash = fmt::format("{:016x}", h);
   }
   if (!root.is_map()) root.fail("expected a suite (a map with suite, seed, scenarios, ...)");
-  root.allow_only({"suite", "seed", "sensor", "model", "defaults", "gates", "scenarios", "description"});
+  root.allow_only({"suite", "seed", "sensor", "model", "detector", "defaults", "gates", "scenarios", "description"});
+  if (root.has("detector")) {
+    const std::string name = root.string_or("detector", "");
+    const fs::path params = file.parent_path() / name;
+    if (name.empty() || !fs::is_regular_file(params)) root["detector"].fail("no such detector parameters file: " + params.string());
+    suite.detector_file = params.string();
+    suite.detector = perception::load_detector_params(params);
+    // The parameters decide the results: resumed records and shards of other parameters never mix.
+    std::ifstream in(params, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::uint64_t h = 0;
+    for (char c : suite.hash + text.str()) h = mix64(h ^ static_cast<unsigned char>(c));
+    suite.hash = fmt::format("{:016x}", h);
+  }
   suite.name = root.string_or("suite", file.stem().string());
   suite.seed = static_cast<std::uint64_t>(root.number_or("seed", 1, 0, 9e15));
   suite.sensor = root.string_or("sensor", suite.sensor);

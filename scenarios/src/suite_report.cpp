@@ -222,6 +222,7 @@ std::string reproduce_command(const SuiteSpec& suite, const ScenarioSpec& sc, co
   cmd += " --approach " + shell_quote(fmt::format("{} {} {}", v.distance_m, v.lateral_m, v.yaw_deg));
   if (sc.head.aim == sim::HeadAim::kJoints) cmd += " --head " + shell_quote(fmt::format("{} {}", sc.head.pan_deg, sc.head.tilt_deg));
   if (sc.head.aim == sim::HeadAim::kLookAtDoorCentre) cmd += " --look-at-door";
+  if (!suite.detector_file.empty()) cmd += " --params " + shell_quote(suite.detector_file);
   cmd += fmt::format(" --sensor {} --seed {} --model {} --out {}", shell_quote(suite.sensor), v.sensor_seed,
                      shell_quote(model), shell_quote(out_dir + "/reproduced"));
   return cmd;

@@ -15,6 +15,7 @@
 #include "doorsim/core/input_error.h"
 #include "doorsim/perception/detection_io.h"
 #include "doorsim/perception/handle_detector.h"
+#include "doorsim/scenarios/classify_candidates.h"
 #include "doorsim/scenes/scene_builder.h"
 #include "doorsim/sim/frame_io.h"
 #include "doorsim/sim/scene_model.h"
@@ -46,6 +47,7 @@ void write_triage(const fs::path& dir, const sim::Frame& frame, const perception
                      fp ? d.label() + " FALSE POSITIVE" : d.label()});
     cls.push_back({{"index", i}, {"type", d.type}, {"label", d.label()}, {"accepted", d.accepted}, {"margin", d.margin},
                    {"false_positive", fp}, {"outputs", {d.outputs[0], d.outputs[1], d.outputs[2]}}});
+    if (!d.veto.empty()) cls.back()["veto"] = d.veto;
   }
   perception::write_detection(dir, *frame.cloud_C, det, frame.X_BC, false, {{"classification", cls}, {"view", r.to_json()}},
                               &marks);
@@ -109,7 +111,7 @@ ShardOutput run_suite(const SuiteSpec& suite, const ensemble::StackedEnsemble& m
   const int total = static_cast<int>(views.size());
   if (progress) progress(done, total);
   auto robot = std::make_shared<robot_model::ReemModel>(robot_model::ReemModel::load_default());
-  const perception::HandleDetector detector;
+  const perception::HandleDetector detector(suite.detector);
   std::map<int, std::shared_ptr<const sim::SceneModel>> models;
   std::map<int, scenes::SceneTruth> truths;
   std::mutex models_mutex;
@@ -138,9 +140,7 @@ ShardOutput run_suite(const SuiteSpec& suite, const ensemble::StackedEnsemble& m
       req.sensor_seed = vs.sensor_seed;
       const sim::Frame frame = source.render(req);
       const perception::Detection det = detector.detect(*frame.cloud_C, frame.X_BC, frame.intrinsics);
-      std::vector<cv::Mat> images;
-      for (const auto& c : det.candidates) images.push_back(c.shadow_image);
-      const std::vector<ensemble::Decision> decisions = model.classify(images);
+      const std::vector<ensemble::Decision> decisions = classify_candidates(model, det, detector.params());
       ViewResult r = score_view(det, decisions, frame);
       r.view = vs.index;
       r.scenario = sc.name;

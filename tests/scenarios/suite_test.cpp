@@ -120,6 +120,24 @@ TEST(Suite, BadSuitesNameTheFileAndKey) {
   EXPECT_NE(error_of("scenarios: []\n").find("scenarios"), std::string::npos);
   EXPECT_NE(error_of("scenarios: [{scene: wall_plain, spec: {}}]\n").find("exactly one"), std::string::npos);
   EXPECT_NE(error_of("seeds: 3\nscenarios: [{scene: wall_plain}]\n").find("seeds"), std::string::npos);
+  EXPECT_NE(error_of("detector: no_such_params.yaml\nscenarios: [{scene: wall_plain}]\n").find("detector"), std::string::npos);
+  write("doorsim_bad_params.yaml", "knob_max_width_m: -3\n");
+  EXPECT_NE(error_of("detector: doorsim_bad_params.yaml\nscenarios: [{scene: wall_plain}]\n").find("knob_max_width_m"),
+            std::string::npos);
+}
+
+TEST(Suite, NamesItsDetectorParametersAndTheyChangeItsHash) {
+  write("doorsim_params_a.yaml", "geometry_gate: false\n");
+  write("doorsim_params_b.yaml", "geometry_gate: true\n");
+  const SuiteSpec plain = load_suite(write("doorsim_suite_p0.yaml", "scenarios: [{scene: wall_plain}]\n"));
+  EXPECT_TRUE(plain.detector.geometry_gate);
+  EXPECT_TRUE(plain.detector_file.empty());
+  const SuiteSpec a = load_suite(write("doorsim_suite_p1.yaml", "detector: doorsim_params_a.yaml\nscenarios: [{scene: wall_plain}]\n"));
+  EXPECT_FALSE(a.detector.geometry_gate);
+  write("doorsim_params_a.yaml", "geometry_gate: true\n");
+  const SuiteSpec b = load_suite(write("doorsim_suite_p1.yaml", "detector: doorsim_params_a.yaml\nscenarios: [{scene: wall_plain}]\n"));
+  EXPECT_TRUE(b.detector.geometry_gate);
+  EXPECT_NE(a.hash, b.hash);  // resumed records of other parameters are not reused
 }
 
 // A frame by hand: the camera at the origin of W looking along +x (optical z = W x), two handles

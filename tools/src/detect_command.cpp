@@ -13,6 +13,7 @@
 #include "doorsim/perception/detection_io.h"
 #include "doorsim/scenes/catalog.h"
 #include "doorsim/sim/frame_io.h"
+#include "doorsim/scenarios/classify_candidates.h"
 #include "doorsim/scenarios/truth_match.h"
 #include "default_ensemble.h"
 #include "view_render.h"
@@ -51,11 +52,10 @@ struct Classified {
   nlohmann::json json;
 };
 
-Classified classify(const ensemble::StackedEnsemble& e, const perception::Detection& det) {
+Classified classify(const ensemble::StackedEnsemble& e, const perception::Detection& det,
+                    const perception::DetectorParams& params) {
   Classified c;
-  std::vector<cv::Mat> images;
-  for (const auto& cand : det.candidates) images.push_back(cand.shadow_image);
-  c.decisions = e.classify(images);
+  c.decisions = scenarios::classify_candidates(e, det, params);
   c.json = nlohmann::json::array();
   for (std::size_t i = 0; i < c.decisions.size(); ++i) {
     const auto& d = c.decisions[i];
@@ -65,6 +65,7 @@ Classified classify(const ensemble::StackedEnsemble& e, const perception::Detect
     c.json.push_back({{"index", i}, {"type", d.type}, {"label", d.label()}, {"accepted", d.accepted},
                       {"handle", d.is_handle()}, {"margin", d.margin},
                       {"outputs", {d.outputs[0], d.outputs[1], d.outputs[2]}}});
+    if (!d.veto.empty()) c.json.back()["veto"] = d.veto;
   }
   return c;
 }
@@ -152,7 +153,7 @@ void add_detect_command(CLI::App& app, Runner& run) {
       if (!a->model.empty()) model = load_model_or_default(a->model == "default" ? "" : a->model, false, 2);
       const auto classified = [&](const perception::Detection& det) -> std::optional<Classified> {
         if (!model) return std::nullopt;
-        return classify(*model, det);
+        return classify(*model, det, params);
       };
 
       if (!a->cloud.empty()) {

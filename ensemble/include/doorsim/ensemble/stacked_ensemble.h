@@ -63,6 +63,9 @@ struct Decision {
   bool accepted = true;  ///< false: a Type 1/2 answer below its margin ("unsure")
   float margin = 0;      ///< winning output minus the runner-up
   std::array<float, 3> outputs{};
+  /// Set when a check outside the ensemble (the candidate's measured geometry) turned a Type 1/2
+  /// answer into "unsure": the reason. Empty otherwise.
+  std::string veto;
   /// "type0", "type1", "type2" or "unsure".
   std::string label() const;
   /// A handle the robot may act on: an accepted Type 1 or 2.

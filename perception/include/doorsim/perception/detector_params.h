@@ -56,6 +56,21 @@ struct DetectorParams {
   double image_scale_m_per_px = 0.0025;  ///< 150 px = 37.5 cm
   double image_plane_band_m = 0.015;     ///< points this close to the plane are door (black)
   bool extra_images = false;             ///< also the depth-height and hole images
+
+  // Handle geometry (beyond the thesis): the classifier sees the shadow image alone, so a Type 1
+  // or 2 answer is accepted only for a candidate of a handle's measured size; others become
+  // "unsure" (handle_geometry.h). The fixture catalogue's ranges: knobs 3.5–8 cm across on roses
+  // of 3–9 cm, 3.3 cm or more off the door; levers 8–20 cm long (horizontal), bars 15–60 cm
+  // (vertical, clipped by the height band), both on 4–8 cm standoffs. A reflective knob's hole
+  // is larger than the knob by the sensor's dropout halo, hence 13 cm. What they catch:
+  // plane-edge slivers, coat hooks, door stops, switch plates, card readers, small reflective
+  // blobs, reflections merged into holes larger than any knob (docs/PERFORMANCE.md, safety).
+  bool geometry_gate = true;
+  double knob_min_width_m = 0.03;    ///< Type 1: the smaller in-plane side at least this
+  double knob_max_width_m = 0.13;    ///< Type 1: the larger in-plane side at most this
+  double lever_min_width_m = 0.07;   ///< Type 2: at least this wide (a lever) …
+  double bar_min_height_m = 0.12;    ///< … or at least this tall (a pull bar)
+  double handle_min_depth_m = 0.03;  ///< Type 1/2 solid candidates: their top this far off the plane
 };
 
 /// Reads parameters from YAML on top of the defaults.

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "doorsim/perception/detector_params.h"
 #include "doorsim/robot_model/base_pose.h"
 #include "doorsim/scenes/scene_spec.h"
 #include "doorsim/sim/frame_source.h"
@@ -71,6 +72,9 @@ struct SuiteSpec {
   std::uint64_t seed = 1;
   std::string sensor = "xtion";
   std::string model = "default";
+  /// `detector:` a detector parameters YAML, relative to the suite's folder (empty: the defaults).
+  std::string detector_file;
+  perception::DetectorParams detector;
   Gates gates;
   std::vector<ScenarioSpec> scenarios;
   std::string hash;  ///< of the file's text: shards of different suites never merge

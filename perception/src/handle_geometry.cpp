@@ -1,0 +1,30 @@
+#include "doorsim/perception/handle_geometry.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+namespace doorsim::perception {
+
+std::string implausible_handle_geometry(const Candidate& c, int type, const DetectorParams& p) {
+  if (!p.geometry_gate || (type != 1 && type != 2)) return {};
+  const double narrow = std::min(c.extent_m.x(), c.extent_m.y()), wide = std::max(c.extent_m.x(), c.extent_m.y());
+  const char* what = type == 1 ? "knob" : "lever/bar";
+  const auto cm = [](double m) { return m * 100.0; };
+  if (c.kind == CandidateKind::kSolid && c.extent_m.z() < p.handle_min_depth_m) {
+    return fmt::format("{}: {:.1f} cm off the door < {:.1f} cm", what, cm(c.extent_m.z()), cm(p.handle_min_depth_m));
+  }
+  if (type == 1 && narrow < p.knob_min_width_m) {
+    return fmt::format("knob: {:.1f} cm across < {:.1f} cm", cm(narrow), cm(p.knob_min_width_m));
+  }
+  if (type == 1 && wide > p.knob_max_width_m) {
+    return fmt::format("knob: {:.1f} cm across > {:.1f} cm", cm(wide), cm(p.knob_max_width_m));
+  }
+  if (type == 2 && c.extent_m.x() < p.lever_min_width_m && c.extent_m.y() < p.bar_min_height_m) {
+    return fmt::format("lever/bar: {:.1f} cm wide < {:.1f} cm and {:.1f} cm tall < {:.1f} cm", cm(c.extent_m.x()),
+                       cm(p.lever_min_width_m), cm(c.extent_m.y()), cm(p.bar_min_height_m));
+  }
+  return {};
+}
+
+}  // namespace doorsim::perception

@@ -1,0 +1,22 @@
+#pragma once
+// The decision on each detected candidate: the ensemble's answer on its shadow image, then the
+// handle-geometry check (perception/handle_geometry.h) on its measured extents. What `run`,
+// `detect --model` and the tests use, so they decide alike.
+#include <vector>
+
+#include "doorsim/ensemble/stacked_ensemble.h"
+#include "doorsim/perception/candidate.h"
+#include "doorsim/perception/detector_params.h"
+
+namespace doorsim::scenarios {
+
+std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsemble& model,
+                                                    const perception::Detection& detection,
+                                                    const perception::DetectorParams& params);
+
+/// The geometry check alone, on decisions already made: an accepted Type 1/2 answer for a
+/// candidate without a handle's size becomes "unsure", with the reason in Decision::veto.
+void apply_handle_geometry(const perception::Detection& detection, const perception::DetectorParams& params,
+                           std::vector<ensemble::Decision>& decisions);
+
+}  // namespace doorsim::scenarios

@@ -1,0 +1,82 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "doorsim/core/input_error.h"
+#include "doorsim/perception/handle_geometry.h"
+
+using namespace doorsim::perception;
+
+namespace {
+Candidate candidate(CandidateKind kind, double width_m, double height_m, double depth_m) {
+  Candidate c;
+  c.kind = kind;
+  c.extent_m = Eigen::Vector3d(width_m, height_m, depth_m);
+  return c;
+}
+}  // namespace
+
+TEST(HandleGeometry, KnobsOfTheCataloguesSizesPass) {
+  const DetectorParams p;
+  for (double d : {0.035, 0.056, 0.08}) EXPECT_EQ(implausible_handle_geometry(candidate(CandidateKind::kSolid, d, d, 0.07), 1, p), "") << d;
+  // A reflective knob's hole, with the dropout halo around it.
+  EXPECT_EQ(implausible_handle_geometry(candidate(CandidateKind::kSpecular, 0.11, 0.12, 0.0), 1, p), "");
+}
+
+TEST(HandleGeometry, WhatTheSafetySuitesFalsePositivesWereIsRejected) {
+  const DetectorParams p;
+  // Measured extents of accepted "knobs" that were not (safety suite, before the check).
+  EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSolid, 0.005, 0.098, 0.092), 1, p).find("across < 3.0 cm"),
+            std::string::npos);  // a sliver at the plane's edge
+  EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSolid, 0.023, 0.032, 0.061), 1, p), "");   // coat hook
+  EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSpecular, 0.014, 0.030, 0.0), 1, p), "");  // small blob
+  EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSpecular, 0.141, 0.099, 0.0), 1, p).find("> 13.0 cm"),
+            std::string::npos);  // a reflection merged into a hole larger than any knob
+  EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSolid, 0.077, 0.063, 0.024), 1, p).find("off the door"),
+            std::string::npos);  // a switch plate
+  // Accepted "levers/bars": a small blob, a card reader.
+  EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSpecular, 0.028, 0.013, 0.0), 2, p), "");
+  EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSolid, 0.062, 0.097, 0.040), 2, p).find("wide"),
+            std::string::npos);
+}
+
+TEST(HandleGeometry, LeversAreWideAndBarsAreTall) {
+  const DetectorParams p;
+  EXPECT_EQ(implausible_handle_geometry(candidate(CandidateKind::kSolid, 0.13, 0.03, 0.07), 2, p), "");  // lever
+  EXPECT_EQ(implausible_handle_geometry(candidate(CandidateKind::kSolid, 0.03, 0.25, 0.07), 2, p), "");  // pull bar
+  EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSolid, 0.13, 0.03, 0.02), 2, p), "");  // flat: a plate
+  // The boundaries belong to the handles.
+  EXPECT_EQ(implausible_handle_geometry(candidate(CandidateKind::kSolid, p.lever_min_width_m, 0.02, p.handle_min_depth_m), 2, p), "");
+  EXPECT_EQ(implausible_handle_geometry(candidate(CandidateKind::kSolid, p.knob_min_width_m, p.knob_max_width_m, 0.05), 1, p), "");
+}
+
+TEST(HandleGeometry, TypeZeroAndADisabledCheckAlwaysPass) {
+  DetectorParams p;
+  const Candidate sliver = candidate(CandidateKind::kSolid, 0.005, 0.098, 0.01);
+  EXPECT_EQ(implausible_handle_geometry(sliver, 0, p), "");
+  p.geometry_gate = false;
+  EXPECT_EQ(implausible_handle_geometry(sliver, 1, p), "");
+  EXPECT_EQ(implausible_handle_geometry(sliver, 2, p), "");
+}
+
+TEST(HandleGeometry, LimitsLoadFromYamlAndBadOnesAreInputErrors) {
+  const auto dir = std::filesystem::temp_directory_path() / "doorsim_handle_geometry_test";
+  std::filesystem::create_directories(dir);
+  const auto write = [&](const std::string& text) {
+    std::ofstream(dir / "p.yaml") << text;
+    return dir / "p.yaml";
+  };
+  const DetectorParams p = load_detector_params(write("geometry_gate: false\nknob_max_width_m: 0.2\nbar_min_height_m: 0.1\n"));
+  EXPECT_FALSE(p.geometry_gate);
+  EXPECT_DOUBLE_EQ(p.knob_max_width_m, 0.2);
+  EXPECT_DOUBLE_EQ(p.bar_min_height_m, 0.1);
+  try {
+    load_detector_params(write("knob_min_width_m: 0.2\nknob_max_width_m: 0.1\n"));
+    FAIL() << "accepted knob_max_width_m < knob_min_width_m";
+  } catch (const doorsim::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("knob_max_width_m"), std::string::npos);
+  }
+  EXPECT_THROW(load_detector_params(write("handle_min_depth_m: -1\n")), doorsim::InputError);
+  std::filesystem::remove_all(dir);
+}

@@ -77,10 +77,11 @@ ShardOutput run_suite(const SuiteSpec& suite, const ensemble::StackedEnsemble& m
     std::ifstream in(records / "suite_hash");
     std::string h;
     std::getline(in, h);
-    if (h != suite.hash + o.filter + o.model) {
+    const std::string key = suite.hash + o.filter + o.model + o.fingerprint;
+    if (h != key) {
       fs::remove_all(records);
       fs::create_directories(records);
-      write_text_atomically(records / "suite_hash", suite.hash + o.filter + o.model + "\n");
+      write_text_atomically(records / "suite_hash", key + "\n");
     }
   }
   const auto record = [&](int view) { return records / fmt::format("{:07d}.json", view); };

@@ -86,6 +86,11 @@ TEST(SuiteRun, ShardsMergeToTheSingleRunByteForByte) {
   const ShardOutput resumed = run_suite(suite, e, o, dir / "one_thread");
   EXPECT_EQ(resumed.resumed, 7);
   for (std::size_t i = 0; i < one.size(); ++i) EXPECT_EQ(resumed.views[i].to_json().dump(), one[i].to_json().dump()) << i;
+  // Records of another program or model file are not reused.
+  o.fingerprint = "another build";
+  const ShardOutput rebuilt = run_suite(suite, e, o, dir / "one_thread");
+  EXPECT_EQ(rebuilt.resumed, 0);
+  EXPECT_EQ(run_suite(suite, e, o, dir / "one_thread").resumed, static_cast<int>(one.size()));
   if (!HasFailure()) fs::remove_all(dir);
 }
 

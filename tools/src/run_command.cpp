@@ -4,15 +4,20 @@
 #include <cstdio>
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 #include "commands.h"
 #include "progress_bar.h"
 #include "default_ensemble.h"
+#include "doorsim/core/hash.h"
 #include "doorsim/core/input_error.h"
+#include "doorsim/ensemble/ensemble_protocol.h"
 #include "doorsim/scenarios/suite_runner.h"
 
 namespace doorsim::tools {
+namespace fs = std::filesystem;
+
 namespace {
 
 // "I/N", or the GoogleTest-style GTEST_SHARD_INDEX / GTEST_TOTAL_SHARDS variables.
@@ -52,8 +57,8 @@ int finish(const scenarios::SuiteSpec& suite, const std::vector<scenarios::ViewR
   const auto& t = report.total;
   std::cout << fmt::format("suite {}: {} — {} views, {} handles in view\n", report.suite, report.pass ? "PASS" : "FAIL",
                            t.views, t.handles);
-  std::cout << fmt::format("  false positives: {} in {} views (rate {:.4f}, 95% upper bound {:.4f})\n", t.fp, t.fp_views,
-                           t.fp_rate, t.fp_rate_upper95);
+  std::cout << fmt::format("  views with a false positive: {} of {} (rate {:.4f}, 95% upper bound {:.4f}); false positives {}\n",
+                           t.fp_views, t.views, t.fp_rate, t.fp_rate_upper95, t.fp);
   std::cout << fmt::format("  recall {:.4f} ({}/{}), wrong type {}, unsure {}, grasp error median {:.1f} mm p95 {:.1f} mm, "
                            "side {:.3f}\n",
                            t.recall, t.tp, t.handles, t.wrong_type, t.unsure, t.grasp_median_m * 1e3, t.grasp_p95_m * 1e3,
@@ -99,6 +104,9 @@ void add_run_command(CLI::App& app, Runner& run) {
       o.model = a->model.empty() ? suite.model : a->model;
       const std::string out = a->out.empty() ? "out/runs/" + suite.name : a->out;
       const ensemble::StackedEnsemble model = load_model_or_default(o.model == "default" ? "" : o.model, true, o.jobs);
+      const fs::path model_file = o.model == "default" ? ensemble::default_ensemble_path() : fs::path(o.model);
+      o.fingerprint = fmt::format("{:016x}", hash_of(file_fingerprint("/proc/self/exe"), file_fingerprint(model_file),
+                                                     file_fingerprint(suite.detector_file)));
       ProgressBar bar("run", "views");
       const auto shard = scenarios::run_suite(suite, model, o, out, [&](int done, int total) { bar(done, total); });
       const int ran = static_cast<int>(shard.views.size()) - shard.resumed;

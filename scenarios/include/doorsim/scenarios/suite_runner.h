@@ -22,6 +22,9 @@ struct RunOptions {
   int shard = 0, shard_count = 1;
   std::string filter;  ///< scenario name glob
   std::string model;   ///< what the report calls the model ("default" or the file given)
+  /// Identifies the program and model file that made the results: finished views of an earlier
+  /// run are reused only when it matches (a rebuilt doorsim or ensemble runs every view again).
+  std::string fingerprint;
   bool triage = true;  ///< write OUT/triage/<scenario>_v<view>/ for every view with a false positive
 };
 

@@ -1,0 +1,27 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "doorsim/core/hash.h"
+
+namespace fs = std::filesystem;
+
+TEST(FileFingerprint, SameBytesSameFingerprintAnyByteChangesIt) {
+  const fs::path dir = fs::temp_directory_path() / "doorsim_hash_test";
+  fs::create_directories(dir);
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name, std::ios::binary) << text;
+    return dir / name;
+  };
+  const std::string text(3 * 1024 * 1024 + 5, 'x');  // over the read buffer, not a multiple of 8
+  std::string other = text;
+  other[2 * 1024 * 1024 + 3] = 'y';
+  const auto a = doorsim::file_fingerprint(write("a", text));
+  EXPECT_EQ(a, doorsim::file_fingerprint(write("b", text)));
+  EXPECT_NE(a, doorsim::file_fingerprint(write("c", other)));
+  EXPECT_NE(a, doorsim::file_fingerprint(write("d", text + "x")));
+  EXPECT_NE(doorsim::file_fingerprint(write("e", "")), doorsim::file_fingerprint(write("f", std::string(1, '\0'))));
+  EXPECT_EQ(doorsim::file_fingerprint(dir / "missing"), 0u);
+  fs::remove_all(dir);
+}

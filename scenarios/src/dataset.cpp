@@ -43,7 +43,9 @@ std::pair<double, double> range_of(const YamlNode& n, const std::string& key, st
 }
 
 // A variant of the scene: door width, colours, handle heights, backsets, sizes and finishes
-// jittered within the family; the casing and the leaf's recess vary with the installation. Variant 0 is the catalog scene; a jitter that no longer fits falls back to it.
+// jittered within the family, look-alike distractors in every finish; the casing and the leaf's
+// recess vary with the installation. Variant 0 is the catalog scene; a jitter that no longer fits
+// falls back to it.
 scenes::SceneBuild scene_variant(const scenes::SceneSpec& base, int variant, std::uint64_t seed) {
   if (variant == 0) return scenes::build_scene(base);
   std::mt19937_64 rng(seed);
@@ -57,15 +59,24 @@ scenes::SceneBuild scene_variant(const scenes::SceneSpec& base, int variant, std
     s.door.recess_m = std::clamp(s.door.recess_m + uniform(rng, -0.015, 0.015), 0.0, 0.06);
     s.frame.width_m = rng() % 3 == 0 ? 0.0 : uniform(rng, 0.05, 0.09);
   }
+  static const scenes::Material kFinishes[] = {scenes::Material::kMatte, scenes::Material::kPainted,
+                                               scenes::Material::kBrushed, scenes::Material::kChrome};
   for (auto& f : s.fixtures) {
+    // Look-alike distractors, too, come in every finish and in sizes within ±15%: a reflective
+    // deadbolt leaves a reflective knob's hole, the hard negative the training families lacked.
+    const bool look_alike = f.kind == "deadbolt_thumbturn" || f.kind == "key_cylinder" || f.kind == "coat_hook" ||
+                            f.kind == "door_stop";
+    if (look_alike) {
+      f.material = kFinishes[rng() % 4];
+      for (auto& [name, value] : f.params) value *= uniform(rng, 0.85, 1.15);
+      continue;
+    }
     const bool handle = f.kind == "knob" || f.kind == "lever" || f.kind == "pull_bar";
     if (handle) {
       f.height_m = std::clamp(f.height_m + uniform(rng, -0.04, 0.04), 0.85, 1.10);
       if (!std::isnan(f.backset_m)) f.backset_m = std::max(0.05, f.backset_m + uniform(rng, -0.01, 0.01));
       // A handle design comes in several finishes and sizes: any material, sizes within ±15%
       // (so each material is seen on every handle type, not only where the catalog puts it).
-      static const scenes::Material kFinishes[] = {scenes::Material::kMatte, scenes::Material::kPainted,
-                                                   scenes::Material::kBrushed, scenes::Material::kChrome};
       f.material = kFinishes[rng() % 4];
       for (auto& [name, value] : f.params) value *= uniform(rng, 0.85, 1.15);
     }

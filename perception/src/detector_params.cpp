@@ -47,6 +47,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"image_plane_band_m", &p.image_plane_band_m, 0.001, 0.1, 1.0},
       {"knob_min_width_m", &p.knob_min_width_m, 0.0, 0.5, 1.0},
       {"knob_max_width_m", &p.knob_max_width_m, 0.01, 2.0, 1.0},
+      {"specular_knob_min_length_m", &p.specular_knob_min_length_m, 0.0, 2.0, 1.0},
       {"lever_min_width_m", &p.lever_min_width_m, 0.0, 2.0, 1.0},
       {"bar_min_height_m", &p.bar_min_height_m, 0.0, 2.0, 1.0},
       {"handle_min_depth_m", &p.handle_min_depth_m, 0.0, 0.5, 1.0},

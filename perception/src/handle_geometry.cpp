@@ -20,6 +20,10 @@ std::string implausible_handle_geometry(const Candidate& c, int type, const Dete
   if (type == 1 && wide > p.knob_max_width_m) {
     return fmt::format("knob: {:.1f} cm across > {:.1f} cm", cm(wide), cm(p.knob_max_width_m));
   }
+  if (type == 1 && c.kind == CandidateKind::kSpecular && wide < p.specular_knob_min_length_m) {
+    return fmt::format("knob: a hole {:.1f} cm long < {:.1f} cm (a flat reflective fitting, not a knob)", cm(wide),
+                       cm(p.specular_knob_min_length_m));
+  }
   if (type == 2 && c.extent_m.x() < p.lever_min_width_m && c.extent_m.y() < p.bar_min_height_m) {
     return fmt::format("lever/bar: {:.1f} cm wide < {:.1f} cm and {:.1f} cm tall < {:.1f} cm", cm(c.extent_m.x()),
                        cm(p.lever_min_width_m), cm(c.extent_m.y()), cm(p.bar_min_height_m));

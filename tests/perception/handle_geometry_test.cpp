@@ -20,8 +20,9 @@ Candidate candidate(CandidateKind kind, double width_m, double height_m, double 
 TEST(HandleGeometry, KnobsOfTheCataloguesSizesPass) {
   const DetectorParams p;
   for (double d : {0.035, 0.056, 0.08}) EXPECT_EQ(implausible_handle_geometry(candidate(CandidateKind::kSolid, d, d, 0.07), 1, p), "") << d;
-  // A reflective knob's hole, with the dropout halo around it.
-  EXPECT_EQ(implausible_handle_geometry(candidate(CandidateKind::kSpecular, 0.11, 0.12, 0.0), 1, p), "");
+  // Reflective knobs' holes, measured over 0.7–1.5 m and ±40° (7.9 × 9.4 cm … 9.9 × 12.5 cm).
+  EXPECT_EQ(implausible_handle_geometry(candidate(CandidateKind::kSpecular, 0.099, 0.125, 0.0), 1, p), "");
+  EXPECT_EQ(implausible_handle_geometry(candidate(CandidateKind::kSpecular, 0.079, 0.094, 0.0), 1, p), "");
 }
 
 TEST(HandleGeometry, WhatTheSafetySuitesFalsePositivesWereIsRejected) {
@@ -35,6 +36,11 @@ TEST(HandleGeometry, WhatTheSafetySuitesFalsePositivesWereIsRejected) {
             std::string::npos);  // a reflection merged into a hole larger than any knob
   EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSolid, 0.077, 0.063, 0.024), 1, p).find("off the door"),
             std::string::npos);  // a switch plate
+  // Deadbolts: a reflective one's hole (flat: no parallax stretch), a solid one's thumbturn.
+  EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSpecular, 0.063, 0.067, 0.0), 1, p).find("hole"),
+            std::string::npos);
+  EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSolid, 0.054, 0.054, 0.039), 1, p).find("off the door"),
+            std::string::npos);
   // Accepted "levers/bars": a small blob, a card reader.
   EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSpecular, 0.028, 0.013, 0.0), 2, p), "");
   EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSolid, 0.062, 0.097, 0.040), 2, p).find("wide"),

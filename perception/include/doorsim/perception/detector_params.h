@@ -60,17 +60,25 @@ struct DetectorParams {
   // Handle geometry (beyond the thesis): the classifier sees the shadow image alone, so a Type 1
   // or 2 answer is accepted only for a candidate of a handle's measured size; others become
   // "unsure" (handle_geometry.h). The fixture catalogue's ranges: knobs 3.5–8 cm across on roses
-  // of 3–9 cm, 3.3 cm or more off the door; levers 8–20 cm long (horizontal), bars 15–60 cm
+  // of 3–9 cm, 3.3–13 cm off the door (7.3 cm by default); levers 8–20 cm long (horizontal), bars 15–60 cm
   // (vertical, clipped by the height band), both on 4–8 cm standoffs. A reflective knob's hole
   // is larger than the knob by the sensor's dropout halo, hence 13 cm. What they catch:
   // plane-edge slivers, coat hooks, door stops, switch plates, card readers, small reflective
-  // blobs, reflections merged into holes larger than any knob (docs/PERFORMANCE.md, safety).
+  // blobs, reflections merged into holes larger than any knob, deadbolts (docs/PERFORMANCE.md).
   bool geometry_gate = true;
   double knob_min_width_m = 0.03;    ///< Type 1: the smaller in-plane side at least this
   double knob_max_width_m = 0.13;    ///< Type 1: the larger in-plane side at most this
+  /// Type 1 specular (a hole): the larger side at least this. The head looks down on a knob that
+  /// stands 3–7 cm off the door, so its dropout joins the rose's and the knob's and is stretched
+  /// by parallax: 9.4–12.9 cm for the catalogue's reflective knobs over 0.7–1.5 m and ±40°; a
+  /// reflective deadbolt's (flat, ≤ 2.6 cm) 6.1–8.1 cm. Lower it for small reflective knobs.
+  double specular_knob_min_length_m = 0.085;
   double lever_min_width_m = 0.07;   ///< Type 2: at least this wide (a lever) …
   double bar_min_height_m = 0.12;    ///< … or at least this tall (a pull bar)
-  double handle_min_depth_m = 0.03;  ///< Type 1/2 solid candidates: their top this far off the plane
+  /// Type 1/2 solid candidates: their top this far off the plane. REEM's fingers need room behind
+  /// a handle to close on it; the catalogue's handles stand 5–8 cm off (knobs as little as 3.3 cm
+  /// at the extreme of their range); a deadbolt's thumbturn measured up to 3.9 cm at 1.5 m.
+  double handle_min_depth_m = 0.04;
 };
 
 /// Reads parameters from YAML on top of the defaults.

@@ -110,10 +110,9 @@ FeatureReduction FeatureReduction::fit(const cv::Mat& train, double retained_var
 cv::Mat FeatureReduction::apply(const cv::Mat& rows) const {
   if (rows.cols != mean_.cols) throw std::invalid_argument("FeatureReduction: wrong feature length");
   cv::Mat z(rows.size(), CV_32F);
-  const bool centred = pca_.mean.empty() || cv::countNonZero(pca_.mean) == 0;
   for (int i = 0; i < rows.rows; ++i) {
     z.row(i) = (rows.row(i) - mean_).mul(inv_std_);
-    if (use_pca_ && !centred) z.row(i) -= pca_.mean;
+    if (use_pca_ && !pca_.mean.empty()) z.row(i) -= pca_.mean;  // zero for what fit writes
   }
   if (!use_pca_) return z;
   // The projection through Eigen, not cv::PCA::project: OpenCV's gemm goes to the system BLAS,

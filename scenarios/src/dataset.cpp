@@ -62,24 +62,19 @@ scenes::SceneBuild scene_variant(const scenes::SceneSpec& base, int variant, std
   static const scenes::Material kFinishes[] = {scenes::Material::kMatte, scenes::Material::kPainted,
                                                scenes::Material::kBrushed, scenes::Material::kChrome};
   for (auto& f : s.fixtures) {
-    // Look-alike distractors, too, come in every finish and in sizes within ±15%: a reflective
-    // deadbolt leaves a reflective knob's hole, the hard negative the training families lacked.
+    const bool handle = f.kind == "knob" || f.kind == "lever" || f.kind == "pull_bar";
     const bool look_alike = f.kind == "deadbolt_thumbturn" || f.kind == "key_cylinder" || f.kind == "coat_hook" ||
                             f.kind == "door_stop";
-    if (look_alike) {
-      f.material = kFinishes[rng() % 4];
-      for (auto& [name, value] : f.params) value *= uniform(rng, 0.85, 1.15);
-      continue;
-    }
-    const bool handle = f.kind == "knob" || f.kind == "lever" || f.kind == "pull_bar";
+    if (!handle && !look_alike) continue;
     if (handle) {
       f.height_m = std::clamp(f.height_m + uniform(rng, -0.04, 0.04), 0.85, 1.10);
       if (!std::isnan(f.backset_m)) f.backset_m = std::max(0.05, f.backset_m + uniform(rng, -0.01, 0.01));
-      // A handle design comes in several finishes and sizes: any material, sizes within ±15%
-      // (so each material is seen on every handle type, not only where the catalog puts it).
-      f.material = kFinishes[rng() % 4];
-      for (auto& [name, value] : f.params) value *= uniform(rng, 0.85, 1.15);
     }
+    // A handle or look-alike design comes in several finishes and sizes: any material, sizes
+    // within ±15% (so each material is seen on every handle type, and a reflective deadbolt —
+    // which leaves a reflective knob's hole — is among the hard negatives).
+    f.material = kFinishes[rng() % 4];
+    for (auto& [name, value] : f.params) value *= uniform(rng, 0.85, 1.15);
   }
   try {
     return scenes::build_scene(s);

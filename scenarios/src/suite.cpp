@@ -4,7 +4,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "doorsim/core/hash.h"
@@ -162,15 +161,7 @@ SuiteSpec load_suite(const fs::path& file) {
   const YamlNode root = YamlNode::load_file(file);
   SuiteSpec suite;
   suite.file = file.string();
-  {
-    std::ifstream in(file, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-    const std::string t = text.str();
-    std::uint64_t h = 0;
-    for (char c : t) h = mix64(h ^ static_cast<unsigned char>(c));
-    suite.hash = fmt::format("{:016x}", h);
-  }
+  suite.hash = fmt::format("{:016x}", file_fingerprint(file));
   if (!root.is_map()) root.fail("expected a suite (a map with suite, seed, scenarios, ...)");
   root.allow_only({"suite", "seed", "sensor", "model", "detector", "defaults", "gates", "scenarios", "description"});
   if (root.has("detector")) {
@@ -180,12 +171,7 @@ SuiteSpec load_suite(const fs::path& file) {
     suite.detector_file = params.string();
     suite.detector = perception::load_detector_params(params);
     // The parameters decide the results: resumed records and shards of other parameters never mix.
-    std::ifstream in(params, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-    std::uint64_t h = 0;
-    for (char c : suite.hash + text.str()) h = mix64(h ^ static_cast<unsigned char>(c));
-    suite.hash = fmt::format("{:016x}", h);
+    suite.hash = fmt::format("{:016x}", hash_of(file_fingerprint(file), file_fingerprint(params)));
   }
   suite.name = root.string_or("suite", file.stem().string());
   suite.seed = static_cast<std::uint64_t>(root.number_or("seed", 1, 0, 9e15));

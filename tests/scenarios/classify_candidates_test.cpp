@@ -1,20 +1,16 @@
 #include <gtest/gtest.h>
 
 #include "doorsim/scenarios/classify_candidates.h"
+#include "hand_made_decision.h"
 
 using namespace doorsim;
+using doorsim::testing::decision;
 
 namespace {
 perception::Candidate candidate(double width_m, double height_m, double depth_m) {
   perception::Candidate c;
   c.extent_m = Eigen::Vector3d(width_m, height_m, depth_m);
   return c;
-}
-ensemble::Decision decision(int type, bool accepted) {
-  ensemble::Decision d;
-  d.type = type;
-  d.accepted = accepted;
-  return d;
 }
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <opencv2/imgproc.hpp>
 
+#include "hand_made_decision.h"
 #include "doorsim/core/input_error.h"
 #include "doorsim/scenarios/rate_stats.h"
 #include "doorsim/scenarios/suite.h"
@@ -181,12 +182,7 @@ perception::Candidate candidate(Eigen::Vector3d p_BG, perception::HandleSide sid
   return c;
 }
 
-ensemble::Decision decision(int type, bool accepted) {
-  ensemble::Decision d;
-  d.type = type;
-  d.accepted = accepted;
-  return d;
-}
+using doorsim::testing::decision;
 
 TEST(Scoring, HandMadeDetections) {
   const sim::Frame f = hand_made_frame();

@@ -105,8 +105,7 @@ void add_run_command(CLI::App& app, Runner& run) {
       const std::string out = a->out.empty() ? "out/runs/" + suite.name : a->out;
       const ensemble::StackedEnsemble model = load_model_or_default(o.model == "default" ? "" : o.model, true, o.jobs);
       const fs::path model_file = o.model == "default" ? ensemble::default_ensemble_path() : fs::path(o.model);
-      o.fingerprint = fmt::format("{:016x}", hash_of(file_fingerprint("/proc/self/exe"), file_fingerprint(model_file),
-                                                     file_fingerprint(suite.detector_file)));
+      o.fingerprint = fmt::format("{:016x}", hash_of(file_fingerprint("/proc/self/exe"), file_fingerprint(model_file)));
       ProgressBar bar("run", "views");
       const auto shard = scenarios::run_suite(suite, model, o, out, [&](int done, int total) { bar(done, total); });
       const int ran = static_cast<int>(shard.views.size()) - shard.resumed;

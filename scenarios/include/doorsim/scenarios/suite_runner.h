@@ -23,7 +23,8 @@ struct RunOptions {
   std::string filter;  ///< scenario name glob
   std::string model;   ///< what the report calls the model ("default" or the file given)
   /// Identifies the program and model file that made the results: finished views of an earlier
-  /// run are reused only when it matches (a rebuilt doorsim or ensemble runs every view again).
+  /// run are reused only when it matches (a rebuilt doorsim or ensemble runs every view again;
+  /// the suite's detector parameters are in SuiteSpec::hash).
   std::string fingerprint;
   bool triage = true;  ///< write OUT/triage/<scenario>_v<view>/ for every view with a false positive
 };

@@ -169,19 +169,29 @@ std::array<float, 3> choose_reject_margins(const cv::Mat& outputs, const std::ve
       float m = 0;
       if (argmax_type(outputs.ptr<float>(i), &m) == t) answers.push_back({m, types[i] == t});
     }
-    // From the most confident down: the margin is the lowest at which the precision of every
-    // threshold at or above it still holds.
+    // From the most confident down: the lowest answer at which the precision of every threshold at
+    // or above it still holds. Every threshold between that answer and the next one down gives
+    // the same precision on this split; the margin goes halfway between them, as far from the
+    // excluded answer as from the accepted one, not onto the lowest accepted answer itself.
     std::sort(answers.begin(), answers.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     float chosen = std::numeric_limits<float>::infinity();
     std::size_t correct = 0;
-    bool holds = true;
     for (std::size_t i = 0; i < answers.size(); ++i) {
       correct += answers[i].second;
       // Ties enter together: the threshold cannot separate them.
       if (i + 1 < answers.size() && answers[i + 1].first == answers[i].first) continue;
       const double precision = static_cast<double>(correct) / static_cast<double>(i + 1);
-      holds = holds && precision >= min_precision;
-      if (!holds) break;
+      if (precision < min_precision) {
+        // answers[i] is the first the operating point must exclude; the last that held is above it.
+        const std::size_t first_out = i + 1 - std::count_if(answers.begin(), answers.begin() + static_cast<long>(i) + 1,
+                                                            [&](const auto& a) { return a.first == answers[i].first; });
+        if (first_out > 0) {
+          const float above = answers[first_out - 1].first, below = answers[first_out].first;
+          chosen = 0.5f * (above + below);
+          if (!(chosen > below)) chosen = above;  // adjacent floats: no value between them
+        }
+        break;
+      }
       chosen = answers[i].first;
     }
     margins[t] = chosen;

@@ -47,6 +47,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"image_plane_band_m", &p.image_plane_band_m, 0.001, 0.1, 1.0},
       {"knob_min_width_m", &p.knob_min_width_m, 0.0, 0.5, 1.0},
       {"knob_max_width_m", &p.knob_max_width_m, 0.01, 2.0, 1.0},
+      {"knob_max_height_m", &p.knob_max_height_m, 0.01, 2.0, 1.0},
       {"specular_knob_min_length_m", &p.specular_knob_min_length_m, 0.0, 2.0, 1.0},
       {"lever_min_width_m", &p.lever_min_width_m, 0.0, 2.0, 1.0},
       {"bar_min_height_m", &p.bar_min_height_m, 0.0, 2.0, 1.0},
@@ -80,6 +81,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
   p.extra_images = root.boolean_or("extra_images", p.extra_images);
   p.geometry_gate = root.boolean_or("geometry_gate", p.geometry_gate);
   if (p.knob_max_width_m <= p.knob_min_width_m) root.fail_key("knob_max_width_m", "must exceed knob_min_width_m");
+  if (p.knob_max_height_m <= p.knob_min_width_m) root.fail_key("knob_max_height_m", "must exceed knob_min_width_m");
   if (p.max_height_m <= p.min_height_m) root.fail_key("max_height_m", "must exceed min_height_m");
   if (p.prism_max_height_m <= p.prism_min_height_m) root.fail_key("prism_max_height_m", "must exceed prism_min_height_m");
   if (p.cluster_max_extent_m <= p.cluster_min_extent_m) root.fail_key("cluster_max_extent_m", "must exceed cluster_min_extent_m");

@@ -17,8 +17,11 @@ std::string implausible_handle_geometry(const Candidate& c, int type, const Dete
   if (type == 1 && narrow < p.knob_min_width_m) {
     return fmt::format("knob: {:.1f} cm across < {:.1f} cm", cm(narrow), cm(p.knob_min_width_m));
   }
-  if (type == 1 && wide > p.knob_max_width_m) {
-    return fmt::format("knob: {:.1f} cm across > {:.1f} cm", cm(wide), cm(p.knob_max_width_m));
+  if (type == 1 && c.extent_m.x() > p.knob_max_width_m) {
+    return fmt::format("knob: {:.1f} cm wide > {:.1f} cm", cm(c.extent_m.x()), cm(p.knob_max_width_m));
+  }
+  if (type == 1 && c.extent_m.y() > p.knob_max_height_m) {
+    return fmt::format("knob: {:.1f} cm tall > {:.1f} cm", cm(c.extent_m.y()), cm(p.knob_max_height_m));
   }
   if (type == 1 && c.kind == CandidateKind::kSpecular && wide < p.specular_knob_min_length_m) {
     return fmt::format("knob: a hole {:.1f} cm long < {:.1f} cm (a flat reflective fitting, not a knob)", cm(wide),

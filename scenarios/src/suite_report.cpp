@@ -37,6 +37,7 @@ void add(GroupStats& g, const ViewResult& v, std::vector<double>& errors) {
   g.unsure += v.unsure;
   g.accepted += v.accepted;
   for (const auto& h : v.fp_hits) g.fp_by_hit[h]++;
+  for (const auto& c : v.miss_causes) g.misses_by_cause[c]++;
   errors.insert(errors.end(), v.grasp_errors_m.begin(), v.grasp_errors_m.end());
   g.side_checked += v.side_checked;
   g.side_correct += v.side_correct;
@@ -114,6 +115,7 @@ nlohmann::json group_json(const GroupStats& g) {
           {"false_positives", g.fp},
           {"views_with_false_positive", g.fp_views},
           {"false_positives_by_hit", g.fp_by_hit},
+          {"misses_by_cause", g.misses_by_cause},
           {"fp_rate", g.fp_rate},
           {"fp_rate_upper95", g.fp_rate_upper95},
           {"wrong_type", g.wrong_type},
@@ -370,6 +372,11 @@ std::string write_reports(const SuiteReport& report, const SuiteSpec& suite, con
         if (!c.pass) md << fmt::format("- `{}` {}: {}\n", g.name, c.gate, c.reason);
     for (const auto& c : report.total.gates)
       if (!c.pass) md << fmt::format("- suite {}: {}\n", c.gate, c.reason);
+    md << "\n";
+  }
+  if (report.total.misses > 0) {
+    md << "## Misses by cause\n\n| cause | misses |\n|---|---|\n";
+    for (const auto& [cause, k] : report.total.misses_by_cause) md << fmt::format("| {} | {} |\n", cause, k);
     md << "\n";
   }
   if (report.total.fp > 0) {

@@ -2,6 +2,8 @@
 
 #include "doorsim/scenarios/truth_match.h"
 
+#include <algorithm>
+
 namespace doorsim::scenarios {
 
 nlohmann::json ViewResult::to_json() const {
@@ -28,6 +30,7 @@ nlohmann::json ViewResult::to_json() const {
           {"side_correct", side_correct},
           {"fp_hits", fp_hits},
           {"fp_candidates", fp_candidates},
+          {"miss_causes", miss_causes},
           {"triage", triage}};
 }
 
@@ -56,6 +59,7 @@ ViewResult ViewResult::from_json(const nlohmann::json& j) {
   j.at("side_correct").get_to(r.side_correct);
   j.at("fp_hits").get_to(r.fp_hits);
   j.at("fp_candidates").get_to(r.fp_candidates);
+  j.at("miss_causes").get_to(r.miss_causes);
   j.at("triage").get_to(r.triage);
   return r;
 }
@@ -74,6 +78,19 @@ bool handle_in_view(const sim::Frame& frame, std::size_t h) {
       if (cls >= 10 && cls < 20) return true;  // a handle's pixels (knob, lever, pull bar)
     }
   return false;
+}
+
+const char* miss_cause(const std::vector<ensemble::Decision>& decisions, const TruthMatch& match, std::size_t h) {
+  // The cause nearest to a find wins when several candidates sit on the handle.
+  static constexpr const char* kCauses[] = {"not detected", "type 0", "below margin", "geometry", "wrong type"};
+  int worst = 0;
+  for (std::size_t c = 0; c < decisions.size() && c < match.candidates.size(); ++c) {
+    if (match.candidates[c].handle != static_cast<int>(h)) continue;
+    const ensemble::Decision& d = decisions[c];
+    const int cause = d.is_handle() ? 4 : !d.veto.empty() ? 3 : d.type != 0 ? 2 : 1;
+    worst = std::max(worst, cause);
+  }
+  return kCauses[worst];
 }
 
 ViewResult score_view(const perception::Detection& det, const std::vector<ensemble::Decision>& decisions,
@@ -108,7 +125,10 @@ ViewResult score_view(const perception::Detection& det, const std::vector<ensemb
     const bool in_view = best_tp[h] >= 0 || handle_in_view(frame, h);
     if (in_view) ++r.handles_in_view;
     if (best_tp[h] < 0) {
-      if (in_view) ++r.misses;
+      if (in_view) {
+        ++r.misses;
+        r.miss_causes.emplace_back(miss_cause(decisions, match, h));
+      }
       continue;
     }
     // A handle found counts once, however many accepted detections sit on it; further ones are

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgproc.hpp>
@@ -50,6 +51,27 @@ TEST(Stacking, BeatsOrMatchesTheBestSingleMember) {
   EXPECT_LT(best_member, 0.95);
   // Deterministic from the seed.
   EXPECT_EQ(cv::norm(o, StackingMlp::train(X, y, 2, 3).outputs(Xt), cv::NORM_INF), 0.0);
+}
+
+TEST(RejectOption, TheMarginSitsHalfwayBetweenTheLastAnswerKeptAndTheFirstExcluded) {
+  // Type 1 answers with margins 2.0, 1.8 (right), 1.0 (wrong), 0.6 (right); Type 2: 1.5, 0.9
+  // (right), nothing wrong; one Type 0 answer.
+  const float rows[][3] = {{-1.0f, 1.0f, -1.0f}, {-0.8f, 1.0f, -1.0f}, {0.0f, 1.0f, -1.0f}, {0.4f, 1.0f, -1.0f},
+                           {-1.0f, -0.5f, 1.0f}, {-1.0f, 0.1f, 1.0f},  {1.0f, -1.0f, -1.0f}};
+  const cv::Mat outputs(7, 3, CV_32F, const_cast<float*>(&rows[0][0]));
+  const std::vector<int> truth = {1, 1, 0, 1, 2, 2, 0};
+  const auto m = choose_reject_margins(outputs, truth, 0.995);
+  EXPECT_EQ(m[0], 0.0f);
+  EXPECT_FLOAT_EQ(m[1], 1.4f);  // between 1.8 (kept) and 1.0 (the error): every threshold there gives precision 1
+  EXPECT_FLOAT_EQ(m[2], 0.9f);  // no error: the lowest answer
+  const auto d = decide(outputs, m);
+  EXPECT_TRUE(d[1].is_handle());
+  EXPECT_FALSE(d[2].accepted);
+  EXPECT_FALSE(d[3].accepted);  // right, but below the error
+  EXPECT_TRUE(d[5].is_handle());
+  // A precision it cannot reach from the top: never a handle.
+  const std::vector<int> wrong_first = {0, 1, 0, 1, 2, 2, 0};
+  EXPECT_TRUE(std::isinf(choose_reject_margins(outputs, wrong_first, 0.995)[1]));
 }
 
 TEST(RejectOption, NeverLetsABelowThresholdAnswerThrough) {

@@ -25,6 +25,22 @@ TEST(HandleGeometry, KnobsOfTheCataloguesSizesPass) {
   EXPECT_EQ(implausible_handle_geometry(candidate(CandidateKind::kSpecular, 0.079, 0.094, 0.0), 1, p), "");
 }
 
+TEST(HandleGeometry, AReflectiveKnobMayBeTallerThanWideButALeverIsTooWideForAKnob) {
+  const DetectorParams p;
+  // Chrome knobs at 0.7 m, the head looking down on them (safety suite): 6–10 cm wide, 12.5–14.7 cm
+  // tall — accepted; chrome levers answered as knobs: 14.8–16.5 cm wide — not knobs.
+  EXPECT_EQ(implausible_handle_geometry(candidate(CandidateKind::kSpecular, 0.064, 0.147, 0.0), 1, p), "");
+  EXPECT_EQ(implausible_handle_geometry(candidate(CandidateKind::kSpecular, 0.103, 0.133, 0.0), 1, p), "");
+  EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSpecular, 0.148, 0.134, 0.0), 1, p).find("wide > 13.0 cm"),
+            std::string::npos);
+  EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSpecular, 0.165, 0.119, 0.0), 1, p), "");
+  // Taller than any knob's stretched hole.
+  EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSpecular, 0.08, 0.18, 0.0), 1, p).find("tall > 17.0 cm"),
+            std::string::npos);
+  // Both limits belong to the knobs.
+  EXPECT_EQ(implausible_handle_geometry(candidate(CandidateKind::kSolid, p.knob_max_width_m, p.knob_max_height_m, 0.05), 1, p), "");
+}
+
 TEST(HandleGeometry, WhatTheSafetySuitesFalsePositivesWereIsRejected) {
   const DetectorParams p;
   // Measured extents of accepted "knobs" that were not (safety suite, before the check).
@@ -32,7 +48,7 @@ TEST(HandleGeometry, WhatTheSafetySuitesFalsePositivesWereIsRejected) {
             std::string::npos);  // a sliver at the plane's edge
   EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSolid, 0.023, 0.032, 0.061), 1, p), "");   // coat hook
   EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSpecular, 0.014, 0.030, 0.0), 1, p), "");  // small blob
-  EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSpecular, 0.141, 0.099, 0.0), 1, p).find("> 13.0 cm"),
+  EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSpecular, 0.141, 0.099, 0.0), 1, p).find("wide > 13.0 cm"),
             std::string::npos);  // a reflection merged into a hole larger than any knob
   EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSolid, 0.077, 0.063, 0.024), 1, p).find("off the door"),
             std::string::npos);  // a switch plate
@@ -73,9 +89,11 @@ TEST(HandleGeometry, LimitsLoadFromYamlAndBadOnesAreInputErrors) {
     std::ofstream(dir / "p.yaml") << text;
     return dir / "p.yaml";
   };
-  const DetectorParams p = load_detector_params(write("geometry_gate: false\nknob_max_width_m: 0.2\nbar_min_height_m: 0.1\n"));
+  const DetectorParams p =
+      load_detector_params(write("geometry_gate: false\nknob_max_width_m: 0.2\nknob_max_height_m: 0.25\nbar_min_height_m: 0.1\n"));
   EXPECT_FALSE(p.geometry_gate);
   EXPECT_DOUBLE_EQ(p.knob_max_width_m, 0.2);
+  EXPECT_DOUBLE_EQ(p.knob_max_height_m, 0.25);
   EXPECT_DOUBLE_EQ(p.bar_min_height_m, 0.1);
   try {
     load_detector_params(write("knob_min_width_m: 0.2\nknob_max_width_m: 0.1\n"));
@@ -84,5 +102,6 @@ TEST(HandleGeometry, LimitsLoadFromYamlAndBadOnesAreInputErrors) {
     EXPECT_NE(std::string(e.what()).find("knob_max_width_m"), std::string::npos);
   }
   EXPECT_THROW(load_detector_params(write("handle_min_depth_m: -1\n")), doorsim::InputError);
+  EXPECT_THROW(load_detector_params(write("knob_max_height_m: 0.02\n")), doorsim::InputError);  // < knob_min_width_m
   std::filesystem::remove_all(dir);
 }

@@ -217,6 +217,19 @@ TEST(Scoring, HandMadeDetections) {
   EXPECT_EQ(r2.fp, 1);
   EXPECT_EQ(r2.tp, 0);
   EXPECT_EQ(r2.misses, 2);
+  EXPECT_EQ(r.miss_causes, std::vector<std::string>{"wrong type"});
+  EXPECT_EQ(r2.miss_causes, (std::vector<std::string>{"not detected", "not detected"}));
+  // Why a handle was missed: the cause nearest to a find among the candidates on it.
+  perception::Detection both;
+  both.candidates = {candidate({1.0, 0.01, 0.0}, perception::HandleSide::kRight),  // the lever
+                     candidate({1.0, 0.0, 0.0}, perception::HandleSide::kRight),   // the lever again
+                     candidate({1.0, 0.3, 0.03}, perception::HandleSide::kLeft)};  // the knob
+  ensemble::Decision vetoed = decision(2, false);
+  vetoed.veto = "lever/bar: too small";
+  EXPECT_EQ(score_view(both, {decision(0, true), decision(2, false), decision(0, true)}, f).miss_causes,
+            (std::vector<std::string>{"below margin", "type 0"}));
+  EXPECT_EQ(score_view(both, {vetoed, decision(2, false), decision(1, false)}, f).miss_causes,
+            (std::vector<std::string>{"geometry", "below margin"}));
   // Round trip through the per-view record.
   const ViewResult back = ViewResult::from_json(r.to_json());
   EXPECT_EQ(back.to_json().dump(), r.to_json().dump());

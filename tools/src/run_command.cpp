@@ -63,6 +63,11 @@ int finish(const scenarios::SuiteSpec& suite, const std::vector<scenarios::ViewR
                            "side {:.3f}\n",
                            t.recall, t.tp, t.handles, t.wrong_type, t.unsure, t.grasp_median_m * 1e3, t.grasp_p95_m * 1e3,
                            t.side_accuracy);
+  if (t.misses > 0) {
+    std::string causes;
+    for (const auto& [cause, k] : t.misses_by_cause) causes += fmt::format("{}{} {}", causes.empty() ? "" : ", ", cause, k);
+    std::cout << fmt::format("  misses {}: {}\n", t.misses, causes);
+  }
   for (const auto& g : report.scenarios)
     for (const auto& c : g.gates)
       if (!c.pass) std::cout << fmt::format("  FAIL {} {}: {}\n", g.name, c.gate, c.reason);

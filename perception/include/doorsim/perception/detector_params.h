@@ -67,7 +67,12 @@ struct DetectorParams {
   // blobs, reflections merged into holes larger than any knob, deadbolts (docs/PERFORMANCE.md).
   bool geometry_gate = true;
   double knob_min_width_m = 0.03;    ///< Type 1: the smaller in-plane side at least this
-  double knob_max_width_m = 0.13;    ///< Type 1: the larger in-plane side at most this
+  double knob_max_width_m = 0.13;    ///< Type 1: at most this wide (horizontal, in the door plane)
+  /// Type 1: at most this tall (vertical). Taller than wide: the head looks down on a knob that
+  /// stands off the door, so its shadow image (a reflective knob's hole above all) stretches down
+  /// the door by the knob's length times the view's elevation: chrome knobs measured 12.5–14.7 cm
+  /// tall at 0.7 m (6–10 cm wide), while chrome levers answered as knobs are 14.8–16.5 cm wide.
+  double knob_max_height_m = 0.17;
   /// Type 1 specular (a hole): the larger side at least this. The head looks down on a knob that
   /// stands 3–7 cm off the door, so its dropout joins the rose's and the knob's and is stretched
   /// by parallax: 9.4–12.9 cm for the catalogue's reflective knobs over 0.7–1.5 m and ±40°; a

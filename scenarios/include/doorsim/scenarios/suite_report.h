@@ -27,6 +27,7 @@ struct GroupStats {
   std::string name;
   int views = 0, handles = 0, tp = 0, fp = 0, fp_views = 0, wrong_type = 0, misses = 0, unsure = 0, accepted = 0;
   std::map<std::string, int> fp_by_hit;
+  std::map<std::string, int> misses_by_cause;  ///< see ViewResult::miss_causes
   double fp_rate = 0, fp_rate_upper95 = 0;  ///< views with a false positive / views; Clopper–Pearson
   double recall = 0, recall_lower95 = 0, recall_upper95 = 0;
   double wrong_type_rate = 0;  ///< wrong-type / (true positives + wrong-type)

@@ -30,6 +30,10 @@ struct ViewResult {
   int side_checked = 0, side_correct = 0;
   std::vector<std::string> fp_hits;  ///< per false positive: what it hit
   std::vector<int> fp_candidates;    ///< per false positive: its candidate index
+  /// Per miss, why the handle was not found: "not detected" (no candidate within 5 cm), "type 0"
+  /// (the ensemble said not a handle), "below margin" (a handle answer under its reject margin),
+  /// "geometry" (vetoed by the handle-geometry check) or "wrong type" (accepted as the other type).
+  std::vector<std::string> miss_causes;
   std::string triage;                ///< triage folder (relative to the output), empty when none
 
   nlohmann::json to_json() const;

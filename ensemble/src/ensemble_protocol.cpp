@@ -84,12 +84,17 @@ std::string ensemble_config_yaml(const EnsembleConfig& config) {
   return std::string(y.c_str()) + "\n";
 }
 
-DatasetSplits load_splits(const fs::path& dataset) {
+DatasetSplits load_splits(const fs::path& dataset, const HandleVeto& veto) {
   DatasetSplits s;
   const auto load = [&](const std::string& split, LabelledSet& set, std::vector<std::string>* names) {
     const LabelledImages li = read_split(dataset, split);
     if (li.files.empty()) throw InputError((dataset / "manifest.csv").string(), split, "0 images", "the split is empty");
     set.types = li.types;
+    if (veto && li.geometry.size() == li.files.size()) {
+      set.vetoed.resize(li.files.size());
+      for (std::size_t i = 0; i < li.files.size(); ++i)
+        for (int t = 1; t < 3; ++t) set.vetoed[i][t] = veto(li.geometry[i], t);
+    }
     set.images.resize(li.files.size());
     tbb::parallel_for(std::size_t{0}, li.files.size(), [&](std::size_t i) {
       set.images[i] = cv::imread((dataset / li.files[i]).string(), cv::IMREAD_GRAYSCALE);
@@ -119,8 +124,11 @@ EnsembleEvaluation evaluate_ensemble(const StackedEnsemble& ensemble, const cv::
   std::vector<int> argmax, operating;
   for (std::size_t i = 0; i < d.size(); ++i) {
     argmax.push_back(d[i].type);
-    operating.push_back(d[i].accepted ? d[i].type : 0);
-    if (!d[i].accepted) ev.rejected[test.types[i]]++;
+    // The operating point is the pipeline's: the margins, then the geometry check where known.
+    const bool accepted = d[i].accepted && (test.vetoed.empty() || !test.vetoed[i][d[i].type]);
+    operating.push_back(accepted ? d[i].type : 0);
+    if (!accepted) ev.rejected[test.types[i]]++;
+    if (d[i].accepted && !accepted) ev.geometry_vetoes++;
   }
   ev.argmax = evaluate_types(test.types, argmax);
   ev.operating = evaluate_types(test.types, operating);
@@ -154,16 +162,17 @@ EnsembleEvaluation evaluate_ensemble(const StackedEnsemble& ensemble, const cv::
       md << fmt::format("| Type {} | {} | {} | {} |\n", t, r->confusion[t][0], r->confusion[t][1], r->confusion[t][2]);
     md << "\n";
   }
-  md << fmt::format("Safety operating point (margins chosen on the ensemble-training split for precision ≥ {:.3f}):\n\n",
-                    ensemble.min_precision());
+  md << fmt::format("Safety operating point (margins chosen on the ensemble-training split for precision ≥ {:.3f}{}):\n\n",
+                    ensemble.min_precision(),
+                    test.vetoed.empty() ? "" : ", with the handle-geometry check on the candidates' extents, as `run` and `detect` apply it");
   md << "| type | margin | precision | recall | recall at argmax | unsure (by true type 0/1/2) |\n|---|---|---|---|---|---|\n";
   for (int t = 1; t < 3; ++t) {
     md << fmt::format("| Type {} | {:.3f} | {:.4f} | {:.3f} | {:.3f} | |\n", t, ensemble.margins()[t],
                       ev.operating.per_type_metrics[t].ppv, ev.operating.per_type_metrics[t].tpr,
                       ev.argmax.per_type_metrics[t].tpr);
   }
-  md << fmt::format("\n\"Unsure\" answers on the test split: {} Type 0, {} Type 1, {} Type 2 images.\n", ev.rejected[0],
-                    ev.rejected[1], ev.rejected[2]);
+  md << fmt::format("\n\"Unsure\" answers on the test split: {} Type 0, {} Type 1, {} Type 2 images ({} of them by the geometry check).\n",
+                    ev.rejected[0], ev.rejected[1], ev.rejected[2], ev.geometry_vetoes);
   ev.markdown = md.str();
   return ev;
 }

@@ -161,13 +161,16 @@ MemberBank MemberBank::read(const cv::FileNode& root) {
 
 std::string Decision::label() const { return accepted ? fmt::format("type{}", type) : "unsure"; }
 
-std::array<float, 3> choose_reject_margins(const cv::Mat& outputs, const std::vector<int>& types, double min_precision) {
+std::array<float, 3> choose_reject_margins(const cv::Mat& outputs, const std::vector<int>& types, double min_precision,
+                                           const std::vector<std::array<bool, 3>>& vetoed) {
   std::array<float, 3> margins = {0.0f, 0.0f, 0.0f};
   for (int t = 1; t < 3; ++t) {
     std::vector<std::pair<float, bool>> answers;  // margin, correct
     for (int i = 0; i < outputs.rows; ++i) {
       float m = 0;
-      if (argmax_type(outputs.ptr<float>(i), &m) == t) answers.push_back({m, types[i] == t});
+      if (argmax_type(outputs.ptr<float>(i), &m) != t) continue;
+      if (!vetoed.empty() && vetoed[static_cast<std::size_t>(i)][t]) continue;
+      answers.push_back({m, types[i] == t});
     }
     // From the most confident down: the lowest answer at which the precision of every threshold at
     // or above it still holds. Every threshold between that answer and the next one down gives
@@ -234,7 +237,7 @@ StackedEnsemble StackedEnsemble::assemble(MemberBank members, const LabelledSet&
     const cv::Mat o = StackingMlp::train(X, y, options.hidden_layers, options.seed + f + 1).outputs(V);
     for (std::size_t i = 0; i < va.size(); ++i) o.row(static_cast<int>(i)).copyTo(oof.row(va[i]));
   });
-  e.margins_ = choose_reject_margins(oof, stack.types, options.min_precision);
+  e.margins_ = choose_reject_margins(oof, stack.types, options.min_precision, stack.vetoed);
   e.mlp_ = StackingMlp::train(stack_scores, stack.types, options.hidden_layers, options.seed);
   return e;
 }

@@ -11,6 +11,7 @@
 #include <mutex>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
+#include <stdexcept>
 
 #include "doorsim/core/atomic_write.h"
 #include "doorsim/core/input_error.h"
@@ -145,21 +146,40 @@ LabelledImages read_split(const fs::path& dataset, const std::string& split) {
   std::string line;
   std::getline(in, line);
   if (line.rfind("image,split,label", 0) != 0) throw InputError(manifest.string(), "header", "", "not a doorsim manifest");
+  const auto fields_of = [](const std::string& text) {
+    std::vector<std::string> f;
+    std::stringstream ss(text);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    return f;
+  };
+  // Manifests from before the extents were recorded have 14 columns (17 since): no geometry then.
+  const std::vector<std::string> header = fields_of(line);
+  const bool has_geometry = header.size() >= 17 && header[8] == "kind" && header[14] == "extent_x_m" &&
+                            header[15] == "extent_y_m" && header[16] == "extent_z_m";
   LabelledImages out;
   int row = 1;
   while (std::getline(in, line)) {
     ++row;
-    std::stringstream ss(line);
-    std::string image, s, label;
-    std::getline(ss, image, ',');
-    std::getline(ss, s, ',');
-    std::getline(ss, label, ',');
+    const std::vector<std::string> f = fields_of(line);
+    const std::string label = f.size() > 2 ? f[2] : "";
     if (label.size() != 5 || label.rfind("type", 0) != 0 || label[4] < '0' || label[4] > '2') {
       throw InputError(manifest.string(), "row " + std::to_string(row), "'" + label + "'", "bad label");
     }
-    if (s != split) continue;
-    out.files.push_back(image);
+    if (f[1] != split) continue;
+    out.files.push_back(f[0]);
     out.types.push_back(label[4] - '0');
+    if (!has_geometry) continue;
+    CandidateGeometry g;
+    try {
+      if (f.size() < 17) throw std::invalid_argument("too few columns");
+      g.specular = f[8] == "specular";
+      g.extent_x_m = std::stod(f[14]);
+      g.extent_y_m = std::stod(f[15]);
+      g.extent_z_m = std::stod(f[16]);
+    } catch (const std::exception&) {
+      throw InputError(manifest.string(), "row " + std::to_string(row), line, "bad extent_x_m/extent_y_m/extent_z_m");
+    }
+    out.geometry.push_back(g);
   }
   return out;
 }

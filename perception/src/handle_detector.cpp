@@ -134,7 +134,7 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
         if (s.kind != CandidateKind::kSolid) continue;
         const cv::Rect grown = s.pixel_box + cv::Size(2 * p.merge_margin_px, 2 * p.merge_margin_px) -
                                cv::Point(p.merge_margin_px, p.merge_margin_px);
-        if ((s.p_BG - h.p_BG).norm() >= p.merge_distance_m && (grown & h.box).empty()) continue;
+        if ((s.p_BG - h.p_BG_centroid).norm() >= p.merge_distance_m && (grown & h.box).empty()) continue;
         near_solid = true;
         if (static_cast<int>(h.pixels.size()) > s.pixel_box.area()) replace = &s;
       }

@@ -87,7 +87,20 @@ std::vector<HoleCluster> find_specular_handles(const ImageView& view, const std:
     const auto g = view.ray_plane_B(cu, cv_, plane, params.grasp_offset_m);
     if (!g) continue;
     if (g->z() < params.min_height_m || g->z() > params.max_height_m) continue;
+    hole.p_BG_centroid = *g;
     hole.p_BG = *g;
+    // The hole is the knob's (or lever's) silhouette joined with the reflective rose on the door
+    // behind it, whose far side the camera sees past the handle: the centroid sits towards the
+    // camera by about the grasp offset times the view's slant. Shift the grasp point back, along
+    // the door, away from the camera.
+    if (params.specular_parallax_shift > 0) {
+      const Eigen::Vector3d n = plane.normal(), ray = *g - view.X_BC.translation();
+      const double along_n = std::abs(n.dot(ray));
+      if (along_n > 1e-9) {
+        const Eigen::Vector3d in_plane = ray - n.dot(ray) * n;
+        hole.p_BG += params.specular_parallax_shift * params.grasp_offset_m / along_n * in_plane;
+      }
+    }
     hole.plane_index = plane_index;
     hole.extent_m = Eigen::Vector3d(width_m, height_m, 0.0);
     out.push_back(std::move(hole));

@@ -1,16 +1,18 @@
-# The default training dataset (doorsim dataset): a thesis-sized training split (2,400 images),
-# and an ensemble-training split twice the thesis's (330) — the stacking MLP's safety margins are
-# chosen on it, and with ~40 images per handle type one confident error made a type's margin
-# unreachable (docs/ENSEMBLE.md) — and ~210 test images; split by family so that no door design
-# appears in two splits (as the thesis held out the office doors). Every view: a catalog scene
-# variant (door width, handle height and backset, colours jittered within the family, handles and
-# look-alike distractors in any finish), a robot pose drawn from the approach envelope, the head
-# aimed at the handle (the door centre where there is none), a fresh sensor seed; every candidate
-# the detector reports is labelled from truth.
+# The default training dataset (doorsim dataset): a training split twice the thesis's (4,875
+# images: with 2,400, small changes to the data moved the members' answers on families they never
+# saw, and the stacking MLP's margins with them, by a lot; thesis.yaml is the thesis-sized one), an
+# ensemble-training split twice the thesis's (736) — the safety margins are chosen on it, and with
+# ~40 images per handle type one confident error made a type's margin unreachable
+# (docs/ENSEMBLE.md) — and ~210 test images; split by family so that no door design appears in
+# two splits (as the thesis held out the office doors). Every view: a catalog scene variant (door
+# width, handle height and backset, colours jittered within the family, handles and look-alike
+# distractors in any finish), a robot pose drawn from the approach envelope, the head aimed at the
+# handle (the door centre where there is none), a fresh sensor seed; every candidate the detector
+# reports is labelled from truth.
 seed: 2014
 sensor: xtion
 variants_per_scene: 3          # variant 0 is the catalog scene itself
-views_per_variant: {train: 11, val: 14, test: 4}
+views_per_variant: {train: 22, val: 14, test: 4}
 envelope:
   distance_m: [0.7, 1.5]
   lateral_m: [-0.3, 0.3]

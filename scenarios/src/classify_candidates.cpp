@@ -16,6 +16,15 @@ void apply_handle_geometry(const perception::Detection& detection, const percept
   }
 }
 
+ensemble::HandleVeto handle_geometry_veto(const perception::DetectorParams& params) {
+  return [params](const ensemble::CandidateGeometry& g, int type) {
+    perception::Candidate c;
+    c.kind = g.specular ? perception::CandidateKind::kSpecular : perception::CandidateKind::kSolid;
+    c.extent_m = Eigen::Vector3d(g.extent_x_m, g.extent_y_m, g.extent_z_m);
+    return !perception::implausible_handle_geometry(c, type, params).empty();
+  };
+}
+
 std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsemble& model,
                                                     const perception::Detection& detection,
                                                     const perception::DetectorParams& params) {

@@ -97,7 +97,7 @@ std::string view_record(const fs::path& out, int view) { return (out / ".views" 
 
 const char* kManifestHeader =
     "image,split,label,scene,family,variant,view,candidate,kind,distance_m,lateral_m,yaw_deg,sensor_seed,"
-    "nearest_handle_m";
+    "nearest_handle_m,extent_x_m,extent_y_m,extent_z_m";
 
 }  // namespace
 
@@ -232,9 +232,11 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
         const std::string name = fmt::format("{}_v{}_{:06d}_c{}.png", t.scene, t.variant, view_index, c);
         const fs::path rel = fs::path(t.split) / label / name;
         write_image_atomically(out / rel, det.candidates[c].shadow_image);
-        rows << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.3f},{},{:.4f}\n", rel.string(), t.split, label,
-                            t.scene, t.family, t.variant, view_index, c, perception::to_string(det.candidates[c].kind), d,
-                            l, yaw, req.sensor_seed, nearest);
+        const Eigen::Vector3d& e = det.candidates[c].extent_m;
+        rows << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f}\n", rel.string(),
+                            t.split, label, t.scene, t.family, t.variant, view_index, c,
+                            perception::to_string(det.candidates[c].kind), d, l, yaw, req.sensor_seed, nearest, e.x(), e.y(),
+                            e.z());
       }
       // The view's record, written last: its presence means the view is complete.
       write_text_atomically(view_record(out, view_index), rows.str());

@@ -69,6 +69,12 @@ TEST(RejectOption, TheMarginSitsHalfwayBetweenTheLastAnswerKeptAndTheFirstExclud
   EXPECT_FALSE(d[2].accepted);
   EXPECT_FALSE(d[3].accepted);  // right, but below the error
   EXPECT_TRUE(d[5].is_handle());
+  // The error's Type 1 answer is vetoed outside the ensemble (the geometry check): it no longer
+  // constrains the margin, and nothing is wrong among the rest.
+  std::vector<std::array<bool, 3>> vetoed(7, {false, false, false});
+  vetoed[2][1] = true;
+  EXPECT_FLOAT_EQ(choose_reject_margins(outputs, truth, 0.995, vetoed)[1], 0.6f);
+  EXPECT_FLOAT_EQ(choose_reject_margins(outputs, truth, 0.995, vetoed)[2], 0.9f);
   // A precision it cannot reach from the top: never a handle.
   const std::vector<int> wrong_first = {0, 1, 0, 1, 2, 2, 0};
   EXPECT_TRUE(std::isinf(choose_reject_margins(outputs, wrong_first, 0.995)[1]));

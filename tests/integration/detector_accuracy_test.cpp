@@ -105,7 +105,7 @@ TEST(DetectorAccuracy, RecallGraspErrorAndSideOverTheEnvelope) {
   ASSERT_GT(by_material["chrome"].views, 0);
   EXPECT_GE(static_cast<double>(by_material["chrome"].found) / by_material["chrome"].views, 0.95);
   EXPECT_LE(median, 0.02);
-  EXPECT_LE(p95, 0.04);
+  EXPECT_LE(p95, 0.03);  // 34.6 mm before holes' grasp points were corrected for parallax, 22.2 after
   EXPECT_GE(static_cast<double>(side_ok) / side_total, 0.95);
 }
 

@@ -106,13 +106,28 @@ TEST(SpecularHandles, HoleInThePlaneGivesAGraspPointInFrontOfIt) {
   const DoorPlane plane = find_door_plane(*voxels, s.X_BC.translation(), p, &inliers);
   ImageView view{&cloud, s.k, s.X_BC};
   cv::Mat labels;
-  const auto holes = find_specular_handles(view, {plane}, p, labels);
+  DetectorParams no_shift = p;
+  no_shift.specular_parallax_shift = 0;
+  const auto holes = find_specular_handles(view, {plane}, no_shift, labels);
   ASSERT_EQ(holes.size(), 1u);
   // The ray through the hole's centre meets the plane 6 cm in front of the door.
   EXPECT_NEAR(holes[0].p_BG.x(), 1.0 - 0.06, 1e-3);
   EXPECT_NEAR(holes[0].p_BG.y(), 0.11 * 0.94, 0.01);
   EXPECT_NEAR(holes[0].p_BG.z(), 1.0, 0.01);
   EXPECT_NEAR(holes[0].extent_m.x(), 0.12, 0.01);
+  // With the parallax shift: the same grasp plane, moved along the door away from the camera by
+  // shift × offset × (the ray's in-plane part over its normal part).
+  const auto shifted = find_specular_handles(view, {plane}, p, labels);
+  ASSERT_EQ(shifted.size(), 1u);
+  const Eigen::Vector3d ray = holes[0].p_BG - s.X_BC.translation();
+  const Eigen::Vector2d in_plane(ray.y(), ray.z());
+  const Eigen::Vector2d expected =
+      Eigen::Vector2d(holes[0].p_BG.y(), holes[0].p_BG.z()) + p.specular_parallax_shift * p.grasp_offset_m / std::abs(ray.x()) * in_plane;
+  EXPECT_NEAR(shifted[0].p_BG.x(), 1.0 - 0.06, 1e-3);
+  EXPECT_NEAR((shifted[0].p_BG_centroid - holes[0].p_BG).norm(), 0.0, 1e-12);  // what merging compares
+  EXPECT_NEAR(shifted[0].p_BG.y(), expected.x(), 2e-3);
+  EXPECT_NEAR(shifted[0].p_BG.z(), expected.y(), 2e-3);
+  EXPECT_GT((Eigen::Vector2d(shifted[0].p_BG.y(), shifted[0].p_BG.z()) - Eigen::Vector2d(holes[0].p_BG.y(), holes[0].p_BG.z())).norm(), 0.003);  // 3.3 mm: a slant of 0.11
 }
 
 TEST(SpecularHandles, HolesTouchingTheBorderOrTooThinAreNot) {

@@ -1,5 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
+#include "doorsim/core/input_error.h"
+#include "doorsim/ensemble/training_run.h"
+
 #include "doorsim/scenarios/classify_candidates.h"
 #include "hand_made_decision.h"
 
@@ -38,4 +44,40 @@ TEST(HandleGeometryVeto, OnlyAcceptedHandlesWithoutAHandlesSizeBecomeUnsure) {
   det.candidates.resize(2);
   scenarios::apply_handle_geometry(det, off, kept);
   EXPECT_TRUE(kept[1].is_handle());
+}
+
+TEST(HandleGeometryVeto, TheSameCheckOnADatasetsRecordedGeometry) {
+  // A dataset manifest with extents, as `doorsim dataset` writes it: a solid knob, a small
+  // reflective blob, a chrome knob's tall hole.
+  const auto dir = std::filesystem::temp_directory_path() / "doorsim_manifest_geometry";
+  std::filesystem::create_directories(dir);
+  const std::string header =
+      "image,split,label,scene,family,variant,view,candidate,kind,distance_m,lateral_m,yaw_deg,sensor_seed,"
+      "nearest_handle_m,extent_x_m,extent_y_m,extent_z_m\n";
+  std::ofstream(dir / "manifest.csv") << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700\n"
+                                      << "b.png,val,type0,s,f,0,0,1,specular,1.0,0,0,1,0.12,0.0150,0.0240,0.0000\n"
+                                      << "c.png,test,type1,s,f,0,1,0,specular,0.7,0,0,1,0.02,0.0650,0.1470,0.0000\n";
+  const ensemble::LabelledImages val = ensemble::read_split(dir, "val");
+  ASSERT_EQ(val.geometry.size(), 2u);
+  EXPECT_FALSE(val.geometry[0].specular);
+  EXPECT_TRUE(val.geometry[1].specular);
+  EXPECT_DOUBLE_EQ(val.geometry[0].extent_z_m, 0.07);
+  const ensemble::HandleVeto veto = scenarios::handle_geometry_veto(perception::DetectorParams{});
+  EXPECT_FALSE(veto(val.geometry[0], 1));
+  EXPECT_TRUE(veto(val.geometry[1], 1));  // a blob is no knob …
+  EXPECT_TRUE(veto(val.geometry[1], 2));  // … and no lever
+  EXPECT_FALSE(veto(ensemble::read_split(dir, "test").geometry[0], 1));
+  // A manifest from before the extents: no geometry, and no veto can apply.
+  std::ofstream(dir / "manifest.csv") << header.substr(0, header.find(",extent_x_m")) << "\n"
+                                      << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01\n";
+  EXPECT_TRUE(ensemble::read_split(dir, "val").geometry.empty());
+  // A bad extent names the row.
+  std::ofstream(dir / "manifest.csv") << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,wide,0.05,0.07\n";
+  try {
+    ensemble::read_split(dir, "val");
+    FAIL() << "accepted a bad extent";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("row 2"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
 }

@@ -57,7 +57,13 @@ TEST(Dataset, LayoutLabelsDeterminismAndResume) {
     std::vector<std::string> cell;
     std::stringstream ss(line);
     for (std::string x; std::getline(ss, x, ',');) cell.push_back(x);
-    ASSERT_EQ(cell.size(), 14u) << line;
+    ASSERT_EQ(cell.size(), 17u) << line;
+    // The candidate's measured extents (what the geometry check decides on): a size, not a blank.
+    const double width_m = std::stod(cell[14]), height_m = std::stod(cell[15]), depth_m = std::stod(cell[16]);
+    EXPECT_GT(width_m, 0.0) << line;
+    EXPECT_GT(height_m, 0.0) << line;
+    EXPECT_GE(depth_m, 0.0) << line;
+    if (cell[8] == "specular") EXPECT_EQ(depth_m, 0.0) << line;
     EXPECT_TRUE(fs::exists(a / cell[0])) << cell[0];
     EXPECT_EQ(fs::path(cell[0]).parent_path(), fs::path(cell[1]) / cell[2]);
     const double nearest = std::stod(cell[13]);

@@ -9,6 +9,7 @@
 #include "doorsim/core/atomic_write.h"
 #include "doorsim/core/data_dir.h"
 #include "doorsim/core/input_error.h"
+#include "doorsim/scenarios/classify_candidates.h"
 #include "doorsim/scenarios/dataset.h"
 
 namespace doorsim::tools {
@@ -25,7 +26,8 @@ ensemble::EnsembleEvaluation build_ensemble_file(const fs::path& config, const f
   }
   const auto t0 = std::chrono::steady_clock::now();
   spdlog::info("ensemble: training {} members and the stacking MLP from {}", c.members.size(), config.string());
-  const ensemble::DatasetSplits splits = ensemble::load_splits(dataset);
+  // Margins for the pipeline as it runs: with the default detector parameters' geometry check.
+  const ensemble::DatasetSplits splits = ensemble::load_splits(dataset, scenarios::handle_geometry_veto({}));
   ensemble::EnsembleEvaluation ev;
   const ensemble::StackedEnsemble e = ensemble::build_ensemble(splits, c, &ev);
   e.save(out);

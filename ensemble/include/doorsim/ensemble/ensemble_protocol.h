@@ -13,6 +13,7 @@
 
 #include "doorsim/ensemble/selection.h"
 #include "doorsim/ensemble/stacked_ensemble.h"
+#include "doorsim/ensemble/training_run.h"
 
 namespace doorsim::ensemble {
 
@@ -43,7 +44,13 @@ struct DatasetSplits {
   std::vector<std::string> test_files;
   std::string manifest_hash;
 };
-DatasetSplits load_splits(const std::filesystem::path& dataset);
+/// Whether a check outside the ensemble turns a Type `type` answer for a candidate of this
+/// geometry "unsure" (the handle-geometry check; the ensemble library does not know it).
+using HandleVeto = std::function<bool(const CandidateGeometry& geometry, int type)>;
+/// With `veto`, each split's LabelledSet::vetoed is filled from the manifest's extents (a
+/// manifest without them: none), so that the safety margins are chosen, and the operating point
+/// evaluated, for the pipeline as it runs: margins and geometry check together.
+DatasetSplits load_splits(const std::filesystem::path& dataset, const HandleVeto& veto = {});
 
 /// The test-split evaluation, laid out like thesis table 9.1, plus the safety operating point.
 struct EnsembleEvaluation {
@@ -52,6 +59,7 @@ struct EnsembleEvaluation {
   MultiClassResult argmax;              ///< the MLP's argmax, no rejection
   MultiClassResult operating;           ///< at the safety margins ("unsure" counts as Type 0)
   int rejected[3] = {};                 ///< "unsure" answers by true type
+  int geometry_vetoes = 0;              ///< of them: above the margin, turned "unsure" by the geometry check
   std::string markdown;
 };
 EnsembleEvaluation evaluate_ensemble(const StackedEnsemble& ensemble, const cv::Mat& test_scores,

@@ -32,6 +32,9 @@ struct MemberSpec {
 struct LabelledSet {
   std::vector<cv::Mat> images;  ///< CV_8UC1 candidate (shadow) images
   std::vector<int> types;       ///< 0, 1, 2
+  /// Per image: whether a Type t answer for it is turned "unsure" by a check outside the
+  /// ensemble (the handle-geometry check on the candidate's extents). Empty: never.
+  std::vector<std::array<bool, 3>> vetoed;
 };
 
 /// Trained binary members with their shared reductions.
@@ -75,7 +78,11 @@ struct Decision {
 /// Per type, the smallest margin at and above which the precision of accepted answers of that
 /// type is at least `min_precision` (Type 0 keeps 0: it is never rejected). A type that cannot
 /// reach it gets an infinite margin (always "unsure"). `outputs` N×3, `types` the truth.
-std::array<float, 3> choose_reject_margins(const cv::Mat& outputs, const std::vector<int>& types, double min_precision);
+/// `vetoed` (per row, per type; may be empty): answers a check outside the ensemble turns
+/// "unsure" anyway — they neither need nor constrain a margin (the operating point is the
+/// pipeline's: margins and that check together).
+std::array<float, 3> choose_reject_margins(const cv::Mat& outputs, const std::vector<int>& types, double min_precision,
+                                           const std::vector<std::array<bool, 3>>& vetoed = {});
 
 /// Decisions for rows of MLP outputs at the given margins.
 std::vector<Decision> decide(const cv::Mat& outputs, const std::array<float, 3>& margins);

@@ -26,9 +26,17 @@ struct Grid {
 /// "quick" (a handful of configurations), "thesis" (3 × 4 × 13 per type) or a YAML file.
 Grid load_grid(const std::string& name_or_file);
 
+/// A candidate's measured geometry, from the manifest: what a check outside the ensemble (the
+/// handle-geometry check) decides on.
+struct CandidateGeometry {
+  bool specular = false;                               ///< a hole, not a solid cluster
+  double extent_x_m = 0, extent_y_m = 0, extent_z_m = 0;  ///< width, height, depth off the door
+};
+
 struct LabelledImages {
   std::vector<std::string> files;  ///< relative to the dataset folder
   std::vector<int> types;          ///< 0, 1, 2
+  std::vector<CandidateGeometry> geometry;  ///< per image; empty when the manifest has no extents
 };
 
 /// Images of one split from DIR/manifest.csv; a missing or malformed manifest is an InputError.

@@ -39,6 +39,12 @@ struct DetectorParams {
   double hole_max_extent_m = 0.45;
   double hole_ring_plane_fraction = 0.5;  ///< of the pixels around the hole that must be door plane
   double grasp_offset_m = 0.06;           ///< grasp plane in front of the door (thesis: 6 cm)
+  /// A hole's grasp point moves along the door, away from the camera, by this times the grasp
+  /// offset times the view's slant (tangent of the ray's angle to the door normal): the hole is
+  /// the handle's silhouette joined with the reflective rose behind it, seen past the handle, so
+  /// its centroid sits towards the camera. Geometry gives ½ (the rose's far edge rises by
+  /// offset × slant), and the catalogue's chrome knobs measured it (docs/PERFORMANCE.md).
+  double specular_parallax_shift = 0.5;
   double merge_distance_m = 0.06;         ///< a hole this close to a solid candidate is its shadow
   int merge_margin_px = 6;                ///< … as is a hole whose box touches a solid candidate's
 

@@ -81,7 +81,10 @@ struct ImageView {
 struct HoleCluster {
   std::vector<cv::Point> pixels;
   cv::Rect box;
-  Eigen::Vector3d p_BG = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_BG = Eigen::Vector3d::Zero();  ///< grasp point (after the parallax shift)
+  /// Where the ray through the hole's centroid meets the grasp plane, unshifted: what the merge
+  /// with solid candidates compares (a solid handle's shadow hole is not behind a rose).
+  Eigen::Vector3d p_BG_centroid = Eigen::Vector3d::Zero();
   Eigen::Vector3d extent_m = Eigen::Vector3d::Zero();
   int plane_index = 0;
 };

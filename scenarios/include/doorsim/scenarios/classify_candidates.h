@@ -4,6 +4,7 @@
 // `detect --model` and the tests use, so they decide alike.
 #include <vector>
 
+#include "doorsim/ensemble/ensemble_protocol.h"
 #include "doorsim/ensemble/stacked_ensemble.h"
 #include "doorsim/perception/candidate.h"
 #include "doorsim/perception/detector_params.h"
@@ -18,5 +19,9 @@ std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsem
 /// candidate without a handle's size becomes "unsure", with the reason in Decision::veto.
 void apply_handle_geometry(const perception::Detection& detection, const perception::DetectorParams& params,
                            std::vector<ensemble::Decision>& decisions);
+
+/// The same check on a dataset candidate's recorded geometry (manifest extents), for choosing the
+/// ensemble's safety margins and evaluating its operating point as the pipeline runs.
+ensemble::HandleVeto handle_geometry_veto(const perception::DetectorParams& params);
 
 }  // namespace doorsim::scenarios

@@ -80,18 +80,23 @@ bool handle_in_view(const sim::Frame& frame, std::size_t h) {
   return false;
 }
 
+namespace {
+
+// Why a handle in view was not found. The cause nearest to a find wins when several candidates
+// sit on the handle (an accepted one there has the wrong type, or the handle would be found).
 const char* miss_cause(const std::vector<ensemble::Decision>& decisions, const TruthMatch& match, std::size_t h) {
-  // The cause nearest to a find wins when several candidates sit on the handle.
   static constexpr const char* kCauses[] = {"not detected", "type 0", "below margin", "geometry", "wrong type"};
-  int worst = 0;
+  int nearest = 0;
   for (std::size_t c = 0; c < decisions.size() && c < match.candidates.size(); ++c) {
     if (match.candidates[c].handle != static_cast<int>(h)) continue;
     const ensemble::Decision& d = decisions[c];
     const int cause = d.is_handle() ? 4 : !d.veto.empty() ? 3 : d.type != 0 ? 2 : 1;
-    worst = std::max(worst, cause);
+    nearest = std::max(nearest, cause);
   }
-  return kCauses[worst];
+  return kCauses[nearest];
 }
+
+}  // namespace
 
 ViewResult score_view(const perception::Detection& det, const std::vector<ensemble::Decision>& decisions,
                       const sim::Frame& frame) {

@@ -8,9 +8,10 @@
 # layer (docs/ensemble-protocol/ensemble.yaml). This set holds, per type, two of the equivalent
 # ones: HOG-75-SVM-LIN (ranks 1/4/3, one PCA shared by the three types) and COV-75-SVM-RBF (the
 # protocol's Type 1 choice), stacked by the protocol's MLP with one hidden layer. It was picked by
-# hand among the equivalent configurations, by measurement: on the held-out test families and on
-# the safety suite it beats the footprint pick and the earlier default (COV-75 ADA-REAL-2 /
-# SVM-RBF / ADA-REAL-2) by far, for 8 MB more (docs/ENSEMBLE.md).
+# hand among the equivalent configurations, by measurement on the safety suite, which the test
+# split does not measure: session 4, 0 false-positive views and recall 0.940 against the footprint
+# pick's 2 (reflective deadbolts taken for knobs) and 0.918, though the footprint pick scores
+# higher on the test split (F0.5 0.992 against 0.984), for 10 MB more (docs/ENSEMBLE.md).
 note: "HOG-75-SVM-LIN + COV-75-SVM-RBF per type, among the protocol's equivalent configurations (docs/ENSEMBLE.md)"
 members:
   - T0-HOG-75-SVM-LIN

@@ -178,24 +178,22 @@ std::array<float, 3> choose_reject_margins(const cv::Mat& outputs, const std::ve
     // excluded answer as from the accepted one, not onto the lowest accepted answer itself.
     std::sort(answers.begin(), answers.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     float chosen = std::numeric_limits<float>::infinity();
-    std::size_t correct = 0;
+    std::size_t correct = 0, kept = 0;  // kept: the answers at or above the margin so far
     for (std::size_t i = 0; i < answers.size(); ++i) {
       correct += answers[i].second;
       // Ties enter together: the threshold cannot separate them.
       if (i + 1 < answers.size() && answers[i + 1].first == answers[i].first) continue;
       const double precision = static_cast<double>(correct) / static_cast<double>(i + 1);
       if (precision < min_precision) {
-        // answers[i] is the first the operating point must exclude; the last that held is above it.
-        const std::size_t first_out = i + 1 - std::count_if(answers.begin(), answers.begin() + static_cast<long>(i) + 1,
-                                                            [&](const auto& a) { return a.first == answers[i].first; });
-        if (first_out > 0) {
-          const float above = answers[first_out - 1].first, below = answers[first_out].first;
+        if (kept > 0) {  // halfway between the last answer kept and the first excluded
+          const float above = answers[kept - 1].first, below = answers[kept].first;
           chosen = 0.5f * (above + below);
           if (!(chosen > below)) chosen = above;  // adjacent floats: no value between them
         }
         break;
       }
       chosen = answers[i].first;
+      kept = i + 1;
     }
     margins[t] = chosen;
   }

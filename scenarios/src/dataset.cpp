@@ -22,6 +22,7 @@
 #include "doorsim/perception/handle_detector.h"
 #include "doorsim/robot_model/base_pose.h"
 #include "doorsim/robot_model/look_at.h"
+#include "doorsim/scenarios/scene_variant.h"
 #include "doorsim/scenarios/truth_match.h"
 #include "doorsim/scenes/catalog.h"
 #include "doorsim/sim/frame_source.h"
@@ -30,57 +31,11 @@ namespace doorsim::scenarios {
 namespace fs = std::filesystem;
 namespace {
 
-// Uniform in [lo, hi) from a 64-bit engine, independent of the standard library's distributions.
-double uniform(std::mt19937_64& rng, double lo, double hi) {
-  return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
-}
-
 std::pair<double, double> range_of(const YamlNode& n, const std::string& key, std::pair<double, double> fallback,
                                    double lo, double hi) {
   const auto v = n.numbers_or(key, {fallback.first, fallback.second}, lo, hi);
   if (v[1] < v[0]) n.fail_key(key, "the range's end is below its start");
   return {v[0], v[1]};
-}
-
-// A variant of the scene: door width, colours, handle heights, backsets, sizes and finishes
-// jittered within the family, look-alike distractors in every finish; the casing and the leaf's
-// recess vary with the installation. Variant 0 is the catalog scene; a jitter that no longer fits
-// falls back to it.
-scenes::SceneBuild scene_variant(const scenes::SceneSpec& base, int variant, std::uint64_t seed) {
-  if (variant == 0) return scenes::build_scene(base);
-  std::mt19937_64 rng(seed);
-  scenes::SceneSpec s = base;
-  s.name = base.name + "_v" + std::to_string(variant);
-  if (s.door.present) {
-    s.door.width_m = std::clamp(s.door.width_m + uniform(rng, -0.03, 0.03), 0.7, 1.0);
-    for (int c = 0; c < 3; ++c) s.door.rgba[c] = std::clamp(s.door.rgba[c] + uniform(rng, -0.05, 0.05), 0.0, 1.0);
-    // The installation is not the door design: the leaf sits at another depth in its opening,
-    // and the opening has a casing or none.
-    s.door.recess_m = std::clamp(s.door.recess_m + uniform(rng, -0.015, 0.015), 0.0, 0.06);
-    s.frame.width_m = rng() % 3 == 0 ? 0.0 : uniform(rng, 0.05, 0.09);
-  }
-  static const scenes::Material kFinishes[] = {scenes::Material::kMatte, scenes::Material::kPainted,
-                                               scenes::Material::kBrushed, scenes::Material::kChrome};
-  for (auto& f : s.fixtures) {
-    const bool handle = f.kind == "knob" || f.kind == "lever" || f.kind == "pull_bar";
-    const bool look_alike = f.kind == "deadbolt_thumbturn" || f.kind == "key_cylinder" || f.kind == "coat_hook" ||
-                            f.kind == "door_stop";
-    if (!handle && !look_alike) continue;
-    if (handle) {
-      f.height_m = std::clamp(f.height_m + uniform(rng, -0.04, 0.04), 0.85, 1.10);
-      if (!std::isnan(f.backset_m)) f.backset_m = std::max(0.05, f.backset_m + uniform(rng, -0.01, 0.01));
-    }
-    // A handle or look-alike design comes in several finishes and sizes: any material, sizes
-    // within ±15% (so each material is seen on every handle type, and a reflective deadbolt —
-    // which leaves a reflective knob's hole — is among the hard negatives).
-    f.material = kFinishes[rng() % 4];
-    for (auto& [name, value] : f.params) value *= uniform(rng, 0.85, 1.15);
-  }
-  try {
-    return scenes::build_scene(s);
-  } catch (const InputError&) {
-    return scenes::build_scene(base);
-  }
 }
 
 struct Task {

@@ -1,12 +1,12 @@
-# The default training dataset (doorsim dataset): a training split twice the thesis's (4,875
+# The default training dataset (doorsim dataset): a training split twice the thesis's (4,636
 # images: with 2,400, small changes to the data moved the members' answers on families they never
 # saw, and the stacking MLP's margins with them, by a lot; thesis.yaml is the thesis-sized one), an
-# ensemble-training split twice the thesis's (736) — the safety margins are chosen on it, and with
+# ensemble-training split twice the thesis's (751) — the safety margins are chosen on it, and with
 # ~40 images per handle type one confident error made a type's margin unreachable
-# (docs/ENSEMBLE.md) — and ~210 test images; split by family so that no door design appears in
+# (docs/ENSEMBLE.md) — and ~190 test images; split by family so that no door design appears in
 # two splits (as the thesis held out the office doors). Every view: a catalog scene variant (door
 # width, handle height and backset, colours jittered within the family, handles and look-alike
-# distractors in any finish), a robot pose drawn from the approach envelope, the head aimed at the
+# distractors in any finish, the leaf flush to 4 cm deep, half the openings without casing), a robot pose drawn from the approach envelope, the head aimed at the
 # handle (the door centre where there is none), a fresh sensor seed; every candidate the detector
 # reports is labelled from truth.
 seed: 2014

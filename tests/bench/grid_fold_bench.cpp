@@ -97,7 +97,9 @@ void BM_GridFold(benchmark::State& state, ensemble::FeatureKind kind, std::size_
     const auto t0 = std::chrono::steady_clock::now();
     r = ensemble::cross_validate({fold}, ff->type1, spec, kSeed);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    benchmark::DoNotOptimize(r.mean.f05);
+    // No DoNotOptimize on the double: with this GCC and Google Benchmark 1.7 its "+m,r"
+    // constraint wrote a general register's bits back into it. The result is used below.
+    benchmark::ClobberMemory();
   }
   seconds /= static_cast<double>(state.iterations());
   state.counters["dims"] = r.dims;

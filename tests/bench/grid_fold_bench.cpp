@@ -16,6 +16,7 @@
 #include <tbb/global_control.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -33,10 +34,12 @@ namespace {
 using namespace doorsim;
 namespace fs = std::filesystem;
 
-constexpr int kFolds = 10;          // the thesis grid's cross-validation
-constexpr int kTypes = 3;           // one-vs-all problems
-constexpr std::uint64_t kSeed = 2014;
-const std::vector<double> kRetained = {0.75, 0.85, 0.99, 1.0};
+// The grid `train --grid thesis` runs: its features, retained variances, classifiers, types,
+// folds and seed.
+const ensemble::Grid& thesis_grid() {
+  static const ensemble::Grid g = ensemble::load_grid("thesis");
+  return g;
+}
 
 fs::path dataset_dir() {
   if (const char* env = std::getenv("DOORSIM_GRID_BENCH_DATA")) return env;
@@ -45,7 +48,7 @@ fs::path dataset_dir() {
 
 // Fold 0 of the grid's 10-fold split, reduced for each retained variance, per feature: built once.
 struct FeatureFold {
-  std::vector<ensemble::ReducedFold> by_retained;  // index as kRetained
+  std::vector<ensemble::ReducedFold> by_retained;  // index as the grid's retained variances
   cv::Mat type1;                                   // labels of every training image, 0/1
 };
 
@@ -62,7 +65,14 @@ const FeatureFold* feature_fold(ensemble::FeatureKind kind, std::string* error) 
   }
   if (images.empty()) {
     train = ensemble::read_split(dir, "train");
-    for (const auto& f : train.files) images.push_back(cv::imread((dir / f).string(), cv::IMREAD_GRAYSCALE));
+    for (const auto& f : train.files) {
+      images.push_back(cv::imread((dir / f).string(), cv::IMREAD_GRAYSCALE));
+      if (images.back().empty()) {
+        *error = "unreadable image " + (dir / f).string();
+        images.clear();
+        return nullptr;
+      }
+    }
   }
   const cv::Mat features = ensemble::feature_matrix(images, kind);
   cv::Mat types(static_cast<int>(train.types.size()), 1, CV_32S), type1(types.size(), CV_32S);
@@ -72,9 +82,10 @@ const FeatureFold* feature_fold(ensemble::FeatureKind kind, std::string* error) 
   }
   // The grid's fold assignment (stratified by type); fold 0 against the rest is a two-way split,
   // so reduce_folds fits fold 0's reduction (and a small one for the other side, unused).
-  std::vector<int> two_way = ensemble::stratified_folds(types, kFolds, kSeed);
+  const ensemble::Grid& grid = thesis_grid();
+  std::vector<int> two_way = ensemble::stratified_folds(types, grid.folds, grid.seed);
   for (int& f : two_way) f = f == 0 ? 0 : 1;
-  const auto reduced = ensemble::reduce_folds(features, two_way, 2, kRetained);
+  const auto reduced = ensemble::reduce_folds(features, two_way, 2, grid.retained_variance);
   FeatureFold ff;
   for (const auto& per_fold : reduced) ff.by_retained.push_back(per_fold[0]);
   ff.type1 = type1;
@@ -95,7 +106,7 @@ void BM_GridFold(benchmark::State& state, ensemble::FeatureKind kind, std::size_
   double seconds = 0.0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
-    r = ensemble::cross_validate({fold}, ff->type1, spec, kSeed);
+    r = ensemble::cross_validate({fold}, ff->type1, spec, thesis_grid().seed);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // No DoNotOptimize on the double: with this GCC and Google Benchmark 1.7 its "+m,r"
     // constraint wrote a general register's bits back into it. The result is used below.
@@ -106,18 +117,20 @@ void BM_GridFold(benchmark::State& state, ensemble::FeatureKind kind, std::size_
   state.counters["f05"] = r.mean.f05;
   state.counters["train_rows"] = fold.train.rows;
   // One (type, fold) problem's seconds times the grid's 30: core-seconds in the whole grid.
-  state.counters["grid_core_s"] = seconds * kTypes * kFolds;
+  state.counters["grid_core_s"] =
+      seconds * static_cast<double>(thesis_grid().types.size()) * static_cast<double>(thesis_grid().folds);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (ensemble::FeatureKind kind :
-       {ensemble::FeatureKind::kHog, ensemble::FeatureKind::kCannyPixels, ensemble::FeatureKind::kCovariance}) {
-    for (std::size_t p = 0; p < kRetained.size(); ++p) {
-      for (const auto& spec : ensemble::thesis_classifiers()) {
+  const ensemble::Grid& grid = thesis_grid();
+  for (ensemble::FeatureKind kind : grid.features) {
+    for (std::size_t p = 0; p < grid.retained_variance.size(); ++p) {
+      for (const auto& spec : grid.classifiers) {
         const std::string name = "Grid/" + ensemble::to_string(kind) + "-" +
-                                 std::to_string(static_cast<int>(kRetained[p] * 100)) + "/" + spec.name();
+                                 std::to_string(static_cast<int>(std::lround(grid.retained_variance[p] * 100))) + "/" +
+                                 spec.name();
         benchmark::RegisterBenchmark(name.c_str(), BM_GridFold, kind, p, spec)
             ->Iterations(1)
             ->UseRealTime()

@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "doorsim/core/atomic_write.h"
@@ -95,12 +94,7 @@ DatasetSplits load_splits(const fs::path& dataset, const HandleVeto& veto) {
       for (std::size_t i = 0; i < li.files.size(); ++i)
         for (int t = 1; t < 3; ++t) set.vetoed[i][t] = veto(li.geometry[i], t);
     }
-    set.images.resize(li.files.size());
-    tbb::parallel_for(std::size_t{0}, li.files.size(), [&](std::size_t i) {
-      set.images[i] = cv::imread((dataset / li.files[i]).string(), cv::IMREAD_GRAYSCALE);
-    });
-    for (std::size_t i = 0; i < li.files.size(); ++i)
-      if (set.images[i].empty()) throw InputError((dataset / li.files[i]).string(), "", "", "unreadable image");
+    set.images = read_images(dataset, li.files);
     if (names) *names = li.files;
   };
   load("train", s.train, nullptr);

@@ -146,21 +146,15 @@ LabelledImages read_split(const fs::path& dataset, const std::string& split) {
   std::string line;
   std::getline(in, line);
   if (line.rfind("image,split,label", 0) != 0) throw InputError(manifest.string(), "header", "", "not a doorsim manifest");
-  const auto fields_of = [](const std::string& text) {
-    std::vector<std::string> f;
-    std::stringstream ss(text);
-    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    return f;
-  };
   // Manifests from before the extents were recorded have 14 columns (17 since): no geometry then.
-  const std::vector<std::string> header = fields_of(line);
+  const std::vector<std::string> header = split_csv(line);
   const bool has_geometry = header.size() >= 17 && header[8] == "kind" && header[14] == "extent_x_m" &&
                             header[15] == "extent_y_m" && header[16] == "extent_z_m";
   LabelledImages out;
   int row = 1;
   while (std::getline(in, line)) {
     ++row;
-    const std::vector<std::string> f = fields_of(line);
+    const std::vector<std::string> f = split_csv(line);
     const std::string label = f.size() > 2 ? f[2] : "";
     if (label.size() != 5 || label.rfind("type", 0) != 0 || label[4] < '0' || label[4] > '2') {
       throw InputError(manifest.string(), "row " + std::to_string(row), "'" + label + "'", "bad label");
@@ -184,6 +178,17 @@ LabelledImages read_split(const fs::path& dataset, const std::string& split) {
   return out;
 }
 
+std::vector<cv::Mat> read_images(const fs::path& dataset, const std::vector<std::string>& files) {
+  std::vector<cv::Mat> images(files.size());
+  tbb::parallel_for(std::size_t{0}, files.size(), [&](std::size_t i) {
+    images[i] = cv::imread((dataset / files[i]).string(), cv::IMREAD_GRAYSCALE);
+  });
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (images[i].empty()) throw InputError((dataset / files[i]).string(), "", "", "unreadable image");
+  }
+  return images;
+}
+
 std::vector<ConfigResult> run_grid(const fs::path& dataset, const Grid& grid, const fs::path& out, int jobs,
                                    const TrainProgress& progress) {
   const LabelledImages train = read_split(dataset, "train");
@@ -193,13 +198,7 @@ std::vector<ConfigResult> run_grid(const fs::path& dataset, const Grid& grid, co
   }
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::max(1, jobs));
   // Features once per kind, for every training image.
-  std::vector<cv::Mat> images(train.files.size());
-  tbb::parallel_for(std::size_t{0}, images.size(), [&](std::size_t i) {
-    images[i] = cv::imread((dataset / train.files[i]).string(), cv::IMREAD_GRAYSCALE);
-  });
-  for (std::size_t i = 0; i < images.size(); ++i) {
-    if (images[i].empty()) throw InputError((dataset / train.files[i]).string(), "", "", "unreadable image");
-  }
+  const std::vector<cv::Mat> images = read_images(dataset, train.files);
   std::map<FeatureKind, cv::Mat> features;
   for (FeatureKind k : grid.features) features[k] = feature_matrix(images, k);
   // One fold assignment, stratified by type, for every problem; per feature, the reductions of

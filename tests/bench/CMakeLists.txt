@@ -16,4 +16,4 @@ doorsim_bench(run_bench SOURCES run_bench.cpp LIBS doorsim::scenarios)
 set_tests_properties(classify_bench_smoke run_bench_smoke PROPERTIES FIXTURES_REQUIRED default_ensemble)
 # The thesis grid's per-fold cost; its data (the thesis-sized dataset) is not built by the tests,
 # so the smoke run reports the missing data and exits.
-doorsim_bench(grid_fold_bench SOURCES grid_fold_bench.cpp LIBS doorsim::ensemble doorsim::core TBB::tbb opencv_imgcodecs)
+doorsim_bench(grid_fold_bench SOURCES grid_fold_bench.cpp LIBS doorsim::ensemble doorsim::core TBB::tbb)

@@ -20,10 +20,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
-#include <opencv2/imgcodecs.hpp>
 #include <string>
 
 #include "doorsim/core/data_dir.h"
+#include "doorsim/core/input_error.h"
 #include "doorsim/ensemble/classifier.h"
 #include "doorsim/ensemble/cross_validation.h"
 #include "doorsim/ensemble/features.h"
@@ -64,14 +64,12 @@ const FeatureFold* feature_fold(ensemble::FeatureKind kind, std::string* error) 
     return nullptr;
   }
   if (images.empty()) {
-    train = ensemble::read_split(dir, "train");
-    for (const auto& f : train.files) {
-      images.push_back(cv::imread((dir / f).string(), cv::IMREAD_GRAYSCALE));
-      if (images.back().empty()) {
-        *error = "unreadable image " + (dir / f).string();
-        images.clear();
-        return nullptr;
-      }
+    try {
+      train = ensemble::read_split(dir, "train");
+      images = ensemble::read_images(dir, train.files);
+    } catch (const InputError& e) {
+      *error = e.what();
+      return nullptr;
     }
   }
   const cv::Mat features = ensemble::feature_matrix(images, kind);

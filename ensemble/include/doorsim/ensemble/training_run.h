@@ -42,6 +42,10 @@ struct LabelledImages {
 /// Images of one split from DIR/manifest.csv; a missing or malformed manifest is an InputError.
 LabelledImages read_split(const std::filesystem::path& dataset, const std::string& split);
 
+/// The images (grayscale) of `files`, relative to `dataset`, read in parallel; an unreadable one
+/// is an InputError naming it.
+std::vector<cv::Mat> read_images(const std::filesystem::path& dataset, const std::vector<std::string>& files);
+
 struct ConfigResult {
   int type = 0;
   FeatureKind feature = FeatureKind::kHog;

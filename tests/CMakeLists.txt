@@ -18,7 +18,7 @@ doorsim_test(core_test SOURCES core/yaml_node_test.cpp core/atomic_write_test.cp
   LIBS doorsim::core LABELS quick)
 doorsim_test(robot_model_test SOURCES robot_model/reem_model_test.cpp robot_model/look_at_test.cpp
   robot_model/camera_intrinsics_test.cpp LIBS doorsim::robot_model LABELS quick)
-doorsim_test(scenes_test SOURCES scenes/scene_spec_test.cpp LIBS doorsim::scenes LABELS quick)
+doorsim_test(scenes_test SOURCES scenes/scene_spec_test.cpp scenes/generator_test.cpp LIBS doorsim::scenes LABELS quick)
 doorsim_test(sim_test SOURCES sim/render_test.cpp sim/sensor_test.cpp LIBS doorsim::sim mujoco::mujoco LABELS quick)
 target_include_directories(sim_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 doorsim_test(cli_test SOURCES tools/cli_test.cpp
@@ -36,7 +36,7 @@ doorsim_test(perception_test SOURCES perception/detector_stages_test.cpp percept
   LIBS doorsim::perception LABELS quick)
 doorsim_test(ensemble_test SOURCES ensemble/features_test.cpp ensemble/classifier_test.cpp ensemble/model_file_test.cpp
   ensemble/selection_stats_test.cpp ensemble/stacked_ensemble_test.cpp ensemble/svm_search_test.cpp LIBS doorsim::ensemble opencv_imgproc LABELS quick)
-doorsim_test(suite_test SOURCES scenarios/suite_test.cpp scenarios/classify_candidates_test.cpp scenarios/scene_variant_test.cpp LIBS doorsim::scenarios opencv_imgproc LABELS quick)
+doorsim_test(suite_test SOURCES scenarios/suite_test.cpp scenarios/classify_candidates_test.cpp scenarios/scene_variant_test.cpp scenarios/generated_suite_test.cpp LIBS doorsim::scenarios opencv_imgproc LABELS quick)
 doorsim_test(suite_run_test SOURCES scenarios/suite_run_test.cpp LIBS doorsim::scenarios LABELS integration)
 doorsim_test(dataset_test SOURCES scenarios/dataset_test.cpp scenarios/train_end_to_end_test.cpp scenarios/ensemble_end_to_end_test.cpp
   LIBS doorsim::scenarios doorsim::ensemble LABELS integration)

@@ -25,6 +25,7 @@
 #include "doorsim/scenarios/scene_variant.h"
 #include "doorsim/scenarios/truth_match.h"
 #include "doorsim/scenes/catalog.h"
+#include "doorsim/scenes/generator.h"
 #include "doorsim/sim/frame_source.h"
 
 namespace doorsim::scenarios {
@@ -61,7 +62,7 @@ fs::path default_dataset_config() { return data_dir() / "scenarios" / "datasets"
 DatasetConfig load_dataset_config(const fs::path& file) {
   const YamlNode root = YamlNode::load_file(file);
   if (!root.is_map()) root.fail("a dataset config must be a YAML map");
-  root.allow_only({"seed", "sensor", "variants_per_scene", "views_per_variant", "envelope", "splits", "scenes"});
+  root.allow_only({"seed", "sensor", "variants_per_scene", "views_per_variant", "envelope", "splits", "scenes", "generated"});
   DatasetConfig c;
   c.source_file = file.string();
   c.seed = static_cast<std::uint64_t>(root.number_or("seed", static_cast<double>(c.seed), 0, 9.0e15));
@@ -80,6 +81,29 @@ DatasetConfig load_dataset_config(const fs::path& file) {
     std::tie(c.yaw_min_deg, c.yaw_max_deg) = range_of(e, "yaw_deg", {c.yaw_min_deg, c.yaw_max_deg}, -80, 80);
     c.head_jitter_deg = e.number_or("head_jitter_deg", c.head_jitter_deg, 0, 20);
   }
+  if (root.has("generated")) {
+    const YamlNode g = root["generated"];
+    if (!g.is_map()) g.fail("expected {config: NAME, train: [first, last], val: [...], test: [...]}");
+    g.allow_only({"config", "train", "val", "test"});
+    c.generator = g.string_or("config", c.generator);
+    try {
+      scenes::resolve_generator_config(c.generator);
+    } catch (const InputError& e) {
+      g.fail_key("config", e.what());
+    }
+    for (const char* split : {"train", "val", "test"}) {
+      if (!g.has(split)) continue;
+      const std::vector<double> r = g.numbers_or(split, {0, 0}, 0, 9e12);
+      if (r[1] < r[0] || std::floor(r[0]) != r[0] || std::floor(r[1]) != r[1]) {
+        g.fail_key(split, "expected whole seeds [first, last] with last >= first");
+      }
+      const std::pair<std::uint64_t, std::uint64_t> range{static_cast<std::uint64_t>(r[0]), static_cast<std::uint64_t>(r[1])};
+      for (const auto& [other, o] : c.generated_seeds)
+        if (range.first <= o.second && o.first <= range.second) g.fail_key(split, "overlaps the " + other + " split's seeds");
+      c.generated_seeds[split] = range;
+    }
+  }
+  if (!root.has("splits") && !c.generated_seeds.empty()) return c;
   const YamlNode splits = root["splits"];
   splits.allow_only({"train", "val", "test"});
   for (const char* split : {"train", "val", "test"}) {
@@ -125,6 +149,20 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
       Task t{names[i], specs.back().family, split, static_cast<int>(i), v, view, config.views_per_variant.at(split)};
       view += t.views;
       if (t.views > 0) tasks.push_back(t);
+    }
+  }
+  if (!config.generated_seeds.empty()) {
+    const scenes::GeneratorConfig generator = scenes::resolve_generator_config(config.generator);
+    for (const char* split : {"train", "val", "test"}) {
+      const auto it = config.generated_seeds.find(split);
+      if (it == config.generated_seeds.end()) continue;
+      for (std::uint64_t seed = it->second.first; seed <= it->second.second; ++seed) {
+        specs.push_back(scenes::generate_scene(generator, seed).spec);
+        Task t{specs.back().name, specs.back().family, split, static_cast<int>(specs.size() - 1), 0, view,
+               config.views_per_variant.at(split)};
+        view += t.views;
+        if (t.views > 0) tasks.push_back(t);
+      }
     }
   }
   const int total_views = view;

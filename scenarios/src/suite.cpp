@@ -9,7 +9,9 @@
 #include "doorsim/core/hash.h"
 #include "doorsim/core/input_error.h"
 #include "doorsim/core/yaml_node.h"
+#include "doorsim/scenarios/provenance.h"
 #include "doorsim/scenes/catalog.h"
+#include "doorsim/scenes/generator.h"
 
 namespace doorsim::scenarios {
 namespace fs = std::filesystem;
@@ -78,12 +80,42 @@ std::vector<double> parse_axis(const YamlNode& n, double lo, double hi) {
   return out;
 }
 
-void parse_approach(const YamlNode& n, ScenarioSpec& s) {
-  if (!n.is_map()) n.fail("expected {sweep: {...}} or {poses: [...]}");
-  n.allow_only({"sweep", "poses"});
-  if (n.has("sweep") == n.has("poses")) n.fail("give exactly one of sweep and poses");
+// Poses drawn uniformly over an envelope, from the suite's seed and the scenario's name.
+void parse_random_approach(const YamlNode& w, ScenarioSpec& s, std::uint64_t seed) {
+  if (!w.is_map()) w.fail("expected {count: N, distance_m: [from, to], lateral_m: [from, to], yaw_deg: [from, to]}");
+  w.allow_only({"count", "distance_m", "lateral_m", "yaw_deg"});
+  const int count = w.integer_or("count", 0, 1, 100000);
+  if (!w.has("count")) w.fail_key("count", "a random approach needs its count of poses");
+  const auto range = [&](const char* key, double lo, double hi, std::pair<double, double> fallback) {
+    const auto v = w.numbers_or(key, {fallback.first, fallback.second}, lo, hi);
+    if (v[1] < v[0]) w.fail_key(key, "the range's end is below its start");
+    return std::make_pair(v[0], v[1]);
+  };
+  const auto d = range("distance_m", 0.3, 5.0, {0.7, 1.5}), l = range("lateral_m", -2.0, 2.0, {0.0, 0.0}),
+             y = range("yaw_deg", -80, 80, {0.0, 0.0});
+  std::uint64_t name_hash = 0;
+  for (char c : s.name) name_hash = mix64(name_hash ^ static_cast<unsigned char>(c));
+  const auto draw = [&](int i, int axis, std::pair<double, double> r) {
+    const double u = static_cast<double>(hash_of(seed, name_hash, static_cast<std::uint64_t>(i), 0xa9 + axis) >> 11) * 0x1.0p-53;
+    return r.first + (r.second - r.first) * u;
+  };
+  for (int i = 0; i < count; ++i) {
+    const double yaw_deg = std::round(draw(i, 2, y) * 100) / 100;
+    s.poses.push_back({std::round(draw(i, 0, d) * 1e4) / 1e4, std::round(draw(i, 1, l) * 1e4) / 1e4, yaw_deg * M_PI / 180.0});
+    s.pose_yaw_deg.push_back(yaw_deg);
+  }
+  s.is_sweep = false;
+}
+
+void parse_approach(const YamlNode& n, ScenarioSpec& s, std::uint64_t seed) {
+  if (!n.is_map()) n.fail("expected {sweep: {...}}, {poses: [...]} or {random: {...}}");
+  n.allow_only({"sweep", "poses", "random"});
+  if (static_cast<int>(n.has("sweep")) + static_cast<int>(n.has("poses")) + static_cast<int>(n.has("random")) != 1) {
+    n.fail("give exactly one of sweep, poses and random");
+  }
   s.poses.clear();
   s.pose_yaw_deg.clear();
+  if (n.has("random")) return parse_random_approach(n["random"], s, seed);
   if (n.has("poses")) {
     const YamlNode p = n["poses"];
     if (!p.is_sequence() || p.size() == 0) p.fail("expected a list of [distance_m, lateral_m, yaw_deg]");
@@ -122,9 +154,14 @@ struct Defaults {
   Gates gates;
 };
 
-ScenarioSpec parse_scenario(const YamlNode& n, const Defaults& d, const std::string& scene_name, const SuiteSpec& suite) {
+ScenarioSpec parse_scenario(const YamlNode& n, const Defaults& d, const std::string& scene_name, const SuiteSpec& suite,
+                            const scenes::GeneratedScene* generated = nullptr) {
   ScenarioSpec s;
-  if (n.has("spec")) {
+  if (generated) {
+    s.scene = generated->spec;
+    s.scene_yaml = generated->yaml;
+    s.scene_ref = generated->spec.name;
+  } else if (n.has("spec")) {
     const YamlNode spec = n["spec"];
     if (!spec.is_map()) spec.fail("expected an inline scene spec (a map, as in scenes/catalog/*.yaml)");
     std::stringstream text;
@@ -140,11 +177,12 @@ ScenarioSpec parse_scenario(const YamlNode& n, const Defaults& d, const std::str
       n.fail_key(n.has("scene") ? "scene" : "scenes", std::string("'") + scene_name + "': " + e.what());
     }
   }
-  s.name = n.has("name") && !n.has("scenes") ? n.string("name") : s.scene.name;
+  s.name = n.has("name") && !n.has("scenes") && !generated ? n.string("name") : s.scene.name;
+  s.provenance = provenance_of(s.scene);
   if (n.has("approach")) {
-    parse_approach(n["approach"], s);
+    parse_approach(n["approach"], s, suite.seed);
   } else if (d.approach) {
-    parse_approach(*d.approach, s);
+    parse_approach(*d.approach, s, suite.seed);
   } else {
     s.poses = {{1.0, 0.0, 0.0}};
     s.pose_yaw_deg = {0.0};
@@ -184,7 +222,7 @@ SuiteSpec load_suite(const fs::path& file) {
     dn.allow_only({"approach", "head", "repeats", "gates"});
     if (dn.has("approach")) {
       ScenarioSpec probe;
-      parse_approach(dn["approach"], probe);  // validated once, here
+      parse_approach(dn["approach"], probe, suite.seed);  // validated once, here
       d.approach = dn["approach"];
     }
     if (dn.has("head")) {
@@ -199,10 +237,35 @@ SuiteSpec load_suite(const fs::path& file) {
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YamlNode n = list.at(i);
     if (!n.is_map()) n.fail("expected a scenario (a map with scene, approach, head, repeats, gates)");
-    n.allow_only({"name", "scene", "scenes", "spec", "approach", "head", "repeats", "gates"});
-    const int given = static_cast<int>(n.has("scene")) + static_cast<int>(n.has("scenes")) + static_cast<int>(n.has("spec"));
-    if (given != 1) n.fail("give exactly one of scene, scenes and spec");
-    if (n.has("scenes")) {
+    n.allow_only({"name", "scene", "scenes", "spec", "generated", "approach", "head", "repeats", "gates"});
+    const int given = static_cast<int>(n.has("scene")) + static_cast<int>(n.has("scenes")) + static_cast<int>(n.has("spec")) +
+                      static_cast<int>(n.has("generated"));
+    if (given != 1) n.fail("give exactly one of scene, scenes, spec and generated");
+    if (n.has("generated")) {
+      const YamlNode g = n["generated"];
+      if (!g.is_map()) g.fail("expected {config: NAME, seeds: [first, last]}");
+      g.allow_only({"config", "seeds"});
+      scenes::GeneratorConfig config;
+      try {
+        config = scenes::resolve_generator_config(g.string_or("config", "default"));
+      } catch (const InputError& e) {
+        g.fail_key("config", e.what());
+      }
+      const std::vector<double> seeds = g.numbers_or("seeds", {-1, -1}, 0, 9e12);
+      if (!g.has("seeds")) g.fail_key("seeds", "missing required key ([first, last])");
+      if (seeds[1] < seeds[0] || std::floor(seeds[0]) != seeds[0] || std::floor(seeds[1]) != seeds[1]) {
+        g.fail_key("seeds", "expected whole numbers [first, last] with last >= first");
+      }
+      if (seeds[1] - seeds[0] >= 100000) g.fail_key("seeds", "at most 100,000 scenes in one range");
+      const auto first = static_cast<std::uint64_t>(seeds[0]), last = static_cast<std::uint64_t>(seeds[1]);
+      suite.generated_seeds.emplace_back(first, last);
+      // The scenes are the config's: its text decides the results as much as the suite's does.
+      suite.hash = fmt::format("{:016x}", hash_of(std::stoull(suite.hash, nullptr, 16), file_fingerprint(config.source_file)));
+      for (std::uint64_t seed = first; seed <= last; ++seed) {
+        const scenes::GeneratedScene scene = scenes::generate_scene(config, seed);
+        suite.scenarios.push_back(parse_scenario(n, d, "", suite, &scene));
+      }
+    } else if (n.has("scenes")) {
       const YamlNode names = n["scenes"];
       if (!names.is_sequence() || names.size() == 0) names.fail("expected a list of scene names");
       for (std::size_t k = 0; k < names.size(); ++k) {

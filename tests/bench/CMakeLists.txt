@@ -13,6 +13,7 @@ doorsim_bench(sensor_bench SOURCES sensor_bench.cpp LIBS doorsim::sim)
 doorsim_bench(detector_bench SOURCES detector_bench.cpp LIBS doorsim::perception doorsim::sim)
 doorsim_bench(classify_bench SOURCES classify_bench.cpp LIBS doorsim::ensemble doorsim::perception doorsim::sim TBB::tbb)
 doorsim_bench(run_bench SOURCES run_bench.cpp LIBS doorsim::scenarios)
+doorsim_bench(generator_bench SOURCES generator_bench.cpp LIBS doorsim::scenes)
 set_tests_properties(classify_bench_smoke run_bench_smoke PROPERTIES FIXTURES_REQUIRED default_ensemble)
 # The thesis grid's per-fold cost; its data (the thesis-sized dataset) is not built by the tests,
 # so the smoke run reports the missing data and exits.

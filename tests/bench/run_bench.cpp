@@ -51,6 +51,42 @@ void BM_RunViews(benchmark::State& state) {
 }
 BENCHMARK(BM_RunViews)->Arg(2)->Arg(1)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
+// The exam's shape: generated scenes (free seed range, not the exam's) with 20 views each over the
+// envelope, the head from the door prior: a new scene model and rendering context every 20 views.
+const char* kGeneratedSuite = R"(
+suite: bench_generated
+seed: 1
+defaults:
+  approach: {random: {count: 20, distance_m: [0.7, 1.5], lateral_m: [-0.3, 0.3], yaw_deg: [-40, 40]}}
+scenarios:
+  - generated: {config: default, seeds: [1000, 1005]}
+)";
+
+void BM_RunGeneratedViews(benchmark::State& state) {
+  const auto file = ensemble::default_ensemble_path();
+  if (!fs::exists(file)) {
+    state.SkipWithError("no default ensemble: run `doorsim ensemble` first");
+    return;
+  }
+  const ensemble::StackedEnsemble e = ensemble::StackedEnsemble::load(file);
+  const fs::path dir = fs::temp_directory_path() / "doorsim_run_bench_generated";
+  fs::create_directories(dir);
+  std::ofstream(dir / "bench.yaml") << kGeneratedSuite;
+  const scenarios::SuiteSpec suite = scenarios::load_suite(dir / "bench.yaml");
+  scenarios::RunOptions o;
+  o.jobs = static_cast<int>(state.range(0));
+  o.triage = false;
+  o.model = "default";
+  std::size_t views = 0;
+  for (auto _ : state) {
+    fs::remove_all(dir / "out");
+    views += scenarios::run_suite(suite, e, o, dir / "out").views.size();
+  }
+  state.counters["views_per_s"] = benchmark::Counter(static_cast<double>(views), benchmark::Counter::kIsRate);
+  fs::remove_all(dir);
+}
+BENCHMARK(BM_RunGeneratedViews)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
 }  // namespace
 
 int main(int argc, char** argv) {

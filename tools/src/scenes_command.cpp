@@ -1,12 +1,14 @@
-// doorsim scenes list | export: the scene catalog.
+// doorsim scenes list | export | generate: the scene catalog and the scene generator.
 #include <fmt/format.h>
 
+#include <chrono>
 #include <iostream>
 
 #include "commands.h"
 #include "doorsim/core/atomic_write.h"
 #include "doorsim/robot_model/camera_intrinsics.h"
 #include "doorsim/scenes/catalog.h"
+#include "doorsim/scenes/generator.h"
 #include "doorsim/scenes/scene_builder.h"
 
 namespace doorsim::tools {
@@ -14,6 +16,7 @@ namespace doorsim::tools {
 void add_scenes_command(CLI::App& app, Runner& run) {
   CLI::App* scenes = app.add_subcommand("scenes", "The scene catalog: list scenes, export MJCF");
   scenes->require_subcommand(1);
+  scenes->description("The scene catalog and generator: list scenes, export MJCF, generate scene specs");
 
   CLI::App* list = scenes->add_subcommand(
       "list", "Print every catalog scene: name, family, handles and distractors");
@@ -50,6 +53,35 @@ void add_scenes_command(CLI::App& app, Runner& run) {
       write_text_atomically(*out, scenes::to_mjcf(b, {k.width, k.height}));
       std::cout << "wrote " << *out << " (" << b.geoms.size() << " geoms, " << b.truth.handles.size()
                 << " handles)\n";
+      return 0;
+    };
+  });
+
+  CLI::App* gen = scenes->add_subcommand(
+      "generate", "Draw scene specs from a generator config's design space (scenes/generators/), one per seed");
+  auto config = std::make_shared<std::string>("default");
+  auto seed = std::make_shared<std::uint64_t>(0);
+  auto count = std::make_shared<int>(1);
+  auto gen_out = std::make_shared<std::string>();
+  gen->add_option("--config", *config, "Generator config: a name in scenes/generators/ or a YAML file")
+      ->capture_default_str();
+  gen->add_option("--seed", *seed, "First seed (scenes/generators/README.md: the reserved ranges)")->required();
+  gen->add_option("--count", *count, "Scenes to draw: seeds SEED … SEED+COUNT-1")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
+  gen->add_option("--out", *gen_out, "Output folder: gen_NNNNNNN.yaml per scene and index.csv")->required();
+  gen->callback([&run, config, seed, count, gen_out] {
+    run = [config, seed, count, gen_out] {
+      const auto t0 = std::chrono::steady_clock::now();
+      const scenes::GeneratorConfig c = scenes::resolve_generator_config(*config);
+      const scenes::GenerateSummary s = scenes::write_generated_scenes(c, *seed, *count, *gen_out);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::string kinds;
+      for (const auto& [kind, n] : s.handles_by_kind) kinds += fmt::format("{}{} {}", kinds.empty() ? "" : ", ", n, kind);
+      std::cout << fmt::format("wrote {} scenes (seeds {}–{}) to {} in {:.2f} s: {} doors, {} with a handle ({}), {} walls\n",
+                               s.scenes, *seed, *seed + static_cast<std::uint64_t>(*count) - 1, *gen_out, seconds, s.doors,
+                               s.with_handle, kinds.empty() ? "-" : kinds, s.scenes - s.doors);
+      std::cout << fmt::format("redraws: {} (parts drawn again because they did not fit)\n", s.redraws);
       return 0;
     };
   });

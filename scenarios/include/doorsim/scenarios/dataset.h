@@ -29,6 +29,11 @@ struct DatasetConfig {
   double head_jitter_deg = 4;
   std::map<std::string, std::string> split_of_family;  ///< family → train / val / test
   std::vector<std::string> scenes;                     ///< empty: every catalog scene of a listed family
+  /// Generated scenes (`generated: {config: default, train: [first, last], val: ..., test: ...}`,
+  /// seeds inclusive, scenes/generators/README.md): each seed is one design, rendered as it is
+  /// (one variant), with the views per variant of its split. The ranges never overlap.
+  std::string generator = "default";
+  std::map<std::string, std::pair<std::uint64_t, std::uint64_t>> generated_seeds;  ///< split → [first, last]
 };
 
 /// Reads a dataset config; unknown keys, bad ranges, a family in two splits or a scene of no

@@ -14,10 +14,14 @@
 //   scenarios:
 //     - name: oak_lever_matte     # default: the scene's name
 //       scene: oak_lever_matte    # catalog name or scene YAML; or `spec: {...}` inline;
-//                                 # or `scenes: [a, b, ...]` for one scenario per scene
+//                                 # or `scenes: [a, b, ...]` for one scenario per scene;
+//                                 # or `generated: {config: default, seeds: [first, last]}` for
+//                                 # one scenario per generated scene (scenes/generators/)
 //       approach:
 //         sweep: {distance_m: [0.7, 1.5, 5], lateral_m: [-0.3, 0.3, 3], yaw_deg: [-40, 40, 5]}
-//         # [from, to, count]; or poses: [[distance_m, lateral_m, yaw_deg], ...]
+//         # [from, to, count]; or poses: [[distance_m, lateral_m, yaw_deg], ...]; or
+//         # random: {count: 20, distance_m: [0.7, 1.5], lateral_m: [-0.3, 0.3], yaw_deg: [-40, 40]}
+//         # (uniform draws from the suite seed and the scenario's name)
 //       head: look_at_handle      # look_at_door, or [pan_deg, tilt_deg]
 //       repeats: 2
 //       gates: {max_fp_rate: 0.05, min_recall: 0.9, max_grasp_error_m: {median: 0.02, p95: 0.05},
@@ -57,6 +61,7 @@ struct ScenarioSpec {
   std::string scene_ref;  ///< what the suite said: catalog name, file, or "<inline>"
   scenes::SceneSpec scene;
   std::string scene_yaml;  ///< an inline spec's text (for triage), else empty
+  std::string provenance = "unseen";
   std::vector<robot_model::Approach> poses;  ///< distance, lateral (+ left), yaw (rad)
   std::vector<double> pose_yaw_deg;          ///< each pose's yaw as written (deg)
   bool is_sweep = false;
@@ -78,6 +83,8 @@ struct SuiteSpec {
   Gates gates;
   std::vector<ScenarioSpec> scenarios;
   std::string hash;  ///< of the file's text: shards of different suites never merge
+  /// Seed ranges of `generated:` scenarios, [first, last] each, as the file gives them.
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> generated_seeds;
 };
 
 /// Reads and validates a suite; every problem is an InputError naming the file and key.

@@ -57,7 +57,8 @@ struct GeneratorConfig {
   Weights handle_kinds;          ///< empty: every handle kind, equally
   Weights handle_material{{"matte", 1}, {"painted", 1}, {"brushed", 1}, {"chrome", 1}};
   Range handle_height_m{0.85, 1.10};
-  Range backset_m{0.055, 0.075};  ///< knobs and levers; pulls are placed to fit
+  Range backset_m{0.055, 0.075};       ///< knobs and levers (a grasp point)
+  Range pull_backset_m{0.10, 0.30};  ///< handles with a graspable span (pull bars, D pulls)
 
   // Look-alikes (door- and wall-mounted Type 0 fixtures) and clutter (furniture, objects).
   std::pair<int, int> look_alikes{0, 5};  ///< count, drawn uniformly
@@ -89,6 +90,16 @@ std::string generated_scene_name(std::uint64_t seed);
 
 /// One scene from the seed; the same config and seed give the same bytes.
 GeneratedScene generate_scene(const GeneratorConfig& config, std::uint64_t seed);
+
+struct GenerateSummary {
+  int scenes = 0, doors = 0, with_handle = 0, redraws = 0;
+  std::vector<std::pair<std::string, int>> handles_by_kind;  ///< sorted by kind
+};
+
+/// Writes scenes first_seed … first_seed + count − 1 into `dir` as gen_NNNNNNN.yaml (atomically)
+/// and `dir`/index.csv: scene, family, seed, door, handle, handle_material, fixtures, redraws.
+GenerateSummary write_generated_scenes(const GeneratorConfig& config, std::uint64_t first_seed, int count,
+                                       const std::filesystem::path& dir);
 
 /// A one-line description of a scene's fixtures for index files: `kind/material@height_m;...`.
 std::string fixtures_summary(const SceneSpec& spec);

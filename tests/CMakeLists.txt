@@ -27,6 +27,9 @@ target_include_directories(cli_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(cli_test PRIVATE DOORSIM_EXE="$<TARGET_FILE:doorsim>" DOORSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_test doorsim)
 add_subdirectory(bench)
+# Fifty generated scenes compiled and rendered, a new rendering context each (~1 min: not `quick`).
+doorsim_test(generated_render_test SOURCES sim/generated_render_test.cpp LIBS doorsim::sim LABELS integration)
+target_include_directories(generated_render_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 # The sensor model against the published figures (renders ~100 calibration views: not `quick`).
 doorsim_test(sensor_check_test SOURCES sim/sensor_check_test.cpp LIBS doorsim::sim LABELS sensor)
 # The detector over the approach envelope on rendered catalog scenes (~250 views: not `quick`).

@@ -4,35 +4,66 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <functional>
 #include <sstream>
 
 #include "doorsim/core/hash.h"
 #include "doorsim/core/input_error.h"
 #include "doorsim/core/yaml_node.h"
 #include "doorsim/scenes/catalog.h"
+#include "doorsim/scenes/fixture_kinds.h"
 
 namespace doorsim::scenarios {
 namespace fs = std::filesystem;
 
 bool Gates::any() const {
-  return max_fp_rate || min_recall || max_grasp_median_m || max_grasp_p95_m || max_wrong_type_rate || min_side_accuracy;
+  return max_fp_rate || min_recall || max_grasp_median_m || max_grasp_p95_m || max_wrong_type_rate || min_side_accuracy ||
+         min_recall_lower_bound || !by_kind.empty() || !by_finish.empty();
 }
 
 std::string HeadSpec::text() const {
-  switch (aim) {
-    case sim::HeadAim::kLookAtHandle: return "look_at_handle";
-    case sim::HeadAim::kLookAtDoorCentre: return "look_at_door";
-    case sim::HeadAim::kJoints: break;
+  switch (mode) {
+    case Mode::kDoorPrior: return "door_prior";
+    case Mode::kLookAtHandle: return "look_at_handle";
+    case Mode::kLookAtDoor: return "look_at_door";
+    case Mode::kJoints: break;
   }
   return fmt::format("[{}, {}]", pan_deg, tilt_deg);
 }
 
 namespace {
 
+// by_kind / by_finish: {NAME: {min_recall: R, min_recall_lower_bound: R}}, NAME checked by `known`.
+void parse_handle_gates(const YamlNode& n, std::map<std::string, HandleGates>& out,
+                        const std::function<bool(const std::string&)>& known, const std::string& what) {
+  if (!n.is_map()) n.fail("expected {" + what + ": {min_recall: R, min_recall_lower_bound: R}, ...}");
+  for (const auto& item : n.raw()) {
+    const std::string name = item.first.as<std::string>();
+    if (!known(name)) n.fail_key(name, "not a " + what);
+    const YamlNode g = n[name];
+    if (!g.is_map()) g.fail("expected {min_recall: R, min_recall_lower_bound: R}");
+    g.allow_only({"min_recall", "min_recall_lower_bound"});
+    HandleGates& h = out[name];
+    if (g.has("min_recall")) h.min_recall = g.number("min_recall", 0, 1);
+    if (g.has("min_recall_lower_bound")) h.min_recall_lower_bound = g.number("min_recall_lower_bound", 0, 1);
+  }
+}
+
+bool is_handle_kind(const std::string& name) {
+  const scenes::FixtureKind* k = scenes::find_fixture_kind(name);
+  return k && scenes::is_handle(k->cls);
+}
+
+bool is_finish(const std::string& name) { return scenes::material_from_string(name).has_value(); }
+
 Gates parse_gates(const YamlNode& n, Gates g) {
-  n.allow_only({"max_fp_rate", "min_recall", "max_grasp_error_m", "max_wrong_type_rate", "min_side_accuracy"});
+  n.allow_only({"max_fp_rate", "min_recall", "min_recall_lower_bound", "max_grasp_error_m", "max_wrong_type_rate",
+                "min_side_accuracy", "by_kind", "by_finish"});
   if (n.has("max_fp_rate")) g.max_fp_rate = n.number("max_fp_rate", 0, 1);
   if (n.has("min_recall")) g.min_recall = n.number("min_recall", 0, 1);
+  if (n.has("min_recall_lower_bound")) g.min_recall_lower_bound = n.number("min_recall_lower_bound", 0, 1);
+  if (n.has("by_kind")) parse_handle_gates(n["by_kind"], g.by_kind, is_handle_kind, "handle kind");
+  if (n.has("by_finish")) parse_handle_gates(n["by_finish"], g.by_finish, is_finish, "finish (matte, painted, brushed, chrome)");
   if (n.has("max_wrong_type_rate")) g.max_wrong_type_rate = n.number("max_wrong_type_rate", 0, 1);
   if (n.has("min_side_accuracy")) g.min_side_accuracy = n.number("min_side_accuracy", 0, 1);
   if (n.has("max_grasp_error_m")) {
@@ -46,18 +77,23 @@ Gates parse_gates(const YamlNode& n, Gates g) {
 }
 
 HeadSpec parse_head(const YamlNode& n) {
+  static const char* kExpected = "expected door_prior, look_at_handle, look_at_door or [pan_deg, tilt_deg]";
   HeadSpec h;
   if (n.is_scalar()) {
     const std::string s = n.raw().as<std::string>();
-    if (s == "look_at_handle") return h;
-    if (s == "look_at_door") {
-      h.aim = sim::HeadAim::kLookAtDoorCentre;
+    if (s == "door_prior") return h;
+    if (s == "look_at_handle") {
+      h.mode = HeadSpec::Mode::kLookAtHandle;
       return h;
     }
-    n.fail("expected look_at_handle, look_at_door or [pan_deg, tilt_deg]");
+    if (s == "look_at_door") {
+      h.mode = HeadSpec::Mode::kLookAtDoor;
+      return h;
+    }
+    n.fail(kExpected);
   }
-  if (!n.is_sequence() || n.size() != 2) n.fail("expected look_at_handle, look_at_door or [pan_deg, tilt_deg]");
-  h.aim = sim::HeadAim::kJoints;
+  if (!n.is_sequence() || n.size() != 2) n.fail(kExpected);
+  h.mode = HeadSpec::Mode::kJoints;
   h.pan_deg = n.at(0).as_number(-180, 180);
   h.tilt_deg = n.at(1).as_number(-90, 90);
   return h;
@@ -163,7 +199,8 @@ SuiteSpec load_suite(const fs::path& file) {
   suite.file = file.string();
   suite.hash = fmt::format("{:016x}", file_fingerprint(file));
   if (!root.is_map()) root.fail("expected a suite (a map with suite, seed, scenarios, ...)");
-  root.allow_only({"suite", "seed", "sensor", "model", "detector", "defaults", "gates", "scenarios", "description"});
+  root.allow_only({"suite", "seed", "sensor", "model", "detector", "defaults", "gates", "scenarios", "description",
+                   "head_prior", "extrinsics_error"});
   if (root.has("detector")) {
     const std::string name = root.string_or("detector", "");
     const fs::path params = file.parent_path() / name;
@@ -178,6 +215,20 @@ SuiteSpec load_suite(const fs::path& file) {
   suite.sensor = root.string_or("sensor", suite.sensor);
   suite.model = root.string_or("model", suite.model);
   if (root.has("gates")) suite.gates = parse_gates(root["gates"], {});
+  if (root.has("head_prior")) {
+    const YamlNode h = root["head_prior"];
+    if (!h.is_map()) h.fail("expected {along_m: M, height_m: M}");
+    h.allow_only({"along_m", "height_m"});
+    suite.head_prior.along_m = h.number_or("along_m", suite.head_prior.along_m, 0, 0.5);
+    suite.head_prior.height_m = h.number_or("height_m", suite.head_prior.height_m, 0, 0.5);
+  }
+  if (root.has("extrinsics_error")) {
+    const YamlNode e = root["extrinsics_error"];
+    if (!e.is_map()) e.fail("expected {angle_deg: DEG, offset_m: M}");
+    e.allow_only({"angle_deg", "offset_m"});
+    suite.extrinsics_error.angle_deg = e.number_or("angle_deg", suite.extrinsics_error.angle_deg, 0, 0.5);
+    suite.extrinsics_error.offset_m = e.number_or("offset_m", suite.extrinsics_error.offset_m, 0, 0.5);
+  }
   Defaults d;
   if (root.has("defaults")) {
     const YamlNode dn = root["defaults"];

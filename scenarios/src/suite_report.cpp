@@ -4,6 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <optional>
+#include <set>
+#include <tuple>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -12,6 +16,7 @@
 #include "doorsim/core/image_write.h"
 #include "doorsim/core/xml_escape.h"
 #include "doorsim/scenarios/rate_stats.h"
+#include "doorsim/scenarios/view_perturbation.h"
 
 namespace doorsim::scenarios {
 namespace fs = std::filesystem;
@@ -41,6 +46,43 @@ void add(GroupStats& g, const ViewResult& v, std::vector<double>& errors) {
   errors.insert(errors.end(), v.grasp_errors_m.begin(), v.grasp_errors_m.end());
   g.side_checked += v.side_checked;
   g.side_correct += v.side_correct;
+  std::set<std::string> kinds, finishes;  // a view counts once per kind and finish it shows
+  for (const auto& h : v.handles) {
+    for (auto [split, key, seen] : {std::make_tuple(&g.by_kind, &h.kind, &kinds), std::make_tuple(&g.by_finish, &h.finish, &finishes)}) {
+      HandleGroupStats& s = (*split)[*key];
+      s.name = *key;
+      ++s.handles;
+      s.found += h.found;
+      if (!h.found) s.misses_by_cause[h.miss_cause]++;
+      if (seen->insert(*key).second) ++s.views;
+    }
+  }
+}
+
+void finish(HandleGroupStats& s) {
+  s.recall = s.handles ? static_cast<double>(s.found) / s.handles : 0.0;
+  s.recall_lower95 = clopper_pearson_lower(s.found, s.handles);
+  s.recall_upper95 = clopper_pearson_upper(s.found, s.handles);
+}
+
+// min_recall and min_recall_lower_bound over `handles` handles of which `found` were found.
+void check_recall(const std::string& prefix, const std::string& what, int found, int handles, double lower95,
+                  double upper95, std::optional<double> min_recall, std::optional<double> min_lower,
+                  const std::function<void(const std::string&, double, double, bool, std::string)>& check) {
+  const double recall = handles ? static_cast<double>(found) / handles : 0.0;
+  const std::string figures = fmt::format("{} of {} {} in view found: recall {:.4f} (95% CI {:.4f}–{:.4f})", found,
+                                          handles, what, recall, lower95, upper95);
+  const std::string none = "no " + what + " in view: recall is undefined";
+  if (min_recall) {
+    const bool pass = handles > 0 && recall >= *min_recall;
+    check(prefix + "min_recall", *min_recall, recall, pass,
+          handles ? fmt::format("{} {} {:.4f}", figures, pass ? ">=" : "<", *min_recall) : none);
+  }
+  if (min_lower) {
+    const bool pass = handles > 0 && lower95 >= *min_lower;
+    check(prefix + "min_recall_lower_bound", *min_lower, lower95, pass,
+          handles ? fmt::format("{}: lower bound {:.4f} {} {:.4f}", figures, lower95, pass ? ">=" : "<", *min_lower) : none);
+  }
 }
 
 void finish(GroupStats& g, const std::vector<double>& errors, const Gates& gates) {
@@ -53,6 +95,8 @@ void finish(GroupStats& g, const std::vector<double>& errors, const Gates& gates
   g.grasp_median_m = percentile(errors, 0.5);
   g.grasp_p95_m = percentile(errors, 0.95);
   g.side_accuracy = g.side_checked ? static_cast<double>(g.side_correct) / g.side_checked : 0.0;
+  for (auto& [name, s] : g.by_kind) finish(s);
+  for (auto& [name, s] : g.by_finish) finish(s);
   const auto check = [&](const std::string& name, double limit, double value, bool pass, std::string reason) {
     g.gates.push_back({name, limit, value, pass, std::move(reason)});
     g.pass = g.pass && pass;
@@ -74,6 +118,20 @@ void finish(GroupStats& g, const std::vector<double>& errors, const Gates& gates
                                   g.handles, g.recall, g.recall_lower95, g.recall_upper95, pass ? ">=" : "<",
                                   *gates.min_recall)
                     : "no handle was in view: recall is undefined");
+  }
+  if (gates.min_recall_lower_bound) {
+    check_recall("", "handles", g.tp, g.handles, g.recall_lower95, g.recall_upper95, std::nullopt,
+                 gates.min_recall_lower_bound, check);
+  }
+  for (auto [split, limits, label] : {std::make_tuple(&g.by_kind, &gates.by_kind, "by_kind"),
+                                      std::make_tuple(&g.by_finish, &gates.by_finish, "by_finish")}) {
+    for (const auto& [name, hg] : *limits) {
+      const auto it = split->find(name);
+      const HandleGroupStats none;
+      const HandleGroupStats& s = it == split->end() ? none : it->second;
+      check_recall(fmt::format("{}.{}.", label, name), name + " handles", s.found, s.handles, s.recall_lower95, s.recall_upper95,
+                   hg.min_recall, hg.min_recall_lower_bound, check);
+    }
   }
   if (gates.max_grasp_median_m) {
     const bool pass = !errors.empty() && g.grasp_median_m <= *gates.max_grasp_median_m;
@@ -104,6 +162,19 @@ void finish(GroupStats& g, const std::vector<double>& errors, const Gates& gates
   }
 }
 
+nlohmann::json handle_split_json(const std::map<std::string, HandleGroupStats>& split) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [name, s] : split) {
+    out[name] = {{"views", s.views},
+                 {"handles_in_view", s.handles},
+                 {"found", s.found},
+                 {"misses_by_cause", s.misses_by_cause},
+                 {"recall", s.recall},
+                 {"recall_ci95", {s.recall_lower95, s.recall_upper95}}};
+  }
+  return out;
+}
+
 nlohmann::json group_json(const GroupStats& g) {
   nlohmann::json gates = nlohmann::json::array();
   for (const auto& c : g.gates)
@@ -129,6 +200,8 @@ nlohmann::json group_json(const GroupStats& g) {
           {"side_checked", g.side_checked},
           {"side_correct", g.side_correct},
           {"side_accuracy", g.side_accuracy},
+          {"by_kind", handle_split_json(g.by_kind)},
+          {"by_finish", handle_split_json(g.by_finish)},
           {"gates", gates},
           {"pass", g.pass}};
 }
@@ -183,6 +256,20 @@ cv::Mat heat_map(const std::string& title, const std::vector<double>& distances,
   return img;
 }
 
+// A group's figures in one paragraph (junit system-out of the provenance cases).
+std::string figures_text(const GroupStats& g) {
+  std::string t = fmt::format("{} views, {} with a false positive: rate {:.4f}, 95% upper bound {:.4f}\n", g.views,
+                              g.fp_views, g.fp_rate, g.fp_rate_upper95);
+  t += g.handles ? fmt::format("{} of {} handles in view found: recall {:.4f} (95% bounds {:.4f}–{:.4f})\n", g.tp,
+                               g.handles, g.recall, g.recall_lower95, g.recall_upper95)
+                 : "no handle in view: recall is undefined\n";
+  for (auto [split, label] : {std::make_pair(&g.by_kind, "kind"), std::make_pair(&g.by_finish, "finish")})
+    for (const auto& [name, h] : *split)
+      t += fmt::format("{} {}: {} of {} found in {} views: recall {:.4f} (95% bounds {:.4f}–{:.4f})\n", label, name,
+                       h.found, h.handles, h.views, h.recall, h.recall_lower95, h.recall_upper95);
+  return t;
+}
+
 std::size_t nearest_index(const std::vector<double>& axis, double v) {
   std::size_t best = 0;
   for (std::size_t i = 1; i < axis.size(); ++i)
@@ -215,6 +302,29 @@ SuiteReport build_report(const SuiteSpec& suite, const std::vector<ViewResult>& 
   }
   finish(r.total, all_errors, suite.gates);
   r.pass = r.pass && r.total.pass;
+  // Per provenance: the known tags in the order of the evaluation discipline, then any other.
+  std::map<std::string, std::string> provenance_of_scenario;
+  for (const auto& sc : suite.scenarios) provenance_of_scenario[sc.name] = sc.provenance;
+  std::map<std::string, std::pair<GroupStats, std::vector<double>>> groups;
+  for (const auto& v : views) {
+    const auto it = provenance_of_scenario.find(v.scenario);
+    const std::string tag = it == provenance_of_scenario.end() ? "unseen" : it->second;
+    auto& [g, errors] = groups[tag];
+    g.name = tag;
+    add(g, v, errors);
+  }
+  const auto rank = [](const std::string& tag) {
+    static const std::vector<std::string> order = {"train", "val", "test", "unseen"};
+    return static_cast<int>(std::find(order.begin(), order.end(), tag) - order.begin());
+  };
+  std::vector<std::string> tags;
+  for (const auto& [tag, g] : groups) tags.push_back(tag);
+  std::stable_sort(tags.begin(), tags.end(), [&](const auto& a, const auto& b) { return rank(a) < rank(b); });
+  for (const auto& tag : tags) {
+    auto& [g, errors] = groups[tag];
+    finish(g, errors, {});
+    r.by_provenance.push_back(std::move(g));
+  }
   return r;
 }
 
@@ -222,8 +332,15 @@ std::string reproduce_command(const SuiteSpec& suite, const ScenarioSpec& sc, co
                               const std::string& out_dir) {
   std::string cmd = "doorsim detect --scene " + shell_quote(sc.scene_yaml.empty() ? sc.scene_ref : out_dir + "/scene.yaml");
   cmd += " --approach " + shell_quote(fmt::format("{} {} {}", v.distance_m, v.lateral_m, v.yaw_deg));
-  if (sc.head.aim == sim::HeadAim::kJoints) cmd += " --head " + shell_quote(fmt::format("{} {}", sc.head.pan_deg, sc.head.tilt_deg));
-  if (sc.head.aim == sim::HeadAim::kLookAtDoorCentre) cmd += " --look-at-door";
+  switch (sc.head.mode) {
+    case HeadSpec::Mode::kJoints: cmd += " --head " + shell_quote(fmt::format("{} {}", sc.head.pan_deg, sc.head.tilt_deg)); break;
+    // The joints the door prior gave this view (recorded exactly; detect has no door prior).
+    case HeadSpec::Mode::kDoorPrior: cmd += " --head " + shell_quote(fmt::format("{} {}", v.pan_deg, v.tilt_deg)); break;
+    case HeadSpec::Mode::kLookAtDoor: cmd += " --look-at-door"; break;
+    case HeadSpec::Mode::kLookAtHandle: break;  // detect's default
+  }
+  const CalibrationError calibration = draw_calibration_error(suite.extrinsics_error, v.sensor_seed);
+  if (!calibration.is_zero()) cmd += " --extrinsics-error " + shell_quote(calibration.text());
   if (!suite.detector_file.empty()) cmd += " --params " + shell_quote(suite.detector_file);
   cmd += fmt::format(" --sensor {} --seed {} --model {} --out {}", shell_quote(suite.sensor), v.sensor_seed,
                      shell_quote(model), shell_quote(out_dir + "/reproduced"));
@@ -243,6 +360,8 @@ std::string write_reports(const SuiteReport& report, const SuiteSpec& suite, con
                       {"total", group_json(report.total)}};
   j["scenarios"] = nlohmann::json::array();
   for (const auto& g : report.scenarios) j["scenarios"].push_back(group_json(g));
+  j["by_provenance"] = nlohmann::json::array();
+  for (const auto& g : report.by_provenance) j["by_provenance"].push_back(group_json(g));
   j["false_positives"] = nlohmann::json::array();
   const auto scenario_of = [&](const std::string& name) -> const ScenarioSpec& {
     for (const auto& s : suite.scenarios)
@@ -266,7 +385,7 @@ std::string write_reports(const SuiteReport& report, const SuiteSpec& suite, con
   int failures = report.total.pass ? 0 : 1;
   for (const auto& g : report.scenarios) failures += !g.pass;
   std::ostringstream x;
-  const std::size_t cases = report.scenarios.size() + 1;
+  const std::size_t cases = report.scenarios.size() + 1 + report.by_provenance.size();
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   x << fmt::format("<testsuites name=\"doorsim\" tests=\"{}\" failures=\"{}\">\n", cases, failures);
   x << fmt::format("  <testsuite name=\"{}\" tests=\"{}\" failures=\"{}\">\n", xml_escape(report.suite), cases, failures);
@@ -287,22 +406,32 @@ std::string write_reports(const SuiteReport& report, const SuiteSpec& suite, con
   };
   for (const auto& g : report.scenarios) testcase(g.name, g);
   testcase("(suite gates)", report.total);
+  // One case per provenance: its figures (it has no gates of its own, so it passes).
+  for (const auto& g : report.by_provenance) {
+    x << fmt::format("    <testcase classname=\"doorsim.{}\" name=\"(provenance {})\">\n", xml_escape(report.suite),
+                     xml_escape(g.name));
+    x << fmt::format("      <system-out>{}</system-out>\n", xml_escape(figures_text(g)));
+    x << "    </testcase>\n";
+  }
   x << "  </testsuite>\n</testsuites>\n";
   write_text_atomically(out / "junit.xml", x.str());
 
   // views.csv
   std::ostringstream csv;
-  csv << "view,scenario,pose,repeat,distance_m,lateral_m,yaw_deg,pan_deg,tilt_deg,sensor_seed,handles_in_view,candidates,"
-         "accepted,tp,fp,wrong_type,misses,unsure,grasp_error_max_m,side_checked,side_correct,fp_hits\n";
+  csv << "view,scenario,provenance,pose,repeat,distance_m,lateral_m,yaw_deg,pan_deg,tilt_deg,sensor_seed,handles_in_view,"
+         "candidates,accepted,tp,fp,wrong_type,misses,unsure,grasp_error_max_m,side_checked,side_correct,fp_hits,handles\n";
   for (const auto& v : views) {
     double emax = 0;
     for (double e : v.grasp_errors_m) emax = std::max(emax, e);
-    std::string hits;
+    std::string hits, handles;
     for (const auto& h : v.fp_hits) hits += (hits.empty() ? "" : ";") + h;
-    csv << fmt::format("{},{},{},{},{:.4f},{:.4f},{:.3f},{:.3f},{:.3f},{},{},{},{},{},{},{},{},{},{:.4f},{},{},{}\n", v.view,
-                       v.scenario, v.pose, v.repeat, v.distance_m, v.lateral_m, v.yaw_deg, v.pan_deg, v.tilt_deg,
-                       v.sensor_seed, v.handles_in_view, v.candidates, v.accepted, v.tp, v.fp, v.wrong_type, v.misses,
-                       v.unsure, emax, v.side_checked, v.side_correct, hits);
+    // kind/finish:found or kind/finish:<miss cause>, per handle in view
+    for (const auto& h : v.handles)
+      handles += fmt::format("{}{}/{}:{}", handles.empty() ? "" : ";", h.kind, h.finish, h.found ? "found" : h.miss_cause);
+    csv << fmt::format("{},{},{},{},{},{:.4f},{:.4f},{:.3f},{:.3f},{:.3f},{},{},{},{},{},{},{},{},{},{:.4f},{},{},{},{}\n",
+                       v.view, v.scenario, scenario_of(v.scenario).provenance, v.pose, v.repeat, v.distance_m, v.lateral_m,
+                       v.yaw_deg, v.pan_deg, v.tilt_deg, v.sensor_seed, v.handles_in_view, v.candidates, v.accepted, v.tp,
+                       v.fp, v.wrong_type, v.misses, v.unsure, emax, v.side_checked, v.side_correct, hits, handles);
   }
   write_text_atomically(out / "views.csv", csv.str());
 
@@ -352,13 +481,40 @@ std::string write_reports(const SuiteReport& report, const SuiteSpec& suite, con
         "median / p95 | side | gates |\n|---|---|---|---|---|---|---|---|---|\n";
   const auto row = [&](const GroupStats& g, bool bold) {
     const std::string b = bold ? "**" : "";
-    md << fmt::format("| {}{}{} | {} | {} ({:.3f}, ≤ {:.3f}) | {:.3f} ({}/{}) | {} | {} | {:.1f} / {:.1f} mm | {:.3f} | {} |\n", b,
-                      g.name, b, g.views, g.fp_views, g.fp_rate, g.fp_rate_upper95, g.recall, g.tp, g.handles, g.wrong_type,
-                      g.unsure, g.grasp_median_m * 1e3, g.grasp_p95_m * 1e3, g.side_accuracy, gates_text(g));
+    // "–" where a figure is undefined: no handle in view, none found, no side judged.
+    const std::string recall = g.handles ? fmt::format("{:.3f} ({}/{})", g.recall, g.tp, g.handles) : "–";
+    const std::string grasp = g.tp ? fmt::format("{:.1f} / {:.1f} mm", g.grasp_median_m * 1e3, g.grasp_p95_m * 1e3) : "–";
+    const std::string side = g.side_checked ? fmt::format("{:.3f}", g.side_accuracy) : "–";
+    md << fmt::format("| {}{}{} | {} | {} ({:.3f}, ≤ {:.3f}) | {} | {} | {} | {} | {} | {} |\n", b, g.name, b, g.views,
+                      g.fp_views, g.fp_rate, g.fp_rate_upper95, recall, g.wrong_type, g.unsure, grasp, side, gates_text(g));
   };
   for (const auto& g : report.scenarios) row(g, false);
   row(report.total, true);
   md << "\n";
+  // The same totals split by provenance, by handle kind and by finish.
+  const auto recall_cell = [](int found, int handles, double recall, double lo, double hi) {
+    return handles ? fmt::format("{:.3f} ({}/{}; {:.3f}–{:.3f})", recall, found, handles, lo, hi) : std::string("–");
+  };
+  md << "## By provenance\n\nRecall with its one-sided 95% Clopper–Pearson lower and upper bounds; FP views with the "
+        "95% upper bound of their rate.\n\n| provenance | views | handles in view | found | recall (found/in view; 95% "
+        "bounds) | FP views (rate, 95% bound) |\n|---|---|---|---|---|---|\n";
+  for (const auto& g : report.by_provenance) {
+    md << fmt::format("| {} | {} | {} | {} | {} | {} ({:.3f}, ≤ {:.3f}) |\n", g.name, g.views, g.handles, g.tp,
+                      recall_cell(g.tp, g.handles, g.recall, g.recall_lower95, g.recall_upper95), g.fp_views, g.fp_rate,
+                      g.fp_rate_upper95);
+  }
+  md << "\n";
+  for (auto [split, title, column] : {std::make_tuple(&report.total.by_kind, "By handle kind", "kind"),
+                                      std::make_tuple(&report.total.by_finish, "By finish", "finish")}) {
+    if (split->empty()) continue;
+    md << fmt::format("## {}\n\n| {} | views | handles in view | found | recall (found/in view; 95% bounds) | misses |\n"
+                      "|---|---|---|---|---|---|\n", title, column);
+    for (const auto& [name, h] : *split) {
+      md << fmt::format("| {} | {} | {} | {} | {} | {} |\n", name, h.views, h.handles, h.found,
+                        recall_cell(h.found, h.handles, h.recall, h.recall_lower95, h.recall_upper95), h.handles - h.found);
+    }
+    md << "\n";
+  }
   std::vector<const GateCheck*> failed;
   for (const auto& g : report.scenarios)
     for (const auto& c : g.gates)

@@ -15,7 +15,9 @@
 #include "doorsim/core/input_error.h"
 #include "doorsim/perception/detection_io.h"
 #include "doorsim/perception/handle_detector.h"
+#include "doorsim/robot_model/look_at.h"
 #include "doorsim/scenarios/classify_candidates.h"
+#include "doorsim/scenarios/view_perturbation.h"
 #include "doorsim/scenes/scene_builder.h"
 #include "doorsim/sim/frame_io.h"
 #include "doorsim/sim/scene_model.h"
@@ -34,7 +36,8 @@ nlohmann::json shard_header(const SuiteSpec& suite, const RunOptions& o, std::si
           {"shard_count", o.shard_count}, {"filter", o.filter}, {"model", o.model}, {"views", views}};
 }
 
-void write_triage(const fs::path& dir, const sim::Frame& frame, const perception::Detection& det,
+void write_triage(const fs::path& dir, const sim::Frame& frame, const Eigen::Isometry3d& X_BC_nominal,
+                  const perception::Detection& det,
                   const std::vector<ensemble::Decision>& decisions, const ViewResult& r, const std::string& command,
                   const std::string& scene_yaml) {
   sim::write_frame(dir, frame);
@@ -49,7 +52,7 @@ void write_triage(const fs::path& dir, const sim::Frame& frame, const perception
                    {"false_positive", fp}, {"outputs", {d.outputs[0], d.outputs[1], d.outputs[2]}}});
     if (!d.veto.empty()) cls.back()["veto"] = d.veto;
   }
-  perception::write_detection(dir, *frame.cloud_C, det, frame.X_BC, false, {{"classification", cls}, {"view", r.to_json()}},
+  perception::write_detection(dir, *frame.cloud_C, det, X_BC_nominal, false, {{"classification", cls}, {"view", r.to_json()}},
                               &marks);
   if (!scene_yaml.empty()) write_text_atomically(dir / "scene.yaml", scene_yaml);
   write_text_atomically(dir / "reproduce.txt", command + "\n");
@@ -133,14 +136,34 @@ ShardOutput run_suite(const SuiteSpec& suite, const ensemble::StackedEnsemble& m
       const ViewSpec& vs = views[i];
       sim::ViewRequest req;
       req.X_WB = robot_model::base_pose(sc.poses[vs.pose]);
-      req.aim = sc.head.aim;
-      if (sc.head.aim == sim::HeadAim::kJoints) {
-        req.joints.head_1 = sc.head.pan_deg * M_PI / 180.0;
-        req.joints.head_2 = sc.head.tilt_deg * M_PI / 180.0;
+      double prior_pan_deg = 0, prior_tilt_deg = 0;
+      switch (sc.head.mode) {
+        case HeadSpec::Mode::kLookAtHandle: req.aim = sim::HeadAim::kLookAtHandle; break;
+        case HeadSpec::Mode::kLookAtDoor: req.aim = sim::HeadAim::kLookAtDoorCentre; break;
+        case HeadSpec::Mode::kJoints:
+          req.aim = sim::HeadAim::kJoints;
+          req.joints.head_1 = sc.head.pan_deg * M_PI / 180.0;
+          req.joints.head_2 = sc.head.tilt_deg * M_PI / 180.0;
+          break;
+        case HeadSpec::Mode::kDoorPrior: {
+          // Aimed from the map's door, with its error; the joints go through degrees exactly as
+          // the reproduce command's `--head "pan tilt"` will, so that command renders this view.
+          const Eigen::Vector3d p_WT = door_prior_point(source.scene().truth(), suite.head_prior, vs.sensor_seed);
+          const robot_model::JointValues q = robot_model::look_at(*robot, req.X_WB, p_WT, req.joints).joints;
+          req.aim = sim::HeadAim::kJoints;
+          prior_pan_deg = q.head_1 * 180.0 / M_PI;
+          prior_tilt_deg = q.head_2 * 180.0 / M_PI;
+          req.joints.head_1 = prior_pan_deg * M_PI / 180.0;
+          req.joints.head_2 = prior_tilt_deg * M_PI / 180.0;
+          break;
+        }
       }
       req.sensor_seed = vs.sensor_seed;
       const sim::Frame frame = source.render(req);
-      const perception::Detection det = detector.detect(*frame.cloud_C, frame.X_BC, frame.intrinsics);
+      // The detector gets the nominal camera pose (the calibration), not the one rendered from.
+      const Eigen::Isometry3d X_BC_nominal =
+          frame.X_BC * draw_calibration_error(suite.extrinsics_error, vs.sensor_seed).X_err();
+      const perception::Detection det = detector.detect(*frame.cloud_C, X_BC_nominal, frame.intrinsics);
       const std::vector<ensemble::Decision> decisions = classify_candidates(model, det, detector.params());
       ViewResult r = score_view(det, decisions, frame);
       r.view = vs.index;
@@ -152,11 +175,12 @@ ShardOutput run_suite(const SuiteSpec& suite, const ensemble::StackedEnsemble& m
       r.yaw_deg = sc.pose_yaw_deg[vs.pose];
       r.pan_deg = frame.joints.head_1 * 180.0 / M_PI;
       r.tilt_deg = frame.joints.head_2 * 180.0 / M_PI;
+      if (sc.head.mode == HeadSpec::Mode::kDoorPrior) r.pan_deg = prior_pan_deg, r.tilt_deg = prior_tilt_deg;
       r.sensor_seed = vs.sensor_seed;
       if (r.fp > 0 && o.triage) {
         r.triage = fmt::format("triage/{}_v{:06d}", sc.name, vs.index);
-        write_triage(out / r.triage, frame, det, decisions, r, reproduce_command(suite, sc, r, o.model, r.triage),
-                     sc.scene_yaml);
+        write_triage(out / r.triage, frame, X_BC_nominal, det, decisions, r,
+                     reproduce_command(suite, sc, r, o.model, r.triage), sc.scene_yaml);
       }
       write_text_atomically(record(vs.index), r.to_json().dump() + "\n");
       done_views[i] = std::move(r);

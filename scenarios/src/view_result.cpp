@@ -3,10 +3,14 @@
 #include "doorsim/scenarios/truth_match.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace doorsim::scenarios {
 
 nlohmann::json ViewResult::to_json() const {
+  nlohmann::json hs = nlohmann::json::array();
+  for (const auto& h : handles)
+    hs.push_back({{"name", h.name}, {"kind", h.kind}, {"finish", h.finish}, {"found", h.found}, {"miss_cause", h.miss_cause}});
   return {{"view", view},
           {"scenario", scenario},
           {"pose", pose},
@@ -31,6 +35,7 @@ nlohmann::json ViewResult::to_json() const {
           {"fp_hits", fp_hits},
           {"fp_candidates", fp_candidates},
           {"miss_causes", miss_causes},
+          {"handles", hs},
           {"triage", triage}};
 }
 
@@ -60,6 +65,17 @@ ViewResult ViewResult::from_json(const nlohmann::json& j) {
   j.at("fp_hits").get_to(r.fp_hits);
   j.at("fp_candidates").get_to(r.fp_candidates);
   j.at("miss_causes").get_to(r.miss_causes);
+  // Strict: a record without a key (an older run's, or damaged) is an error; the runner redoes it.
+  if (!j.at("handles").is_array()) throw std::invalid_argument("view record: \"handles\" is not a list");
+  for (const auto& h : j.at("handles")) {
+    HandleOutcome o;
+    h.at("name").get_to(o.name);
+    h.at("kind").get_to(o.kind);
+    h.at("finish").get_to(o.finish);
+    h.at("found").get_to(o.found);
+    h.at("miss_cause").get_to(o.miss_cause);
+    r.handles.push_back(std::move(o));
+  }
   j.at("triage").get_to(r.triage);
   return r;
 }
@@ -128,14 +144,17 @@ ViewResult score_view(const perception::Detection& det, const std::vector<ensemb
   for (std::size_t h = 0; h < handles.size(); ++h) {
     // A handle found is in view whatever the label test says (recall never exceeds 1).
     const bool in_view = best_tp[h] >= 0 || handle_in_view(frame, h);
-    if (in_view) ++r.handles_in_view;
+    if (!in_view) continue;
+    ++r.handles_in_view;
+    HandleOutcome outcome{handles[h].name, handles[h].kind, scenes::to_string(handles[h].material), best_tp[h] >= 0, ""};
     if (best_tp[h] < 0) {
-      if (in_view) {
-        ++r.misses;
-        r.miss_causes.emplace_back(miss_cause(decisions, match, h));
-      }
+      ++r.misses;
+      r.miss_causes.emplace_back(miss_cause(decisions, match, h));
+      outcome.miss_cause = r.miss_causes.back();
+      r.handles.push_back(std::move(outcome));
       continue;
     }
+    r.handles.push_back(std::move(outcome));
     // A handle found counts once, however many accepted detections sit on it; further ones are
     // neither errors nor finds.
     ++r.tp;

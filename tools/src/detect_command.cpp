@@ -15,6 +15,7 @@
 #include "doorsim/sim/frame_io.h"
 #include "doorsim/scenarios/classify_candidates.h"
 #include "doorsim/scenarios/truth_match.h"
+#include "doorsim/scenarios/view_perturbation.h"
 #include "default_ensemble.h"
 #include "view_render.h"
 
@@ -22,7 +23,7 @@ namespace doorsim::tools {
 namespace {
 
 struct DetectArgs {
-  std::string cloud, joints, camera_pose, scene, approach, base, head, sensor = "xtion", params, band, out;
+  std::string cloud, joints, camera_pose, scene, approach, base, head, sensor = "xtion", params, band, out, extrinsics_error;
   std::string model;
   bool auto_level = false, look_at_door = false, extra_images = false;
   std::uint64_t seed = 0;
@@ -122,6 +123,9 @@ void add_detect_command(CLI::App& app, Runner& run) {
   auto* head = cmd->add_option("--head", a->head, "With --scene: head \"pan_deg tilt_deg\" (default: look at the handle)");
   auto* lad = cmd->add_flag("--look-at-door", a->look_at_door, "With --scene: aim the head at the door centre");
   head->excludes(lad);
+  cmd->add_option("--extrinsics-error", a->extrinsics_error,
+                  "With --scene: camera calibration error \"roll_deg pitch_deg yaw_deg x_m y_m z_m\" (about and along "
+                  "the optical frame C): the detector gets X_BC_true * X_err, as `doorsim run` does per view");
   cmd->add_option("--sensor", a->sensor, "With --scene: sensor profile (xtion, kinect_v1, ideal, FILE.yaml)")
       ->capture_default_str();
   cmd->add_option("--seed", a->seed, "With --scene: sensor noise seed")->capture_default_str();
@@ -157,8 +161,8 @@ void add_detect_command(CLI::App& app, Runner& run) {
       };
 
       if (!a->cloud.empty()) {
-        if (!a->approach.empty() || !a->base.empty() || !a->head.empty() || a->look_at_door) {
-          throw InputError("command line", "--approach/--base/--head", "", "only with --scene");
+        if (!a->approach.empty() || !a->base.empty() || !a->head.empty() || a->look_at_door || !a->extrinsics_error.empty()) {
+          throw InputError("command line", "--approach/--base/--head/--extrinsics-error", "", "only with --scene");
         }
         const perception::LoadedCloud loaded = perception::load_pcd(a->cloud);
         Eigen::Isometry3d X_BC;
@@ -205,14 +209,22 @@ void add_detect_command(CLI::App& app, Runner& run) {
       }
       view.with_rgb = true;
       view.sensor_seed = a->seed;
+      scenarios::CalibrationError calibration;
+      if (!a->extrinsics_error.empty()) {
+        const auto e = parse_numbers("--extrinsics-error", a->extrinsics_error, 6);
+        calibration = {e[0], e[1], e[2], e[3], e[4], e[5]};
+      }
       const sim::Frame frame = render_view(spec, view, sensor);
-      const perception::Detection det = detector.detect(*frame.cloud_C, frame.X_BC, frame.intrinsics);
+      // What the robot believes its camera pose is; candidates come out in B through it.
+      const Eigen::Isometry3d X_BC_nominal = frame.X_BC * calibration.X_err();
+      const perception::Detection det = detector.detect(*frame.cloud_C, X_BC_nominal, frame.intrinsics);
       const nlohmann::json truth = scenarios::to_json(scenarios::match_to_truth(det, frame), det, frame);
       const auto cls = classified(det);
       nlohmann::json extra = {{"source", spec.name}, {"truth", truth}};
+      if (!calibration.is_zero()) extra["extrinsics_error"] = calibration.text();
       if (cls) extra["classification"] = cls->json, extra["model"] = a->model;
       sim::write_frame(a->out, frame);
-      perception::write_detection(a->out, *frame.cloud_C, det, frame.X_BC, true, extra, cls ? &cls->marks : nullptr);
+      perception::write_detection(a->out, *frame.cloud_C, det, X_BC_nominal, true, extra, cls ? &cls->marks : nullptr);
       std::cout << fmt::format("rendered {} ({} sensor, seed {}) and detected into {}/\n", spec.name, frame.sensor,
                                frame.sensor_seed, a->out);
       print_frame_summary(std::cout, frame);

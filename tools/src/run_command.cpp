@@ -68,6 +68,16 @@ int finish(const scenarios::SuiteSpec& suite, const std::vector<scenarios::ViewR
     for (const auto& [cause, k] : t.misses_by_cause) causes += fmt::format("{}{} {}", causes.empty() ? "" : ", ", cause, k);
     std::cout << fmt::format("  misses {}: {}\n", t.misses, causes);
   }
+  for (const auto& g : report.by_provenance) {
+    std::cout << fmt::format("  {}: {} views, FP views {} (95% upper bound {:.4f}), recall {} ({}/{})\n", g.name, g.views,
+                             g.fp_views, g.fp_rate_upper95, g.handles ? fmt::format("{:.4f}", g.recall) : "–", g.tp,
+                             g.handles);
+  }
+  for (auto [split, label] : {std::make_pair(&t.by_kind, "kind"), std::make_pair(&t.by_finish, "finish")}) {
+    std::string line;
+    for (const auto& [name, h] : *split) line += fmt::format("{}{} {}/{}", line.empty() ? "" : ", ", name, h.found, h.handles);
+    if (!line.empty()) std::cout << fmt::format("  found by {}: {}\n", label, line);
+  }
   for (const auto& g : report.scenarios)
     for (const auto& c : g.gates)
       if (!c.pass) std::cout << fmt::format("  FAIL {} {}: {}\n", g.name, c.gate, c.reason);

@@ -3,6 +3,8 @@
 // and writing the reports: report.json (everything), junit.xml (one test case per scenario, failing
 // with the reason when a gate fails), summary.md (what a person reads first), views.csv (per view),
 // heat maps of recall and false positives over distance × yaw for sweeps, and the triage list.
+// Every report splits the totals by provenance (ScenarioSpec::provenance), by handle kind and by
+// finish (ViewResult::handles), each rate with its Clopper–Pearson bounds and the counts it rests on.
 // Everything here is a function of the suite and the sorted view results only, so shards merged
 // give the same bytes as a single run.
 #include <filesystem>
@@ -23,6 +25,16 @@ struct GateCheck {
   std::string reason;  ///< one line: why it failed, or what it measured
 };
 
+/// The handles of one fixture kind or one finish within a group of views.
+struct HandleGroupStats {
+  std::string name;  ///< the kind ("lever") or finish ("chrome")
+  int views = 0;     ///< views with at least one such handle in view
+  int handles = 0;   ///< such handles in view, summed over views
+  int found = 0;
+  std::map<std::string, int> misses_by_cause;
+  double recall = 0, recall_lower95 = 0, recall_upper95 = 0;  ///< found / handles; one-sided 95% Clopper–Pearson bounds
+};
+
 struct GroupStats {
   std::string name;
   int views = 0, handles = 0, tp = 0, fp = 0, fp_views = 0, wrong_type = 0, misses = 0, unsure = 0, accepted = 0;
@@ -34,6 +46,7 @@ struct GroupStats {
   double grasp_median_m = 0, grasp_p95_m = 0;
   int side_checked = 0, side_correct = 0;
   double side_accuracy = 0;
+  std::map<std::string, HandleGroupStats> by_kind, by_finish;  ///< from ViewResult::handles
   std::vector<GateCheck> gates;
   bool pass = true;
 };
@@ -44,6 +57,9 @@ struct SuiteReport {
   std::string filter;
   std::vector<GroupStats> scenarios;  ///< in suite order (those with views)
   GroupStats total;                   ///< all views; the suite's gates
+  /// All views of the scenarios of one provenance (ScenarioSpec::provenance), in the order train,
+  /// val, test, unseen, then any other tag alphabetically; only tags with views. No gates.
+  std::vector<GroupStats> by_provenance;
   bool pass = true;
 };
 

@@ -4,6 +4,14 @@
 // wrong-type detection; an accepted detection matching no handle is a false positive — the
 // critical error — recorded with what its pixels show (a distractor's kind, wall, frame, door,
 // floor). A handle in view without a true positive is a miss; "unsure" answers are rejections.
+//
+// Frames. The detector reports grasp points in the robot base frame B, computed through the camera
+// pose it was given: in a suite run that is the NOMINAL X_BC (the calibration, with its error),
+// while the frame was rendered from the true one. A detection is scored where the robot would
+// send its arm: p_WG = X_WB · p_BG with X_WB the true base pose (the base is localized by other
+// means, not by this camera) and p_BG as the detector reported it, i.e. through the nominal X_BC.
+// A calibration error therefore shows up as grasp-point error and as misses, as it would on the
+// robot. Whether a handle is in view is decided with the true camera pose (truth, not belief).
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -14,6 +22,15 @@
 #include "doorsim/sim/frame.h"
 
 namespace doorsim::scenarios {
+
+/// One truth handle in view and what became of it.
+struct HandleOutcome {
+  std::string name;        ///< fixture name, e.g. "f0_lever"
+  std::string kind;        ///< its fixture kind: "knob", "lever", "pull_bar", ...
+  std::string finish;      ///< its material: "matte", "painted", "brushed", "chrome"
+  bool found = false;      ///< a true positive sits on it
+  std::string miss_cause;  ///< one of ViewResult::miss_causes' strings when not found, else ""
+};
 
 struct ViewResult {
   int view = 0;  ///< index in the suite's view order
@@ -34,6 +51,9 @@ struct ViewResult {
   /// (the ensemble said not a handle), "below margin" (a handle answer under its reject margin),
   /// "geometry" (vetoed by the handle-geometry check) or "wrong type" (accepted as the other type).
   std::vector<std::string> miss_causes;
+  /// Every handle in view (handles_in_view of them), in truth order: JSON "handles", a list of
+  /// {"name", "kind", "finish", "found", "miss_cause"}.
+  std::vector<HandleOutcome> handles;
   std::string triage;                ///< triage folder (relative to the output), empty when none
 
   nlohmann::json to_json() const;

@@ -1,0 +1,61 @@
+#include "doorsim/scenarios/view_perturbation.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <random>
+
+#include "doorsim/core/hash.h"
+
+namespace doorsim::scenarios {
+namespace {
+
+// A uniform draw in ±half; no draw is consumed differently when half is 0, so turning one error
+// off leaves the others' values unchanged.
+double uniform(std::mt19937_64& rng, double half) {
+  const double u = std::uniform_real_distribution<double>(-1.0, 1.0)(rng);
+  return half == 0 ? 0.0 : half * u;  // never -0: the reproduce command prints these
+}
+
+}  // namespace
+
+Eigen::Vector3d door_prior_point(const scenes::SceneTruth& truth, const HeadPrior& prior, std::uint64_t seed) {
+  constexpr double kPriorHeightM = 1.0;  // the map knows the door, not its handle: aim at handle height
+  std::mt19937_64 rng(hash_of(seed, 0xa1));
+  const double along = uniform(rng, prior.along_m);
+  const double height = uniform(rng, prior.height_m);
+  if (!truth.door.present) return {0.0, along, kPriorHeightM + height};
+  // D: origin at the hinge edge on the leaf's face, y along the leaf towards the latch for a left
+  // hinge (aim_point in sim/ uses the same centre).
+  const double s = truth.door.hinge_side == scenes::HingeSide::kLeft ? 1.0 : -1.0;
+  return truth.door.X_WD * Eigen::Vector3d(0.0, s * truth.door.width_m / 2 + along, kPriorHeightM + height);
+}
+
+Eigen::Isometry3d CalibrationError::X_err() const {
+  const double d = M_PI / 180.0;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = (Eigen::AngleAxisd(yaw_deg * d, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(pitch_deg * d, Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(roll_deg * d, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  X.translation() = Eigen::Vector3d(x_m, y_m, z_m);
+  return X;
+}
+
+std::string CalibrationError::text() const {
+  return fmt::format("{} {} {} {} {} {}", roll_deg, pitch_deg, yaw_deg, x_m, y_m, z_m);
+}
+
+CalibrationError draw_calibration_error(const ExtrinsicsError& error, std::uint64_t seed) {
+  std::mt19937_64 rng(hash_of(seed, 0xca1));
+  CalibrationError e;
+  e.roll_deg = uniform(rng, error.angle_deg);
+  e.pitch_deg = uniform(rng, error.angle_deg);
+  e.yaw_deg = uniform(rng, error.angle_deg);
+  e.x_m = uniform(rng, error.offset_m);
+  e.y_m = uniform(rng, error.offset_m);
+  e.z_m = uniform(rng, error.offset_m);
+  return e;
+}
+
+}  // namespace doorsim::scenarios

@@ -8,6 +8,7 @@
 #include "doorsim/scenes/catalog.h"
 #include "doorsim/sim/frame_source.h"
 #include "doorsim/sim/renderer.h"
+#include "doorsim/sim/sensor_profile.h"
 
 namespace {
 
@@ -36,6 +37,12 @@ void BM_SceneLoad(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SceneLoad)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The scene alone: spec → MJCF → mjModel, no rendering context.
+void BM_SceneCompile(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(compile()->model());
+}
+BENCHMARK(BM_SceneCompile)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_RenderDepthLabels(benchmark::State& state) {
   auto scene = compile();
@@ -73,6 +80,36 @@ void BM_FrameDepthLabels(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_FrameDepthLabels)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A new scene's first sensor frame (xtion profile): what every scenario of a suite pays once per
+// block of views — compile, a GL and MuJoCo context, and the first renders, which compile
+// llvmpipe's shaders for that context — against the same frame once warm.
+void BM_NewSceneFirstSensorFrame(benchmark::State& state) {
+  auto robot = std::make_shared<robot_model::ReemModel>(robot_model::ReemModel::load_default());
+  const sim::SensorProfile xtion = sim::load_sensor_profile("xtion");
+  sim::ViewRequest view;
+  view.X_WB = robot_model::base_pose({1.1, 0.0, 0.3});
+  view.aim = sim::HeadAim::kLookAtHandle;
+  for (auto _ : state) {
+    sim::FrameSource source(compile(), robot, xtion);
+    auto frame = source.render(view);
+    benchmark::DoNotOptimize(frame.cloud_C.get());
+  }
+}
+BENCHMARK(BM_NewSceneFirstSensorFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_WarmSensorFrame(benchmark::State& state) {
+  auto robot = std::make_shared<robot_model::ReemModel>(robot_model::ReemModel::load_default());
+  sim::FrameSource source(compile(), robot, sim::load_sensor_profile("xtion"));
+  sim::ViewRequest view;
+  view.X_WB = robot_model::base_pose({1.1, 0.0, 0.3});
+  view.aim = sim::HeadAim::kLookAtHandle;
+  for (auto _ : state) {
+    auto frame = source.render(view);
+    benchmark::DoNotOptimize(frame.cloud_C.get());
+  }
+}
+BENCHMARK(BM_WarmSensorFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -18,7 +18,7 @@ doorsim_test(core_test SOURCES core/yaml_node_test.cpp core/atomic_write_test.cp
   LIBS doorsim::core LABELS quick)
 doorsim_test(robot_model_test SOURCES robot_model/reem_model_test.cpp robot_model/look_at_test.cpp
   robot_model/camera_intrinsics_test.cpp LIBS doorsim::robot_model LABELS quick)
-doorsim_test(scenes_test SOURCES scenes/scene_spec_test.cpp LIBS doorsim::scenes LABELS quick)
+doorsim_test(scenes_test SOURCES scenes/scene_spec_test.cpp scenes/fixture_kinds_test.cpp LIBS doorsim::scenes LABELS quick)
 doorsim_test(sim_test SOURCES sim/render_test.cpp sim/sensor_test.cpp LIBS doorsim::sim mujoco::mujoco LABELS quick)
 target_include_directories(sim_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 doorsim_test(cli_test SOURCES tools/cli_test.cpp

@@ -160,7 +160,7 @@ SceneBuild build_scene(const SceneSpec& spec) {
     const FixtureKind& kind = *find_fixture_kind(f.kind);
     const std::string key = "fixtures[" + std::to_string(i) + "]";
     const std::string name = "f" + std::to_string(i) + "_" + f.kind;
-    if (f.kind == "lever" && f.hand == 0) f.hand = static_cast<int>(-s);  // bar points to the hinge
+    if (kind.cls == SemanticClass::kLever && f.hand == 0) f.hand = static_cast<int>(-s);  // bar points to the hinge
     if (f.kind == "hinge") f.hand = static_cast<int>(s);                   // leaf towards the latch
 
     Eigen::Isometry3d X_WF;
@@ -169,8 +169,10 @@ SceneBuild build_scene(const SceneSpec& spec) {
       along = std::isnan(f.backset_m) ? door.width_m / 2 : door.width_m - f.backset_m;
       if (f.kind == "hinge") along = f.params.at("leaf_width") / 2;
       X_WF = X_WD * translation(0.0, s * along, f.height_m);
-    } else {
+    } else if (f.mount == Mount::kWall) {
       X_WF = translation(0.0, f.y_m, f.height_m);
+    } else {
+      X_WF = translation(f.x_m, f.y_m, 0.0);  // on the floor, the object's back x_m off the wall
     }
     const FixtureGeometry fg = build_fixture_geometry(f, door.width_m);
     Aabb box;
@@ -180,9 +182,9 @@ SceneBuild build_scene(const SceneSpec& spec) {
       g.shape = lg.shape;
       g.size = lg.size;
       g.X_WG = X_WF * lg.X_FG;
-      g.rgba = f.rgba;
+      g.rgba = lg.rgba.value_or(f.rgba);
       g.material = f.material;
-      g.cls = kind.cls;
+      g.cls = lg.cls.value_or(kind.cls);
       g.fixture_index = static_cast<int>(i);
       box.add(g);
       b.geoms.push_back(g);
@@ -203,6 +205,22 @@ SceneBuild build_scene(const SceneSpec& spec) {
       }
       if (in_d.lo.z() < kUndercut - 1e-3 || in_d.hi.z() > kUndercut + door.height_m + 1e-3) {
         throw InputError(file, key + ".height", fmt(f.height_m), f.kind + " extends off the door leaf");
+      }
+    } else if (f.mount == Mount::kFloor) {
+      // On the floor: within the wall's width and the floor's depth, and clear of the opening's
+      // footprint (the robot's way through the door) unless it stands 1 m or more off the wall.
+      if (box.lo.y() < -wall.width_m / 2 || box.hi.y() > wall.width_m / 2) {
+        throw InputError(file, key + ".y", fmt(f.y_m),
+                         f.kind + " extends past the wall's width (wall is " + fmt(wall.width_m) + " m wide)");
+      }
+      if (box.hi.x() > spec.floor.depth_m) {
+        throw InputError(file, key + ".x", fmt(f.x_m), f.kind + " extends off the floor");
+      }
+      const double clear = half_open + casing;
+      if (door.present && f.x_m < 1.0 && box.hi.y() > -clear && box.lo.y() < clear) {
+        throw InputError(file, key + ".y", fmt(f.y_m),
+                         f.kind + " stands in front of the door opening (clear of |y| > " + fmt(clear) +
+                             " m needed, or x >= 1 m)");
       }
     } else {
       if (box.lo.y() < -wall.width_m / 2 || box.hi.y() > wall.width_m / 2 || box.lo.z() < 0 ||

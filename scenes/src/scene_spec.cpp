@@ -85,18 +85,28 @@ FixtureSpec read_fixture(const YamlNode& m) {
     for (const auto& k : fixture_kinds()) list += (list.empty() ? "" : ", ") + k.name;
     m["kind"].fail("unknown fixture kind (expected one of " + list + ")");
   }
-  std::vector<std::string> allowed = {"kind", "mount", "height", "backset", "y", "material", "color", "hand"};
+  std::vector<std::string> allowed = {"kind", "mount", "height", "backset", "y", "x", "material", "color", "hand"};
   for (const auto& p : kind->params) allowed.push_back(p.name);
   m.allow_only(allowed);
 
   std::vector<std::string> mounts;
   for (Mount mt : kind->mounts) mounts.push_back(to_string(mt));
-  f.mount = m.choice_or("mount", mounts.front(), mounts) == "door" ? Mount::kDoor : Mount::kWall;
-  f.height_m = m.number_or("height", kind->default_height_m, kind->min_height_m, kind->max_height_m);
+  const std::string mount = m.choice_or("mount", mounts.front(), mounts);
+  f.mount = mount == "door" ? Mount::kDoor : (mount == "wall" ? Mount::kWall : Mount::kFloor);
+  if (f.mount == Mount::kFloor) {
+    if (m.has("height")) m.fail_key("height", "floor-standing fixtures are placed by x and y, not height");
+    if (m.has("backset")) m.fail_key("backset", "floor-standing fixtures are placed by x and y, not backset");
+    f.height_m = 0.0;
+    f.y_m = m.number("y", -5.0, 5.0);
+    f.x_m = m.number_or("x", 0.0, 0.0, 1.5);
+  } else {
+    if (m.has("x")) m.fail_key("x", "only floor-standing fixtures are placed by x");
+    f.height_m = m.number_or("height", kind->default_height_m, kind->min_height_m, kind->max_height_m);
+  }
   if (f.mount == Mount::kDoor) {
     if (m.has("y")) m.fail_key("y", "door-mounted fixtures are placed by backset, not y");
     f.backset_m = m.number_or("backset", kind->default_backset_m, 0.0, 1.0);
-  } else {
+  } else if (f.mount == Mount::kWall) {
     if (m.has("backset")) m.fail_key("backset", "wall-mounted fixtures are placed by y, not backset");
     f.y_m = m.number("y", -5.0, 5.0);
   }
@@ -104,7 +114,10 @@ FixtureSpec read_fixture(const YamlNode& m) {
   if (m.has("hand") && kind->cls != SemanticClass::kLever) m.fail_key("hand", "only levers have a hand");
   f.hand = hand == "left" ? -1 : (hand == "right" ? 1 : 0);
   f.material = read_material(m, kind->default_material);
-  f.rgba = read_rgba(m, default_rgba(f.material));
+  const Eigen::Vector4d fallback =
+      kind->default_color ? Eigen::Vector4d(kind->default_color->x(), kind->default_color->y(), kind->default_color->z(), 1.0)
+                          : default_rgba(f.material);
+  f.rgba = read_rgba(m, fallback);
   for (const auto& p : kind->params) f.params[p.name] = m.number_or(p.name, p.fallback, p.lo, p.hi);
   return f;
 }
@@ -112,7 +125,14 @@ FixtureSpec read_fixture(const YamlNode& m) {
 }  // namespace
 
 std::string to_string(HingeSide side) { return side == HingeSide::kLeft ? "left" : "right"; }
-std::string to_string(Mount mount) { return mount == Mount::kDoor ? "door" : "wall"; }
+std::string to_string(Mount mount) {
+  switch (mount) {
+    case Mount::kDoor: return "door";
+    case Mount::kWall: return "wall";
+    case Mount::kFloor: return "floor";
+  }
+  return "door";
+}
 
 namespace {
 SceneSpec spec_from_yaml(const YamlNode& root, const std::string& file_label) {

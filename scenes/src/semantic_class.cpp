@@ -22,6 +22,28 @@ std::string to_string(SemanticClass c) {
     case SemanticClass::kHinge: return "hinge";
     case SemanticClass::kDoorStop: return "door_stop";
     case SemanticClass::kCoatHook: return "coat_hook";
+    case SemanticClass::kBackplate: return "backplate";
+    case SemanticClass::kHandrail: return "handrail";
+    case SemanticClass::kTowelBar: return "towel_bar";
+    case SemanticClass::kFireAlarmPull: return "fire_alarm_pull";
+    case SemanticClass::kThermostat: return "thermostat";
+    case SemanticClass::kOutlet: return "outlet";
+    case SemanticClass::kSanitizerDispenser: return "sanitizer_dispenser";
+    case SemanticClass::kMailSlot: return "mail_slot";
+    case SemanticClass::kDoorNumberPlaque: return "door_number_plaque";
+    case SemanticClass::kDesk: return "desk";
+    case SemanticClass::kMonitor: return "monitor";
+    case SemanticClass::kKeyboard: return "keyboard";
+    case SemanticClass::kTable: return "table";
+    case SemanticClass::kChair: return "chair";
+    case SemanticClass::kShelf: return "shelf";
+    case SemanticClass::kCabinet: return "cabinet";
+    case SemanticClass::kCabinetHandle: return "cabinet_handle";
+    case SemanticClass::kRadiator: return "radiator";
+    case SemanticClass::kPipe: return "pipe";
+    case SemanticClass::kBin: return "bin";
+    case SemanticClass::kBox: return "box";
+    case SemanticClass::kPlant: return "plant";
   }
   return "unknown";
 }
@@ -33,7 +55,29 @@ const std::vector<SemanticClass>& all_semantic_classes() {
       SemanticClass::kLever,        SemanticClass::kPullBar,     SemanticClass::kDeadboltThumbturn,
       SemanticClass::kKeyCylinder,  SemanticClass::kLightSwitch, SemanticClass::kCardReader,
       SemanticClass::kSign,         SemanticClass::kPushPlate,   SemanticClass::kKickPlate,
-      SemanticClass::kHinge,        SemanticClass::kDoorStop,    SemanticClass::kCoatHook};
+      SemanticClass::kHinge,        SemanticClass::kDoorStop,    SemanticClass::kCoatHook,
+      SemanticClass::kBackplate,
+      SemanticClass::kHandrail,
+      SemanticClass::kTowelBar,
+      SemanticClass::kFireAlarmPull,
+      SemanticClass::kThermostat,
+      SemanticClass::kOutlet,
+      SemanticClass::kSanitizerDispenser,
+      SemanticClass::kMailSlot,
+      SemanticClass::kDoorNumberPlaque,
+      SemanticClass::kDesk,
+      SemanticClass::kMonitor,
+      SemanticClass::kKeyboard,
+      SemanticClass::kTable,
+      SemanticClass::kChair,
+      SemanticClass::kShelf,
+      SemanticClass::kCabinet,
+      SemanticClass::kCabinetHandle,
+      SemanticClass::kRadiator,
+      SemanticClass::kPipe,
+      SemanticClass::kBin,
+      SemanticClass::kBox,
+      SemanticClass::kPlant};
   return all;
 }
 
@@ -42,6 +86,17 @@ bool is_handle(SemanticClass c) {
 }
 
 bool is_distractor(SemanticClass c) { return static_cast<int>(c) >= 20; }
+
+bool is_look_alike(SemanticClass c) { return static_cast<int>(c) >= 20 && static_cast<int>(c) < 40; }
+
+bool is_clutter(SemanticClass c) { return static_cast<int>(c) >= 40; }
+
+std::optional<SemanticClass> semantic_class_from_string(const std::string& s) {
+  for (SemanticClass c : all_semantic_classes()) {
+    if (to_string(c) == s) return c;
+  }
+  return std::nullopt;
+}
 
 int thesis_type(SemanticClass c) {
   if (c == SemanticClass::kKnob) return 1;

@@ -129,7 +129,12 @@ TEST(Catalog, SizeAndCoverage) {
           << kind << " x " << to_string(static_cast<Material>(m)) << " missing from the catalog";
     }
   }
-  for (const auto& k : fixture_kinds()) EXPECT_TRUE(kinds_seen.count(k.name)) << k.name << " unused";
+  // Every original kind is in the catalogue. The kinds added since (fixture_kinds_test.cpp) are
+  // not: the default dataset is drawn from the catalogue and must not change.
+  for (const char* k : {"knob", "lever", "pull_bar", "deadbolt_thumbturn", "key_cylinder", "light_switch",
+                        "card_reader", "sign", "push_plate", "kick_plate", "hinge", "door_stop", "coat_hook"}) {
+    EXPECT_TRUE(kinds_seen.count(k)) << k << " unused";
+  }
 }
 
 TEST(Catalog, GraspPointsLieOnTheirHandleGeometry) {

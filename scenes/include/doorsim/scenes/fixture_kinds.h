@@ -1,9 +1,14 @@
 #pragma once
-// The fixture library: handles (thesis Types 1 and 2) and look-alike distractors (Type 0).
-// Each kind has a semantic class, allowed mounts, default placement and material, and a set of
-// named size parameters (m) with defaults and ranges. Its geometry is built in the fixture frame
-// F: origin at the mount point on the surface, x out of the surface towards the robot, y along
-// the surface (W's y when the door is closed), z up.
+// The fixture library: handles (thesis Types 1 and 2), look-alike distractors and clutter
+// (furniture, objects; Type 0). Each kind has a semantic class, allowed mounts, default placement
+// and material, and a set of named size parameters (m) with defaults and ranges. Its geometry is
+// built in the fixture frame F: for door and wall mounts, origin at the mount point on the
+// surface, x out of the surface towards the robot, y along the surface (W's y when the door is
+// closed), z up; for floor mounts, origin on the floor below the middle of the object's back,
+// x out of the wall, y along it, z up.
+//
+// The kinds are defined by family of shape in scenes/src/fixtures/ (handles.cpp,
+// look_alikes.cpp, clutter.cpp); each kind carries its own geometry builder.
 #include <Eigen/Geometry>
 #include <optional>
 #include <string>
@@ -22,6 +27,12 @@ struct LocalGeom {
   GeomShape shape = GeomShape::kBox;
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
   Eigen::Isometry3d X_FG = Eigen::Isometry3d::Identity();
+  /// The part's own class when it is not the fixture's (a lever's backplate and keyhole, a
+  /// cabinet's handles, a desk's monitor); nullopt: the kind's class.
+  std::optional<SemanticClass> cls = std::nullopt;
+  /// The part's own colour when the fixture's colour does not apply to it (a monitor's black
+  /// screen on a wooden desk, a plant's leaves); nullopt: the fixture's colour.
+  std::optional<Eigen::Vector4d> rgba = std::nullopt;
 };
 
 struct FixtureGeometry {
@@ -42,6 +53,10 @@ struct ParamDef {
   double hi = 0.0;
 };
 
+/// Builds a kind's primitives in F from its spec (params filled in); `door_width_m` sizes
+/// door-wide fixtures (kick plates).
+using FixtureBuilder = FixtureGeometry (*)(const FixtureSpec& fixture, double door_width_m);
+
 struct FixtureKind {
   std::string name;
   SemanticClass cls = SemanticClass::kNone;
@@ -53,10 +68,16 @@ struct FixtureKind {
   /// Allowed centre heights (handles: 0.85–1.10 m).
   double min_height_m = 0.02;
   double max_height_m = 2.5;
+  FixtureBuilder build = nullptr;
+  /// Colour when the spec gives none (a fire alarm is red); nullopt: the material's default.
+  std::optional<Eigen::Vector3d> default_color = std::nullopt;
 };
 
 const std::vector<FixtureKind>& fixture_kinds();
 const FixtureKind* find_fixture_kind(const std::string& name);
+/// True when `kind` names a door-handle kind (its class is a handle class: knob, lever, pull
+/// bar, whatever its shape); false for look-alikes, clutter and unknown names.
+bool is_handle_kind(const std::string& kind);
 
 /// Builds the fixture's primitives in F. `door_width_m` sizes door-wide fixtures (kick plates).
 FixtureGeometry build_fixture_geometry(const FixtureSpec& fixture, double door_width_m);

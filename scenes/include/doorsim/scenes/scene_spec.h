@@ -15,7 +15,9 @@
 namespace doorsim::scenes {
 
 enum class HingeSide { kLeft, kRight };
-enum class Mount { kDoor, kWall };
+/// Where a fixture is: on the door leaf, on the wall's robot-side surface, or standing on the
+/// floor in front of the wall (furniture, objects).
+enum class Mount { kDoor, kWall, kFloor };
 
 struct WallSpec {
   double width_m = 4.0;
@@ -54,9 +56,10 @@ struct FrameSpec {
 struct FixtureSpec {
   std::string kind;             ///< a name from fixture_kinds()
   Mount mount = Mount::kDoor;
-  double height_m = 0.0;        ///< centre height above the floor
+  double height_m = 0.0;        ///< door and wall mounts: centre height above the floor (floor: 0)
   double backset_m = 0.0;       ///< door mount: centre's distance from the latch edge
-  double y_m = 0.0;             ///< wall mount: centre's lateral position in W
+  double y_m = 0.0;             ///< wall and floor mounts: centre's lateral position in W
+  double x_m = 0.0;             ///< floor mount: gap between the wall surface and the object's back
   int hand = 0;                 ///< levers: -1 bar points to the robot's left, +1 right, 0 auto
   Material material = Material::kMatte;
   Eigen::Vector4d rgba{0.1, 0.1, 0.1, 1.0};

@@ -30,14 +30,47 @@ enum class SemanticClass : std::uint8_t {
   kHinge = 27,
   kDoorStop = 28,
   kCoatHook = 29,
+  // More look-alikes (Type 0). kBackplate is a part class: the long plate and keyhole of a
+  // lever_plate or knob_plate (the handle on it keeps its handle class).
+  kBackplate = 30,
+  kHandrail = 31,
+  kTowelBar = 32,
+  kFireAlarmPull = 33,
+  kThermostat = 34,
+  kOutlet = 35,
+  kSanitizerDispenser = 36,
+  kMailSlot = 37,
+  kDoorNumberPlaque = 38,
+  // Clutter: furniture and objects in front of the wall (Type 0). kMonitor and kKeyboard are
+  // parts of a desk; kCabinetHandle is a cabinet's own handles (a handle, but not a door's).
+  kDesk = 40,
+  kMonitor = 41,
+  kKeyboard = 42,
+  kTable = 43,
+  kChair = 44,
+  kShelf = 45,
+  kCabinet = 46,
+  kCabinetHandle = 47,
+  kRadiator = 48,
+  kPipe = 49,
+  kBin = 50,
+  kBox = 51,
+  kPlant = 52,
 };
 
 /// Snake-case name ("knob", "light_switch", "wall", …).
 std::string to_string(SemanticClass c);
 /// Every class with its label value, for documentation and label legends.
 const std::vector<SemanticClass>& all_semantic_classes();
+std::optional<SemanticClass> semantic_class_from_string(const std::string& s);
+/// Door handles (10–12): the classes with a thesis type 1 or 2.
 bool is_handle(SemanticClass c);
+/// Every fixture class that is not a door handle (>= 20): look-alikes and clutter.
 bool is_distractor(SemanticClass c);
+/// Look-alikes mounted on a door or wall (20–39), kBackplate included.
+bool is_look_alike(SemanticClass c);
+/// Furniture and objects (>= 40), their parts (monitor, keyboard, cabinet handle) included.
+bool is_clutter(SemanticClass c);
 /// Thesis type of a class: 1 knob, 2 lever or bar, 0 anything else.
 int thesis_type(SemanticClass c);
 

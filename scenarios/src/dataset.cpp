@@ -25,6 +25,7 @@
 #include "doorsim/scenarios/scene_variant.h"
 #include "doorsim/scenarios/truth_match.h"
 #include "doorsim/scenes/catalog.h"
+#include "doorsim/scenes/semantic_class.h"
 #include "doorsim/sim/frame_source.h"
 
 namespace doorsim::scenarios {
@@ -182,7 +183,8 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
         // is neither a handle nor a hard negative (it is the handle, badly located): labelling
         // it Type 0 would teach the classifiers that handles are not handles. Left out.
         const std::string& hit = match.candidates[c].hit;
-        if (type == 0 && (hit == "knob" || hit == "lever" || hit == "pull_bar")) continue;
+        const auto hit_class = scenes::semantic_class_from_string(hit);
+        if (type == 0 && hit_class && scenes::is_handle(*hit_class)) continue;
         const std::string label = "type" + std::to_string(type);
         const std::string name = fmt::format("{}_v{}_{:06d}_c{}.png", t.scene, t.variant, view_index, c);
         const fs::path rel = fs::path(t.split) / label / name;

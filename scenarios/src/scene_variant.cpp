@@ -31,7 +31,8 @@ scenes::SceneBuild scene_variant(const scenes::SceneSpec& base, int variant, std
   static const scenes::Material kFinishes[] = {scenes::Material::kMatte, scenes::Material::kPainted,
                                                scenes::Material::kBrushed, scenes::Material::kChrome};
   for (auto& f : s.fixtures) {
-    const bool handle = f.kind == "knob" || f.kind == "lever" || f.kind == "pull_bar";
+    const bool handle = scenes::is_handle_kind(f.kind);
+    // The look-alikes varied here stay these four: the default dataset is made with this list.
     const bool look_alike = f.kind == "deadbolt_thumbturn" || f.kind == "key_cylinder" || f.kind == "coat_hook" ||
                             f.kind == "door_stop";
     if (!handle && !look_alike) continue;

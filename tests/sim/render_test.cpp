@@ -4,10 +4,13 @@
 #include <pcl/point_types.h>
 
 #include <cmath>
+#include <map>
+#include <set>
 #include <thread>
 
 #include "doorsim/robot_model/base_pose.h"
 #include "doorsim/scenes/catalog.h"
+#include "doorsim/scenes/fixture_kinds.h"
 #include "doorsim/sim/frame_source.h"
 #include "doorsim/sim/renderer.h"
 
@@ -171,6 +174,98 @@ TEST(SceneModel, EveryCatalogSceneCompilesAndMatchesItsTruth) {
       EXPECT_TRUE(inside) << h.name;
     }
     mj_deleteData(d);
+  }
+}
+
+// Camera at eye looking at target (optical frame: z forward, x right, y down; W's z is up).
+Eigen::Isometry3d looking_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
+  const Eigen::Vector3d z = (target - eye).normalized();
+  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear().col(0) = x;
+  X.linear().col(1) = z.cross(x);
+  X.linear().col(2) = z;
+  X.translation() = eye;
+  return X;
+}
+
+TEST(Renderer, EveryFixtureKindShowsItsClassesInTheLabels) {
+  // One scene per kind that is not in the catalogue, on its default mount beside a 0.9 m door;
+  // the camera looks at the fixture's middle from far enough to see all of it, a little above.
+  static const std::set<std::string> kCatalogueKinds = {
+      "knob", "lever", "pull_bar", "deadbolt_thumbturn", "key_cylinder", "light_switch", "card_reader",
+      "sign", "push_plate", "kick_plate", "hinge", "door_stop", "coat_hook"};
+  int scenes_rendered = 0;
+  for (const auto& kind : scenes::fixture_kinds()) {
+    if (kCatalogueKinds.count(kind.name)) continue;
+    SCOPED_TRACE(kind.name);
+    const scenes::Mount mount = kind.mounts.front();
+    std::string f = "{kind: " + kind.name;
+    if (mount == scenes::Mount::kWall) f += ", y: 1.4";
+    if (mount == scenes::Mount::kFloor) f += ", y: 1.4, x: 0.05";
+    const scenes::SceneBuild build = scenes::build_scene(scenes::parse_scene_spec(
+        "family: t\nwall: {width: 5.0}\ndoor: {width: 0.9, hinge_side: left}\nfixtures:\n  - " + f + "}\n", "k.yaml"));
+    // Where the fixture is, and which classes its parts carry.
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
+    std::set<scenes::SemanticClass> classes;
+    for (const auto& g : build.geoms) {
+      if (g.fixture_index != 0) continue;
+      const Eigen::Vector3d e = scenes::aabb_half_extents(g);
+      lo = lo.cwiseMin(g.X_WG.translation() - e);
+      hi = hi.cwiseMax(g.X_WG.translation() + e);
+      classes.insert(g.cls);
+    }
+    const Eigen::Vector3d centre = (lo + hi) / 2;
+    const double extent = std::max({hi.y() - lo.y(), hi.z() - lo.z(), 0.1});
+    const double distance = std::max(0.8, 0.6 * extent / std::tan(20.0 * M_PI / 180.0)) + (hi.x() - lo.x());
+    auto scene = SceneModel::compile(build, CameraIntrinsics::xtion());
+    {
+      // MuJoCo places every part where the builder put it (catches rotation and size errors in
+      // the new shapes' segments and corners).
+      const mjModel* m = scene->model();
+      mjData* d = mj_makeData(m);
+      mj_forward(m, d);
+      for (int g = 0; g < m->ngeom; ++g) {
+        const scenes::GeomSpec& spec = build.geoms[scene->truth_index(g)];
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(d->geom_xpos[3 * g + k], spec.X_WG.translation()[k], 1e-5) << spec.name;
+        Eigen::Matrix3d R;
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) R(r, c) = d->geom_xmat[9 * g + 3 * r + c];
+        EXPECT_LT((R - spec.X_WG.linear()).norm(), 1e-5) << spec.name;
+      }
+      mj_deleteData(d);
+    }
+    Renderer renderer(scene);
+    const RenderImages img =
+        renderer.render(looking_at(centre + Eigen::Vector3d(distance, 0.0, 0.3 * distance), centre), false);
+    std::map<scenes::SemanticClass, int> pixels;
+    for (int r = 0; r < img.geom_id.rows; ++r)
+      for (int c = 0; c < img.geom_id.cols; ++c) pixels[scene->geom_class(img.geom_id.at<int>(r, c))]++;
+    for (scenes::SemanticClass cls : classes) {
+      EXPECT_GE(pixels[cls], 4) << scenes::to_string(cls) << " not in the label image";
+    }
+    ++scenes_rendered;
+  }
+  EXPECT_EQ(scenes_rendered, static_cast<int>(scenes::fixture_kinds().size() - kCatalogueKinds.size()));
+}
+
+TEST(FrameSource, NewHandleShapesProjectTheirGraspPointOntoTheHandle) {
+  auto robot = std::make_shared<robot_model::ReemModel>(robot_model::ReemModel::load_default());
+  for (const char* kind : {"lever_return", "lever_plate", "knob_plate", "knob_ball", "knob_egg", "knob_disc", "d_pull"}) {
+    SCOPED_TRACE(kind);
+    const std::string yaml = std::string("family: t\ndoor: {width: 0.9, hinge_side: left}\nfixtures: [{kind: ") + kind + "}]\n";
+    auto scene = compile_yaml(yaml);
+    FrameSource source(scene, robot);
+    ViewRequest view;
+    view.X_WB = robot_model::base_pose({1.0, 0.0, 0.0});
+    view.aim = HeadAim::kLookAtHandle;
+    const Frame f = source.render(view);
+    ASSERT_EQ(f.truth->handles.size(), 1u);
+    const auto uv = f.intrinsics.project(f.X_WC.inverse() * f.truth->handles[0].p_WG);
+    ASSERT_TRUE(uv);
+    const auto cls = static_cast<scenes::SemanticClass>(
+        f.labels.at<unsigned char>(static_cast<int>(std::lround(uv->y())), static_cast<int>(std::lround(uv->x()))));
+    EXPECT_EQ(cls, scenes::find_fixture_kind(kind)->cls) << scenes::to_string(cls);
   }
 }
 

@@ -11,9 +11,8 @@ namespace doorsim::scenes {
 enum class KindRole { kHandle, kLookAlike, kClutter };
 
 inline KindRole role_of(const FixtureKind& k) {
-  const int v = static_cast<int>(k.cls);
-  if (v >= 10 && v < 20) return KindRole::kHandle;
-  return v >= 40 ? KindRole::kClutter : KindRole::kLookAlike;
+  if (is_handle(k.cls)) return KindRole::kHandle;
+  return is_clutter(k.cls) ? KindRole::kClutter : KindRole::kLookAlike;
 }
 
 /// Every kind of the role, in fixture_kinds() order.

@@ -17,6 +17,40 @@ std::mutex& context_mutex() {
   static std::mutex m;
   return m;
 }
+
+// OSMesa contexts are kept for the next Renderer instead of destroyed: llvmpipe compiles its
+// shader variants per context, so a fresh context pays that again at its first renders
+// (docs/PERFORMANCE.md: a suite of generated scenes makes one Renderer per scenario). A context is
+// current on one thread at a time; the pool only hands out idle ones.
+class GlContextPool {
+ public:
+  OSMesaContext acquire() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!idle_.empty()) {
+        OSMesaContext c = idle_.back();
+        idle_.pop_back();
+        return c;
+      }
+    }
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+    if (c == nullptr) throw std::runtime_error("OSMesaCreateContextExt failed");
+    return c;
+  }
+  void release(OSMesaContext c) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    idle_.push_back(c);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<OSMesaContext> idle_;
+};
+
+GlContextPool& gl_pool() {
+  static GlContextPool* pool = new GlContextPool;  // never destroyed: contexts live to process exit
+  return *pool;
+}
 }  // namespace
 
 struct Renderer::Impl {
@@ -109,8 +143,7 @@ Renderer::Renderer(std::shared_ptr<const SceneModel> scene, RenderClipping clipp
   s.height = scene_->intrinsics().height;
   s.fy = scene_->intrinsics().fy;
   s.clip = clipping;
-  s.gl = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
-  if (s.gl == nullptr) throw std::runtime_error("OSMesaCreateContextExt failed");
+  s.gl = gl_pool().acquire();
   s.gl_buffer.assign(static_cast<std::size_t>(s.width) * s.height * 4, 0);
   s.make_current();
   s.data = mj_makeData(m);
@@ -140,7 +173,8 @@ Renderer::~Renderer() {
     OSMesaMakeCurrent(s.gl, s.gl_buffer.data(), GL_UNSIGNED_BYTE, s.width, s.height);
     mjr_freeContext(&s.con);
     mjv_freeScene(&s.scn);
-    OSMesaDestroyContext(s.gl);
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    gl_pool().release(s.gl);
   }
   if (s.data != nullptr) mj_deleteData(s.data);
 }

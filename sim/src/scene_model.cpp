@@ -34,6 +34,10 @@ std::shared_ptr<const SceneModel> SceneModel::compile(const scenes::SceneBuild& 
   if (scene->model_ == nullptr) {
     throw InputError(build.spec.source_file, "", "", std::string("MuJoCo rejected the scene: ") + error);
   }
+  // Shadows are never rendered (Renderer turns mjRND_SHADOW off), but mjr_makeContext allocates
+  // and clears a shadowsize² depth texture regardless: 4096² (the default) was 64 MB memset per
+  // Renderer, most of a new scene's 270 ms (docs/PERFORMANCE.md). Size 0 makes no shadow map.
+  scene->model_->vis.quality.shadowsize = 0;
   scene->truth_index_.assign(scene->model_->ngeom, -1);
   for (std::size_t i = 0; i < build.truth.geoms.size(); ++i) {
     const int id = mj_name2id(scene->model_, mjOBJ_GEOM, build.truth.geoms[i].name.c_str());

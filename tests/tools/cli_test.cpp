@@ -51,7 +51,7 @@ TEST(Cli, HelpExplainsEverySubcommand) {
                           "run", "merge"}) {
     EXPECT_NE(r.out.find(sub), std::string::npos) << sub;
   }
-  for (const char* sub : {"demo", "scenes", "render", "scenes list", "scenes export", "detect", "sensor-check",
+  for (const char* sub : {"demo", "scenes", "render", "scenes list", "scenes export", "scenes generate", "detect", "sensor-check",
                           "dataset", "train", "ensemble", "classify", "run", "merge"}) {
     const Result h = run(std::string(sub) + " --help");
     EXPECT_EQ(h.status, 0) << sub;
@@ -320,3 +320,28 @@ TEST(Cli, RunShardsFromTheEnvironmentThenMerge) {
 }
 
 }  // namespace
+
+TEST(Cli, ScenesGenerateWritesLoadableSpecsAndRefusesBadConfigs) {
+  const fs::path out = temp_dir("generate");
+  const Result r = run("scenes generate --seed 31 --count 4 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("wrote 4 scenes"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("redraws:"), std::string::npos) << r.out;
+  EXPECT_EQ(line_count(doorsim::testing::file_bytes(out / "index.csv")), 5);
+  // Same config and seed: the same bytes; the files are scene specs the other commands take.
+  const std::string first = doorsim::testing::file_bytes(out / "gen_0000032.yaml");
+  ASSERT_EQ(run("scenes generate --seed 32 --count 1 --out " + out.string()).status, 0);
+  EXPECT_EQ(doorsim::testing::file_bytes(out / "gen_0000032.yaml"), first);
+  const Result e = run("scenes export " + (out / "gen_0000033.yaml").string() + " --out " + (out / "x.xml").string());
+  EXPECT_EQ(e.status, 0) << e.out;
+  // Bad input: one line naming the file, key and value, exit 2.
+  std::ofstream(out / "bad.yaml") << "door: {width_m: [0.9, 0.8]}\n";
+  const Result bad = run("scenes generate --config " + (out / "bad.yaml").string() + " --seed 1 --out " + out.string());
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_EQ(line_count(bad.out), 1) << bad.out;
+  EXPECT_NE(bad.out.find("door.width_m"), std::string::npos) << bad.out;
+  std::ofstream(out / "unfit.yaml") << "wall: {p_no_door: 0}\nhandle: {p_none: 0, kinds: {pull_bar: 1}, pull_backset_m: [0.04, 0.04]}\n";
+  const Result unfit = run("scenes generate --config " + (out / "unfit.yaml").string() + " --seed 1 --out " + out.string());
+  EXPECT_EQ(unfit.status, 2) << unfit.out;
+  EXPECT_NE(unfit.out.find("cannot fit"), std::string::npos) << unfit.out;
+}

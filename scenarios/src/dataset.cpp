@@ -24,6 +24,7 @@
 #include "doorsim/robot_model/look_at.h"
 #include "doorsim/scenarios/scene_variant.h"
 #include "doorsim/scenarios/truth_match.h"
+#include "doorsim/scenarios/view_perturbation.h"
 #include "doorsim/scenes/catalog.h"
 #include "doorsim/scenes/generator.h"
 #include "doorsim/scenes/semantic_class.h"
@@ -63,7 +64,8 @@ fs::path default_dataset_config() { return data_dir() / "scenarios" / "datasets"
 DatasetConfig load_dataset_config(const fs::path& file) {
   const YamlNode root = YamlNode::load_file(file);
   if (!root.is_map()) root.fail("a dataset config must be a YAML map");
-  root.allow_only({"seed", "sensor", "variants_per_scene", "views_per_variant", "envelope", "splits", "scenes", "generated"});
+  root.allow_only({"seed", "sensor", "variants_per_scene", "views_per_variant", "envelope", "splits", "scenes", "generated",
+                   "head", "extrinsics_error", "max_type0_per_view"});
   DatasetConfig c;
   c.source_file = file.string();
   c.seed = static_cast<std::uint64_t>(root.number_or("seed", static_cast<double>(c.seed), 0, 9.0e15));
@@ -85,7 +87,13 @@ DatasetConfig load_dataset_config(const fs::path& file) {
   if (root.has("generated")) {
     const YamlNode g = root["generated"];
     if (!g.is_map()) g.fail("expected {config: NAME, train: [first, last], val: [...], test: [...]}");
-    g.allow_only({"config", "train", "val", "test"});
+    g.allow_only({"config", "train", "val", "test", "views"});
+    if (g.has("views")) {
+      const YamlNode v = g["views"];
+      v.allow_only({"train", "val", "test"});
+      for (const char* split : {"train", "val", "test"})
+        if (v.has(split)) c.generated_views[split] = v.integer_or(split, 0, 0, 10000);
+    }
     c.generator = g.string_or("config", c.generator);
     try {
       scenes::resolve_generator_config(c.generator);
@@ -104,6 +112,14 @@ DatasetConfig load_dataset_config(const fs::path& file) {
       c.generated_seeds[split] = range;
     }
   }
+  c.head_door_prior = root.choice_or("head", "look_at_handle", {"look_at_handle", "door_prior"}) == "door_prior";
+  if (root.has("extrinsics_error")) {
+    const YamlNode e = root["extrinsics_error"];
+    e.allow_only({"angle_deg", "offset_m"});
+    c.extrinsics_angle_deg = e.number_or("angle_deg", 0.0, 0.0, 0.5);
+    c.extrinsics_offset_m = e.number_or("offset_m", 0.0, 0.0, 0.5);
+  }
+  c.max_type0_per_view = root.integer_or("max_type0_per_view", 0, 0, 1000);
   if (!root.has("splits") && !c.generated_seeds.empty()) return c;
   const YamlNode splits = root["splits"];
   splits.allow_only({"train", "val", "test"});
@@ -159,8 +175,9 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
       if (it == config.generated_seeds.end()) continue;
       for (std::uint64_t seed = it->second.first; seed <= it->second.second; ++seed) {
         specs.push_back(scenes::generate_scene(generator, seed).spec);
+        const auto views = config.generated_views.find(split);
         Task t{specs.back().name, specs.back().family, split, static_cast<int>(specs.size() - 1), 0, view,
-               config.views_per_variant.at(split)};
+               views != config.generated_views.end() ? views->second : config.views_per_variant.at(split)};
         view += t.views;
         if (t.views > 0) tasks.push_back(t);
       }
@@ -203,18 +220,40 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
       sim::ViewRequest req;
       req.X_WB = robot_model::base_pose({d, l, yaw * M_PI / 180.0});
       req.aim = sim::HeadAim::kLookAtHandle;
-      robot_model::JointValues q = sim::resolve_joints(*robot, build.truth, req);
-      const double jitter = config.head_jitter_deg * M_PI / 180.0;
-      q.head_1 = std::clamp(q.head_1 + uniform(rng, -jitter, jitter), robot->head_1_limit().lower, robot->head_1_limit().upper);
-      q.head_2 = std::clamp(q.head_2 + uniform(rng, -jitter, jitter), robot->head_2_limit().lower, robot->head_2_limit().upper);
+      robot_model::JointValues q;
+      if (config.head_door_prior) {
+        // As a suite aims by default: the door from its map, with the prior's error.
+        q = robot_model::look_at(*robot, req.X_WB, door_prior_point(build.truth, HeadPrior{}, rng()), req.joints).joints;
+      } else {
+        q = sim::resolve_joints(*robot, build.truth, req);
+        const double jitter = config.head_jitter_deg * M_PI / 180.0;
+        q.head_1 = std::clamp(q.head_1 + uniform(rng, -jitter, jitter), robot->head_1_limit().lower, robot->head_1_limit().upper);
+        q.head_2 = std::clamp(q.head_2 + uniform(rng, -jitter, jitter), robot->head_2_limit().lower, robot->head_2_limit().upper);
+      }
       req.aim = sim::HeadAim::kJoints;
       req.joints = q;
       req.sensor_seed = rng();
       const sim::Frame f = source.render(req);
-      const perception::Detection det = detector.detect(*f.cloud_C, f.X_BC, f.intrinsics);
+      // The detector is given the nominal camera pose when the config says so, as a suite run does.
+      const Eigen::Isometry3d X_BC_nominal =
+          f.X_BC * draw_calibration_error({config.extrinsics_angle_deg, config.extrinsics_offset_m}, req.sensor_seed).X_err();
+      const perception::Detection det = detector.detect(*f.cloud_C, X_BC_nominal, f.intrinsics);
       std::ostringstream rows;
       const TruthMatch match = match_to_truth(det, f);
+      // A seeded subset of the view's Type 0 candidates when the config bounds them.
+      std::vector<char> keep(det.candidates.size(), 1);
+      if (config.max_type0_per_view > 0) {
+        std::vector<std::size_t> negatives;
+        for (std::size_t c = 0; c < det.candidates.size(); ++c)
+          if (match.candidates[c].type == 0) negatives.push_back(c);
+        if (static_cast<int>(negatives.size()) > config.max_type0_per_view) {
+          std::mt19937_64 pick(hash_of(req.sensor_seed, 0x7e0));
+          for (std::size_t i = negatives.size(); i > 1; --i) std::swap(negatives[i - 1], negatives[pick() % i]);
+          for (std::size_t i = static_cast<std::size_t>(config.max_type0_per_view); i < negatives.size(); ++i) keep[negatives[i]] = 0;
+        }
+      }
       for (std::size_t c = 0; c < det.candidates.size(); ++c) {
+        if (!keep[c]) continue;
         const int type = match.candidates[c].type;
         const double nearest = match.candidates[c].nearest_m;
         // A candidate whose pixels show a handle but whose grasp point is more than 5 cm from it

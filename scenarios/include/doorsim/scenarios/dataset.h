@@ -34,6 +34,16 @@ struct DatasetConfig {
   /// (one variant), with the views per variant of its split. The ranges never overlap.
   std::string generator = "default";
   std::map<std::string, std::pair<std::uint64_t, std::uint64_t>> generated_seeds;  ///< split → [first, last]
+  std::map<std::string, int> generated_views;  ///< split → views per generated scene (default: views_per_variant)
+  /// `head: look_at_handle` (default: the handle, or the door centre, with ±head_jitter_deg) or
+  /// `door_prior` (as suites aim by default: the door from its map, with the prior's error).
+  bool head_door_prior = false;
+  /// `extrinsics_error: {angle_deg, offset_m}`: the detector is given the nominal camera pose, as
+  /// in a suite run (default: none, the exact pose).
+  double extrinsics_angle_deg = 0.0, extrinsics_offset_m = 0.0;
+  /// `max_type0_per_view: N`: at most N Type 0 candidates of a view are kept, a seeded subset
+  /// (0: all). Generated scenes' clutter gives tens of candidates a view.
+  int max_type0_per_view = 0;
 };
 
 /// Reads a dataset config; unknown keys, bad ranges, a family in two splits or a scene of no

@@ -35,6 +35,25 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs ml objdetect)
 find_package(PCL 1.10 REQUIRED COMPONENTS common io filters sample_consensus segmentation surface search kdtree)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# The results history (reports/): Debian's libsqlite3-dev, through its C API.
+find_package(SQLite3 REQUIRED)
+# base64 for the HTML report's inline images (Boost.Serialization's header-only iterators).
+find_package(Boost REQUIRED)
+
+# The program version the reports and the results history record: `git describe` of the source
+# tree when it is configured (a release tarball without .git falls back to the project version).
+find_package(Git QUIET)
+set(DOORSIM_VERSION "${PROJECT_VERSION}")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty
+                  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                  OUTPUT_VARIABLE _doorsim_git_describe OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE _doorsim_git_result ERROR_QUIET)
+  if(_doorsim_git_result EQUAL 0 AND NOT _doorsim_git_describe STREQUAL "")
+    set(DOORSIM_VERSION "${_doorsim_git_describe}")
+  endif()
+endif()
+message(STATUS "doorsim version: ${DOORSIM_VERSION}")
 
 include(cmake/DoorsimModule.cmake)
 
@@ -45,6 +64,7 @@ add_subdirectory(sim)
 add_subdirectory(perception)
 add_subdirectory(ensemble)
 add_subdirectory(scenarios)
+add_subdirectory(reports)
 add_subdirectory(tools)
 
 if(DOORSIM_BUILD_TESTS)

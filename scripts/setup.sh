@@ -9,7 +9,8 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config
   libmujoco-dev libosmesa6-dev libpcl-dev libopencv-dev liburdfdom-dev libeigen3-dev
   libgtest-dev libbenchmark-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
-  libtbb-dev
+  libtbb-dev libsqlite3-dev
+  chromium
 )
 
 missing=()

@@ -52,3 +52,12 @@ add_test(NAME smoke_suite COMMAND doorsim run ${PROJECT_SOURCE_DIR}/scenarios/su
   --out ${CMAKE_BINARY_DIR}/smoke_suite)
 set_tests_properties(smoke_suite PROPERTIES FIXTURES_REQUIRED default_ensemble LABELS integration)
 set_tests_properties(cli_test PROPERTIES FIXTURES_REQUIRED default_ensemble)
+# reports/: comparisons and the results history on hand-made view records and a real SQLite file.
+doorsim_test(reports_test SOURCES reports/compare_test.cpp reports/history_test.cpp
+  LIBS doorsim::reports SQLite::SQLite3 fmt::fmt opencv_imgcodecs opencv_imgproc LABELS quick)
+target_include_directories(reports_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/reports)
+# report.html opened in headless Chromium (~10 s; needs Debian's chromium: not `quick`, CI runs it).
+doorsim_test(report_html_browser_test SOURCES reports/report_html_browser_test.cpp
+  LIBS doorsim::reports opencv_imgcodecs opencv_imgproc LABELS browser)
+target_include_directories(report_html_browser_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/reports)
+set_tests_properties(report_html_browser_test PROPERTIES TIMEOUT 300)

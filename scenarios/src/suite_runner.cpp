@@ -188,13 +188,18 @@ ShardOutput run_suite(const SuiteSpec& suite, const ensemble::StackedEnsemble& m
     }
   });
   result.views = std::move(done_views);
-  std::ostringstream shard;
-  shard << shard_header(suite, o, result.views.size()).dump() << "\n";
-  for (const auto& v : result.views) shard << v.to_json().dump() << "\n";
-  result.shard_file = out / shard_name(o.shard, o.shard_count);
-  write_text_atomically(result.shard_file, shard.str());
+  result.shard_file = write_shard_file(suite, o, result.views, out);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
+}
+
+fs::path write_shard_file(const SuiteSpec& suite, const RunOptions& o, const std::vector<ViewResult>& views, const fs::path& out) {
+  std::ostringstream shard;
+  shard << shard_header(suite, o, views.size()).dump() << "\n";
+  for (const auto& v : views) shard << v.to_json().dump() << "\n";
+  const fs::path file = out / shard_name(o.shard, o.shard_count);
+  write_text_atomically(file, shard.str());
+  return file;
 }
 
 std::vector<ViewResult> merge_shards(const SuiteSpec& suite, const std::vector<fs::path>& dirs, const fs::path& out,

@@ -19,5 +19,8 @@ void add_ensemble_command(CLI::App& app, Runner& run);
 void add_classify_command(CLI::App& app, Runner& run);
 /// `run` and `merge`.
 void add_run_command(CLI::App& app, Runner& run);
+/// `compare` (two runs view by view) and `history` (the results history's trend).
+void add_compare_command(CLI::App& app, Runner& run);
+void add_history_command(CLI::App& app, Runner& run);
 
 }  // namespace doorsim::tools

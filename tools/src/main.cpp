@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
   doorsim::tools::add_ensemble_command(app, run);
   doorsim::tools::add_classify_command(app, run);
   doorsim::tools::add_run_command(app, run);
+  doorsim::tools::add_compare_command(app, run);
+  doorsim::tools::add_history_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -13,6 +13,8 @@
 #include "doorsim/core/hash.h"
 #include "doorsim/core/input_error.h"
 #include "doorsim/ensemble/ensemble_protocol.h"
+#include "doorsim/reports/history.h"
+#include "doorsim/reports/html.h"
 #include "doorsim/scenarios/suite_runner.h"
 
 namespace doorsim::tools {
@@ -50,10 +52,28 @@ void parse_shard(const std::string& text, int& shard, int& count) {
   }
 }
 
+// The ensemble file a run's model string names.
+fs::path model_file_of(const std::string& model) {
+  return model.empty() || model == "default" ? ensemble::default_ensemble_path() : fs::path(model);
+}
+
+// Adds the run to the results history (`--history FILE`).
+void record_history(const std::string& db, const scenarios::SuiteReport& report, const scenarios::SuiteSpec& suite) {
+  reports::RunIdentity id;
+  id.date = reports::utc_now_iso8601();
+  id.suite_hash = suite.hash;
+  id.model_hash = fmt::format("{:016x}", file_fingerprint(model_file_of(report.model)));
+  id.detector_hash = suite.detector_file.empty() ? "defaults" : fmt::format("{:016x}", file_fingerprint(suite.detector_file));
+  id.version = DOORSIM_VERSION;
+  const auto run_id = reports::record_run(db, id, report);
+  std::cout << fmt::format("  history: run {} recorded in {}\n", run_id, db);
+}
+
 int finish(const scenarios::SuiteSpec& suite, const std::vector<scenarios::ViewResult>& views, const std::string& model,
-           const std::string& filter, const std::string& out) {
+           const std::string& filter, const std::string& out, const std::string& history) {
   const auto report = scenarios::build_report(suite, views, model, filter);
   scenarios::write_reports(report, suite, views, out);
+  reports::write_run_html(report, suite, views, out);
   const auto& t = report.total;
   std::cout << fmt::format("suite {}: {} — {} views, {} handles in view\n", report.suite, report.pass ? "PASS" : "FAIL",
                            t.views, t.handles);
@@ -83,7 +103,8 @@ int finish(const scenarios::SuiteSpec& suite, const std::vector<scenarios::ViewR
       if (!c.pass) std::cout << fmt::format("  FAIL {} {}: {}\n", g.name, c.gate, c.reason);
   for (const auto& c : t.gates)
     if (!c.pass) std::cout << fmt::format("  FAIL suite {}: {}\n", c.gate, c.reason);
-  std::cout << fmt::format("  reports: {0}/summary.md, {0}/report.json, {0}/junit.xml, {0}/views.csv\n", out);
+  std::cout << fmt::format("  reports: {0}/summary.md, {0}/report.html, {0}/report.json, {0}/junit.xml, {0}/views.csv\n", out);
+  if (!history.empty()) record_history(history, report, suite);
   return report.pass ? 0 : 1;
 }
 
@@ -91,7 +112,7 @@ int finish(const scenarios::SuiteSpec& suite, const std::vector<scenarios::ViewR
 
 void add_run_command(CLI::App& app, Runner& run) {
   struct Args {
-    std::string suite, out, shard, filter, model;
+    std::string suite, out, shard, filter, model, history;
     int jobs = 2;
     bool no_triage = false;
   };
@@ -108,9 +129,13 @@ void add_run_command(CLI::App& app, Runner& run) {
   cmd->add_option("--filter", a->filter, "Only scenarios whose name matches this glob (* and ?)");
   cmd->add_option("--model", a->model, "Ensemble file (default: the suite's model; \"default\": the default ensemble)");
   cmd->add_flag("--no-triage", a->no_triage, "Do not write triage folders for false positives");
+  cmd->add_option("--history", a->history,
+                  "Record the run in this results history (SQLite; created when missing; `doorsim history FILE` shows "
+                  "the trend)");
   cmd->callback([&run, a] {
     run = [a] {
       const scenarios::SuiteSpec suite = scenarios::load_suite(a->suite);
+      if (!a->history.empty()) reports::check_history(a->history);
       scenarios::RunOptions o;
       parse_shard(a->shard, o.shard, o.shard_count);
       o.jobs = a->jobs;
@@ -119,7 +144,7 @@ void add_run_command(CLI::App& app, Runner& run) {
       o.model = a->model.empty() ? suite.model : a->model;
       const std::string out = a->out.empty() ? "out/runs/" + suite.name : a->out;
       const ensemble::StackedEnsemble model = load_model_or_default(o.model == "default" ? "" : o.model, true, o.jobs);
-      const fs::path model_file = o.model == "default" ? ensemble::default_ensemble_path() : fs::path(o.model);
+      const fs::path model_file = model_file_of(o.model);
       o.fingerprint = fmt::format("{:016x}", hash_of(file_fingerprint("/proc/self/exe"), file_fingerprint(model_file)));
       ProgressBar bar("run", "views");
       const auto shard = scenarios::run_suite(suite, model, o, out, [&](int done, int total) { bar(done, total); });
@@ -130,27 +155,43 @@ void add_run_command(CLI::App& app, Runner& run) {
       if (o.shard_count > 1) {
         std::cout << fmt::format("shard {} of {} written to {}; combine the shards with `doorsim merge {} DIR... --out DIR`\n",
                                  o.shard, o.shard_count, shard.shard_file.string(), a->suite);
+        if (!a->history.empty()) std::cout << "a shard is not recorded in the history: `doorsim merge --history` records the run\n";
         return 0;
       }
-      return finish(suite, shard.views, o.model, o.filter, out);
+      return finish(suite, shard.views, o.model, o.filter, out, a->history);
     };
   });
 
   auto suite_file = std::make_shared<std::string>();
   auto dirs = std::make_shared<std::vector<std::string>>();
   auto merged_out = std::make_shared<std::string>();
+  auto merged_history = std::make_shared<std::string>();
   CLI::App* merge = app.add_subcommand(
       "merge", "Combine the shard outputs of `doorsim run --shard I/N` into the report one run would give");
   merge->add_option("suite", *suite_file, "The suite YAML the shards ran")->required();
   merge->add_option("dirs", *dirs, "Output folders holding shard-I-of-N.jsonl files")->required();
   merge->add_option("--out", *merged_out, "Folder for the merged report")->required();
-  merge->callback([&run, suite_file, dirs, merged_out] {
-    run = [suite_file, dirs, merged_out] {
+  merge->add_option("--history", *merged_history, "Record the merged run in this results history (SQLite)");
+  merge->callback([&run, suite_file, dirs, merged_out, merged_history] {
+    run = [suite_file, dirs, merged_out, merged_history] {
       const scenarios::SuiteSpec suite = scenarios::load_suite(*suite_file);
+      if (!merged_history->empty()) reports::check_history(*merged_history);
       std::vector<std::filesystem::path> paths(dirs->begin(), dirs->end());
       std::string filter, model;
       const auto views = scenarios::merge_shards(suite, paths, *merged_out, &filter, &model);
-      return finish(suite, views, model, filter, *merged_out);
+      // The merged view records, as a single run leaves them (what `doorsim compare` reads),
+      // unless the output folder holds shard files of its own.
+      bool has_shards = false;
+      std::error_code ec;
+      for (const auto& e : fs::directory_iterator(*merged_out, ec))
+        has_shards |= e.path().filename().string().rfind("shard-", 0) == 0 && e.path().extension() == ".jsonl";
+      if (!has_shards) {
+        scenarios::RunOptions o;
+        o.filter = filter;
+        o.model = model;
+        scenarios::write_shard_file(suite, o, views, *merged_out);
+      }
+      return finish(suite, views, model, filter, *merged_out, *merged_history);
     };
   });
 }

@@ -41,6 +41,13 @@ using RunProgress = std::function<void(int done, int total)>;
 ShardOutput run_suite(const SuiteSpec& suite, const ensemble::StackedEnsemble& model, const RunOptions& options,
                       const std::filesystem::path& out, const RunProgress& progress = {});
 
+/// Writes OUT/shard-I-of-N.jsonl (I, N from `options`): a header line (format doorsim.shard/1,
+/// suite, suite_hash, shard, shard_count, filter, model, views) and one view record per line.
+/// `doorsim merge` writes the merged views this way as shard-0-of-1.jsonl, so a merged folder
+/// holds the view records a single run's does. Returns the file.
+std::filesystem::path write_shard_file(const SuiteSpec& suite, const RunOptions& options, const std::vector<ViewResult>& views,
+                                       const std::filesystem::path& out);
+
 /// Reads shard files (OUT/shard-I-of-N.jsonl) from the folders, checks that they are the shards
 /// of one run of `suite` (same suite text, shard count, filter and model) and that none is missing
 /// or repeated; returns every view sorted, and the filter and model they used. Copies their triage

@@ -163,7 +163,7 @@ Comparison compare_views(const std::vector<ViewResult>& base, const std::vector<
   const GroupComparison& t = c.total;
   if (t.gained_fp > options.max_new_fp_views) {
     c.fp_fail = true;
-    c.reasons.push_back(fmt::format("{} views gained a false positive (at most {} allowed; {} lost one; McNemar p = {:.4g})",
+    c.reasons.push_back(fmt::format("views that gained a false positive: {} (at most {} allowed; {} lost one; McNemar p = {:.4g})",
                                     t.gained_fp, options.max_new_fp_views, t.lost_fp, t.fp_test.p));
   }
   if (t.newly_missed > t.newly_found && t.recall_test.p < options.alpha) {

@@ -116,9 +116,10 @@ std::string compare_report_html(const Comparison& c, const fs::path& out) {
     g << "</p>\n";
     const std::string base_img = image_file_data_uri(dir / "base_overlay.png", 280);
     const std::string new_img = image_file_data_uri(dir / "overlay.png", 280);
-    if (!base_img.empty() || !new_img.empty()) {
-      g << "<p>BASE | NEW</p>" << html::img(base_img, "BASE overlay") << html::img(new_img, "NEW overlay") << "\n";
-    }
+    for (const auto& [uri, caption] : {std::make_pair(&base_img, "BASE overlay"), std::make_pair(&new_img, "NEW overlay")})
+      if (!uri->empty()) g << "<figure>" << html::img(*uri, caption) << "<figcaption>" << caption << "</figcaption></figure>";
+    if (base_img.empty() && new_img.empty()) g << "<p class=\"meta\">No triage images (neither run kept any for this view).</p>";
+    g << "\n";
     std::ifstream in(dir / "reproduce.txt");
     std::stringstream cmd;
     cmd << in.rdbuf();

@@ -16,7 +16,9 @@ pre { background: #f6f8fa; padding: 6px 8px; white-space: pre-wrap; word-break: 
 table { border-collapse: collapse; margin: 8px 0 16px; }
 th, td { border: 1px solid #d0d7de; padding: 3px 8px; text-align: right; }
 th:first-child, td:first-child { text-align: left; }
-th { background: #f0f3f6; cursor: pointer; user-select: none; white-space: nowrap; }
+th { background: #f0f3f6; cursor: pointer; user-select: none; max-width: 9em; vertical-align: bottom; }
+td { white-space: nowrap; } .wide { overflow-x: auto; max-width: 100%; }
+figure { display: inline-block; margin: 2px 6px 2px 0; } figcaption { font-size: 12px; color: #555; }
 th[data-dir="asc"]::after { content: " ▲"; } th[data-dir="desc"]::after { content: " ▼"; }
 tbody tr:nth-child(even) { background: #fafbfc; } tfoot td { font-weight: 600; background: #f0f3f6; }
 .figure { font-size: 16px; margin: 10px 0; } .figure b { font-size: 20px; }
@@ -67,7 +69,7 @@ std::string page(const std::string& title, const std::string& body) {
 
 std::string table(const std::string& id, const std::vector<std::string>& head, const std::vector<std::vector<Cell>>& rows,
                   const std::vector<std::vector<Cell>>& footer) {
-  std::string out = fmt::format("<table class=\"sortable\" id=\"{}\">\n<thead><tr>", esc(id));
+  std::string out = fmt::format("<div class=\"wide\"><table class=\"sortable\" id=\"{}\">\n<thead><tr>", esc(id));
   for (const auto& h : head) out += "<th>" + esc(h) + "</th>";
   out += "</tr></thead>\n<tbody>\n";
   for (const auto& r : rows) {
@@ -85,7 +87,7 @@ std::string table(const std::string& id, const std::vector<std::string>& head, c
     }
     out += "</tfoot>\n";
   }
-  return out + "</table>\n";
+  return out + "</table></div>\n";
 }
 
 std::string img(const std::string& data_uri, const std::string& alt) {

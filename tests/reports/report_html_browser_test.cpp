@@ -52,7 +52,10 @@ class ReportInChromium : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "profile");
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  // DOORSIM_KEEP_BROWSER_TEST=1 keeps the pages and screenshots to look at.
+  void TearDown() override {
+    if (!std::getenv("DOORSIM_KEEP_BROWSER_TEST")) fs::remove_all(dir_);
+  }
 
   // A screenshot's grey-level standard deviation (0 for a blank page).
   double screenshot_spread(const std::string& url, const fs::path& png) {

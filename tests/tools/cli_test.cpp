@@ -294,7 +294,8 @@ TEST(Cli, RunShardsFromTheEnvironmentThenMerge) {
   std::ofstream(dir / "s.yaml") << "suite: s\nseed: 4\ndefaults: {approach: {poses: [[1.0, 0, 0], [1.2, 0.1, 15]]}}\n"
                                    "gates: {max_fp_rate: 1.0}\nscenarios:\n  - scenes: [oak_lever_matte, wall_coat_hooks]\n";
   const std::string suite = (dir / "s.yaml").string();
-  const Result single = run("run " + suite + " --out " + (dir / "single").string());
+  const std::string history = (dir / "history.sqlite").string();
+  const Result single = run("run " + suite + " --out " + (dir / "single").string() + " --history " + history);
   ASSERT_EQ(single.status, 0) << single.out;
   EXPECT_NE(single.out.find("suite s: PASS"), std::string::npos) << single.out;
   for (int i = 0; i < 2; ++i) {
@@ -305,11 +306,29 @@ TEST(Cli, RunShardsFromTheEnvironmentThenMerge) {
     EXPECT_TRUE(fs::exists(dir / ("part" + std::to_string(i)) / ("shard-" + std::to_string(i) + "-of-2.jsonl")));
   }
   const Result m = run("merge " + suite + " " + (dir / "part0").string() + " " + (dir / "part1").string() + " --out " +
-                       (dir / "merged").string());
+                       (dir / "merged").string() + " --history " + history);
   ASSERT_EQ(m.status, 0) << m.out;
-  for (const char* f : {"report.json", "junit.xml", "summary.md", "views.csv"}) {
+  for (const char* f : {"report.json", "junit.xml", "summary.md", "views.csv", "shard-0-of-1.jsonl", "report.html"}) {
     EXPECT_TRUE(doorsim::testing::file_bytes(dir / "single" / f) == doorsim::testing::file_bytes(dir / "merged" / f)) << f;
   }
+  // The merged run compared with the single one: the same views, nothing changed.
+  const Result same = run("compare " + (dir / "single").string() + " " + (dir / "merged").string() + " --out " +
+                          (dir / "cmp").string());
+  EXPECT_EQ(same.status, 0) << same.out;
+  EXPECT_NE(same.out.find("compare s: PASS — 4 views paired, 0 worse, 0 better"), std::string::npos) << same.out;
+  for (const char* f : {"compare.md", "compare.json", "report.html"}) EXPECT_TRUE(fs::exists(dir / "cmp" / f)) << f;
+  // A shard folder alone is not a run: no report.json.
+  const Result shard_only = run("compare " + (dir / "single").string() + " " + (dir / "part0").string());
+  EXPECT_EQ(shard_only.status, 2) << shard_only.out;
+  EXPECT_EQ(line_count(shard_only.out), 1) << shard_only.out;
+  // Both runs in the history, one line each.
+  const Result h = run("history " + history + " --suite s");
+  EXPECT_EQ(h.status, 0) << h.out;
+  EXPECT_EQ(line_count(h.out), 3) << h.out;
+  std::ofstream(dir / "not.sqlite") << "not a database, just text long enough to be read as a header\n" << std::string(100, '-');
+  const Result bad = run("history " + (dir / "not.sqlite").string());
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_EQ(line_count(bad.out), 1) << bad.out;
   // A gate that cannot hold: exit status 1, the reason in junit.xml.
   std::ofstream(dir / "strict.yaml") << "suite: strict\nseed: 4\ngates: {max_fp_rate: 0.001}\nscenarios:\n  - scene: wall_plain\n";
   const Result strict = run("run " + (dir / "strict.yaml").string() + " --out " + (dir / "strict").string());

@@ -36,7 +36,7 @@ std::optional<ClassifierSpec> classifier_from_name(const std::string& name) {
 }
 
 BinaryClassifier BinaryClassifier::train(const ClassifierSpec& spec, const cv::Mat& samples, const cv::Mat& labels,
-                                         std::uint64_t seed) {
+                                         std::uint64_t seed, const std::vector<int>& groups) {
   CV_Assert(samples.type() == CV_32F && labels.type() == CV_32S && samples.rows == labels.rows);
   // OpenCV's trainers draw from its global RNG (SVM's cross-validation folds, random trees'
   // feature subsets): seed it so a configuration trains the same model every time.
@@ -61,11 +61,11 @@ BinaryClassifier BinaryClassifier::train(const ClassifierSpec& spec, const cv::M
       const bool rbf = spec.family == ClassifierFamily::kSvmRbf;
       svm->setKernel(rbf ? cv::ml::SVM::RBF : cv::ml::SVM::LINEAR);
       svm->setTermCriteria({cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 2000, 1e-4});
-      // A bounded search over C and γ on 3 stratified inner folds (svm_search.h), then the model
-      // on every row with the pair chosen.
+      // A bounded search over C and γ on 3 grouped, stratified inner folds (svm_search.h), then
+      // the model on every row with the pair chosen.
       const SvmKernel kernel = rbf ? SvmKernel::kRbf : SvmKernel::kLinear;
       const SvmParameters best = search_svm_parameters(kernel, samples, labels, svm_c_values(kernel),
-                                                       svm_gamma_values(kernel, samples.cols), 3, seed);
+                                                       svm_gamma_values(kernel, samples.cols), 3, seed, groups);
       svm->setC(best.c);
       if (rbf) svm->setGamma(best.gamma);
       svm->train(data);

@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include <tbb/parallel_for.h>
 
@@ -26,6 +30,77 @@ std::vector<int> stratified_folds(const cv::Mat& labels, int k, std::uint64_t se
     for (std::size_t i = 0; i < idx.size(); ++i) fold[idx[i]] = static_cast<int>(i % k);
   }
   return fold;
+}
+
+std::vector<int> grouped_stratified_folds(const std::vector<int>& labels, const std::vector<int>& groups, int k,
+                                          std::uint64_t seed) {
+  const std::size_t n = labels.size();
+  if (!groups.empty() && groups.size() != n) throw std::invalid_argument("grouped folds: one group id per sample");
+  if (k < 2) throw std::invalid_argument("grouped folds: k < 2");
+  // Classes, dense.
+  std::vector<int> classes(labels);
+  std::sort(classes.begin(), classes.end());
+  classes.erase(std::unique(classes.begin(), classes.end()), classes.end());
+  const auto class_of = [&](int label) {
+    return static_cast<int>(std::lower_bound(classes.begin(), classes.end(), label) - classes.begin());
+  };
+  const int c_count = static_cast<int>(classes.size());
+  // Groups in order of first appearance, each with its rows and per-class counts.
+  std::map<int, int> dense;
+  std::vector<std::vector<int>> rows;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int id = groups.empty() ? static_cast<int>(i) : groups[i];
+    const auto it = dense.emplace(id, static_cast<int>(rows.size())).first;
+    if (it->second == static_cast<int>(rows.size())) rows.emplace_back();
+    rows[it->second].push_back(static_cast<int>(i));
+  }
+  const int g_count = static_cast<int>(rows.size());
+  if (g_count < k) {
+    throw std::invalid_argument("grouped folds: " + std::to_string(g_count) + " groups for " + std::to_string(k) +
+                                " folds (a fold would be empty)");
+  }
+  std::vector<std::vector<int>> counts(g_count, std::vector<int>(c_count, 0));
+  std::vector<double> total(c_count, 0.0);
+  for (int g = 0; g < g_count; ++g)
+    for (int i : rows[g]) counts[g][class_of(labels[i])]++, total[class_of(labels[i])] += 1.0;
+  // Seeded random order (Fisher–Yates on the engine's raw output: std::shuffle's use of it is
+  // unspecified), then largest first; the stable sort keeps the random order among equal sizes.
+  std::vector<int> order(g_count);
+  for (int g = 0; g < g_count; ++g) order[g] = g;
+  std::mt19937_64 rng(seed * 2 + 0x9e3779b97f4a7c15ULL);
+  for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng() % i]);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return rows[a].size() > rows[b].size(); });
+  std::vector<std::vector<double>> in_fold(k, std::vector<double>(c_count, 0.0));
+  std::vector<std::size_t> fold_size(k, 0);
+  std::vector<int> fold(n, 0);
+  const double target = 1.0 / k;
+  for (int g : order) {
+    int best = 0;
+    double best_cost = std::numeric_limits<double>::infinity();
+    for (int f = 0; f < k; ++f) {
+      // Only fold f's shares change: the cost difference of adding g there.
+      double cost = 0.0;
+      for (int c = 0; c < c_count; ++c) {
+        if (!counts[g][c]) continue;
+        const double before = in_fold[f][c] / total[c] - target, after = (in_fold[f][c] + counts[g][c]) / total[c] - target;
+        cost += after * after - before * before;
+      }
+      if (cost < best_cost - 1e-12 || (std::abs(cost - best_cost) <= 1e-12 && fold_size[f] < fold_size[best])) {
+        best = f, best_cost = cost;
+      }
+    }
+    for (int c = 0; c < c_count; ++c) in_fold[best][c] += counts[g][c];
+    fold_size[best] += rows[g].size();
+    for (int i : rows[g]) fold[i] = best;
+  }
+  return fold;
+}
+
+std::vector<int> grouped_stratified_folds(const cv::Mat& labels, const std::vector<int>& groups, int k,
+                                          std::uint64_t seed) {
+  std::vector<int> l(labels.rows);
+  for (int i = 0; i < labels.rows; ++i) l[i] = labels.at<int>(i);
+  return grouped_stratified_folds(l, groups, k, seed);
 }
 
 std::vector<std::vector<ReducedFold>> reduce_folds(const cv::Mat& features, const std::vector<int>& fold, int k,
@@ -63,7 +138,7 @@ std::vector<std::vector<ReducedFold>> reduce_folds(const cv::Mat& features, cons
 }
 
 CvResult cross_validate(const std::vector<ReducedFold>& folds, const cv::Mat& labels, const ClassifierSpec& spec,
-                        std::uint64_t seed) {
+                        std::uint64_t seed, const std::vector<int>& groups) {
   CvResult out;
   for (std::size_t f = 0; f < folds.size(); ++f) {
     const ReducedFold& rf = folds[f];
@@ -71,7 +146,10 @@ CvResult cross_validate(const std::vector<ReducedFold>& folds, const cv::Mat& la
     cv::Mat ytr(static_cast<int>(rf.train_index.size()), 1, CV_32S), yva(static_cast<int>(rf.validation_index.size()), 1, CV_32S);
     for (std::size_t i = 0; i < rf.train_index.size(); ++i) ytr.at<int>(static_cast<int>(i)) = labels.at<int>(rf.train_index[i]);
     for (std::size_t i = 0; i < rf.validation_index.size(); ++i) yva.at<int>(static_cast<int>(i)) = labels.at<int>(rf.validation_index[i]);
-    const BinaryClassifier clf = BinaryClassifier::train(spec, rf.train, ytr, seed + static_cast<std::uint64_t>(f));
+    std::vector<int> gtr;
+    if (!groups.empty())
+      for (int i : rf.train_index) gtr.push_back(groups[i]);
+    const BinaryClassifier clf = BinaryClassifier::train(spec, rf.train, ytr, seed + static_cast<std::uint64_t>(f), gtr);
     const cv::Mat ptr = clf.predict(rf.train), pva = clf.predict(rf.validation);
     FoldResult r;
     r.model_bytes = clf.memory_bytes();
@@ -109,10 +187,10 @@ CvResult cross_validate(const std::vector<ReducedFold>& folds, const cv::Mat& la
   return out;
 }
 
-CvResult cross_validate(const cv::Mat& features, const cv::Mat& labels, double retained_variance,
-                        const ClassifierSpec& spec, int k, std::uint64_t seed) {
-  const std::vector<int> fold = stratified_folds(labels, k, seed);
-  return cross_validate(reduce_folds(features, fold, k, {retained_variance})[0], labels, spec, seed);
+CvResult cross_validate(const cv::Mat& features, const cv::Mat& labels, const std::vector<int>& groups,
+                        double retained_variance, const ClassifierSpec& spec, int k, std::uint64_t seed) {
+  const std::vector<int> fold = grouped_stratified_folds(labels, groups, k, seed);
+  return cross_validate(reduce_folds(features, fold, k, {retained_variance})[0], labels, spec, seed, groups);
 }
 
 }  // namespace doorsim::ensemble

@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -89,6 +90,8 @@ DatasetSplits load_splits(const fs::path& dataset, const HandleVeto& veto) {
     const LabelledImages li = read_split(dataset, split);
     if (li.files.empty()) throw InputError((dataset / "manifest.csv").string(), split, "0 images", "the split is empty");
     set.types = li.types;
+    set.groups = li.groups;
+    set.off_grasp = li.off_grasp;
     if (veto && li.geometry.size() == li.files.size()) {
       set.vetoed.resize(li.files.size());
       for (std::size_t i = 0; i < li.files.size(); ++i)
@@ -100,7 +103,8 @@ DatasetSplits load_splits(const fs::path& dataset, const HandleVeto& veto) {
   load("train", s.train, nullptr);
   load("val", s.stack, nullptr);
   load("test", s.test, &s.test_files);
-  s.manifest_hash = file_hash(dataset / "manifest.csv");
+  s.manifest = dataset / "manifest.csv";
+  s.manifest_hash = file_hash(s.manifest);
   return s;
 }
 
@@ -123,6 +127,7 @@ EnsembleEvaluation evaluate_ensemble(const StackedEnsemble& ensemble, const cv::
     operating.push_back(accepted ? d[i].type : 0);
     if (!accepted) ev.rejected[test.types[i]]++;
     if (d[i].accepted && !accepted) ev.geometry_vetoes++;
+    if (i < test.off_grasp.size() && test.off_grasp[i]) ev.off_grasp++, ev.off_grasp_accepted[operating.back()]++;
   }
   ev.argmax = evaluate_types(test.types, argmax);
   ev.operating = evaluate_types(test.types, operating);
@@ -167,11 +172,28 @@ EnsembleEvaluation evaluate_ensemble(const StackedEnsemble& ensemble, const cv::
   }
   md << fmt::format("\n\"Unsure\" answers on the test split: {} Type 0, {} Type 1, {} Type 2 images ({} of them by the geometry check).\n",
                     ev.rejected[0], ev.rejected[1], ev.rejected[2], ev.geometry_vetoes);
+  md << fmt::format("\nOff-grasp candidates (on a handle, grasp point more than 5 cm from the handle's: Type 0, the false "
+                    "positives they would be in a run): {} test images; at the operating point {} answered Type 1, {} Type 2.\n",
+                    ev.off_grasp, ev.off_grasp_accepted[1], ev.off_grasp_accepted[2]);
   ev.markdown = md.str();
   return ev;
 }
 
+namespace {
+// The stacking folds keep scene variants whole: the split needs at least as many as folds.
+void require_stack_groups(const DatasetSplits& splits, int folds) {
+  std::vector<int> g(splits.stack.groups);
+  std::sort(g.begin(), g.end());
+  const auto n = std::unique(g.begin(), g.end()) - g.begin();
+  if (n < folds) {
+    throw InputError(splits.manifest.string(), "val", fmt::format("{} scene variants", n),
+                     fmt::format("too few for {}-fold cross-validation by scene variant (the stacking MLPs and margins)", folds));
+  }
+}
+}  // namespace
+
 StackedEnsemble build_ensemble(const DatasetSplits& splits, const EnsembleConfig& config, EnsembleEvaluation* evaluation) {
+  require_stack_groups(splits, config.folds);
   MemberBank bank = MemberBank::train(config.members, splits.train, config.seed);
   const cv::Mat stack_scores = bank.scores(splits.stack.images);
   StackedEnsemble::Options o;
@@ -195,6 +217,7 @@ ProtocolResult run_ensemble_protocol(const DatasetSplits& splits, const std::vec
     if (progress) progress(s);
   };
   ProtocolResult r;
+  require_stack_groups(splits, options.folds);
   say("selection: Tukey's HSD on the top configurations, complementary sets");
   r.selection = select_classifiers(grid, options.selection);
   // Every member of every set, trained once on the training split.
@@ -218,7 +241,8 @@ ProtocolResult run_ensemble_protocol(const DatasetSplits& splits, const std::vec
   // Stacking candidates: each set × 1 … max hidden layers, cross-validated on the stacking split.
   cv::Mat labels(static_cast<int>(splits.stack.types.size()), 1, CV_32S);
   for (std::size_t i = 0; i < splits.stack.types.size(); ++i) labels.at<int>(static_cast<int>(i)) = splits.stack.types[i];
-  const std::vector<int> fold = stratified_folds(labels, options.folds, options.seed);
+  // The same folds (by scene variant) as StackedEnsemble::assemble uses for its MLPs and margins.
+  const std::vector<int> fold = grouped_stratified_folds(labels, splits.stack.groups, options.folds, options.seed);
   for (int s = 1; s <= max_set; ++s)
     for (int l = 1; l <= options.max_hidden_layers; ++l) r.candidates.push_back({s, l, std::vector<double>(options.folds, 0.0)});
   say(fmt::format("stacking: {} MLPs × {} folds on the ensemble-training split ({} images)", r.candidates.size(),
@@ -252,11 +276,13 @@ ProtocolResult run_ensemble_protocol(const DatasetSplits& splits, const std::vec
     c.std_f05 = std::sqrt(std::max(0.0, (s2 - n * c.mean_f05 * c.mean_f05) / std::max(1.0, n - 1)));
     groups.push_back(c.fold_f05);
   }
-  r.stacking_tukey = tukey_hsd(groups);
-  r.equivalent = equivalent_to_best(r.stacking_tukey, options.selection.alpha);
-  // Among the equivalent: the fewest binary classifiers, then the best mean, then the fewest layers.
-  r.chosen = r.equivalent.front();
-  for (int i : r.equivalent) {
+  // Every candidate was scored on the same folds: Tukey's test blocked by fold.
+  r.stacking_tukey = tukey_hsd_blocked(groups, options.selection.alpha);
+  r.not_worse = not_significantly_worse(r.stacking_tukey);
+  // Among those not significantly worse than the best: the fewest binary classifiers, then the
+  // best mean, then the fewest layers.
+  r.chosen = r.not_worse.front();
+  for (int i : r.not_worse) {
     const auto& a = r.candidates[i];
     const auto& b = r.candidates[r.chosen];
     if (std::tie(a.set_size, b.mean_f05, a.hidden_layers) < std::tie(b.set_size, a.mean_f05, b.hidden_layers)) r.chosen = i;
@@ -296,18 +322,26 @@ ProtocolResult run_ensemble_protocol(const DatasetSplits& splits, const std::vec
       if (c.set_size == s) st << fmt::format(" {:.3f}{} |", c.mean_f05, &c == &chosen ? " **(chosen)**" : "");
     st << "\n";
   }
-  st << fmt::format("\nTukey's HSD over the {} candidates (pooled MSE {:.3g}, df {:.0f}), like thesis table B.4: {} are not "
-                    "significantly worse than the best ({}); among them the fewest binary classifiers, then the best "
-                    "mean, then the fewest layers: **{}**.\n\n| candidate | F0.5 mean ± std | p vs best |\n|---|---|---|\n",
-                    r.candidates.size(), r.stacking_tukey.mse, r.stacking_tukey.df, r.equivalent.size(),
-                    r.candidates[std::max_element(r.stacking_tukey.means.begin(), r.stacking_tukey.means.end()) -
-                                 r.stacking_tukey.means.begin()].id(),
-                    chosen.id());
-  const int best = static_cast<int>(std::max_element(r.stacking_tukey.means.begin(), r.stacking_tukey.means.end()) -
-                                    r.stacking_tukey.means.begin());
+  const int best = best_group(r.stacking_tukey);
+  const int conf = static_cast<int>(std::lround(100 * (1 - r.stacking_tukey.alpha)));
+  st << fmt::format("\nTukey's HSD over the {} candidates, folds as blocks (every candidate saw the same folds of the "
+                    "ensemble-training split, by scene variant: residual mean square after the fold effect {:.3g}, df "
+                    "(g − 1)(k − 1) = {:.0f}, q({:.2f}) = {:.3f}), like thesis table B.4: {} are not significantly worse "
+                    "than the best ({}) — not \"equivalent\": the interval says how much worse each may be; among them the "
+                    "fewest binary classifiers, then the best mean, then the fewest layers: **{}**.\n\n"
+                    "| candidate | F0.5 mean ± std | difference to the best, Tukey {}% simultaneous interval | p vs best | not "
+                    "significantly worse |\n|---|---|---|---|---|\n",
+                    r.candidates.size(), r.stacking_tukey.mse, r.stacking_tukey.df, 1 - r.stacking_tukey.alpha,
+                    r.stacking_tukey.q_critical, r.not_worse.size(), r.candidates[best].id(), chosen.id(), conf);
   for (std::size_t i = 0; i < r.candidates.size(); ++i) {
-    st << fmt::format("| {} | {:.3f} ± {:.3f} | {:.3f} |\n", r.candidates[i].id(), r.candidates[i].mean_f05,
-                      r.candidates[i].std_f05, r.stacking_tukey.p[best][i]);
+    const int ii = static_cast<int>(i);
+    const bool nw = std::find(r.not_worse.begin(), r.not_worse.end(), ii) != r.not_worse.end();
+    st << fmt::format("| {} | {:.3f} ± {:.3f} | {} | {:.3f} | {} |\n", r.candidates[i].id(), r.candidates[i].mean_f05,
+                      r.candidates[i].std_f05,
+                      ii == best ? std::string("(the best)")
+                                 : fmt::format("{:+.3f} [{:+.3f}, {:+.3f}]", r.stacking_tukey.means[ii] - r.stacking_tukey.means[best],
+                                               r.stacking_tukey.lower(ii, best), r.stacking_tukey.upper(ii, best)),
+                      r.stacking_tukey.p[best][i], nw ? "yes" : "no");
   }
   write_text_atomically(out / "selection.md", "# Binary classifier selection\n\n" + selection_markdown(r.selection));
   write_text_atomically(out / "stacking.md", "# Stacking\n\n" + st.str());

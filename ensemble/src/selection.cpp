@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <map>
@@ -30,11 +31,18 @@ std::vector<TypeSelection> select_classifiers(const std::vector<ConfigResult>& g
     s.top.assign(all.begin(), all.begin() + std::min<std::size_t>(all.size(), options.top_n));
     std::vector<std::vector<double>> groups;
     for (const auto& c : s.top) groups.push_back(c.fold_f05);
-    s.tukey = tukey_hsd(groups);
-    s.equivalent = equivalent_to_best(s.tukey, options.alpha);
+    // The folds are shared (one assignment for the whole grid): a blocked design.
+    for (const auto& g : groups) {
+      if (g.size() != groups[0].size()) {
+        throw InputError("grid", fmt::format("type {}", t), "",
+                         "configurations with different numbers of folds: not one fold assignment, cannot pair them");
+      }
+    }
+    s.tukey = tukey_hsd_blocked(groups, options.alpha);
+    s.not_worse = not_significantly_worse(s.tukey);
     out.push_back(std::move(s));
   }
-  // One per type from the equivalent ones: the smallest footprint, each distinct (feature, PCA)
+  // One per type from those not significantly worse than the best: the smallest footprint, each distinct (feature, PCA)
   // reduction counted once; ties go to the higher summed F0.5. Exhaustive (at most top_n^types).
   std::vector<int> pick(out.size(), 0), best_pick;
   double best_bytes = std::numeric_limits<double>::infinity(), best_f05 = -1;
@@ -54,7 +62,7 @@ std::vector<TypeSelection> select_classifiers(const std::vector<ConfigResult>& g
       }
       return;
     }
-    for (int e : out[i].equivalent) {
+    for (int e : out[i].not_worse) {
       pick[i] = e;
       search(i + 1);
     }
@@ -100,17 +108,27 @@ std::string selection_markdown(const std::vector<TypeSelection>& selection) {
   std::ostringstream md;
   for (const auto& s : selection) {
     md << fmt::format("## Type {}: the {} best configurations and Tukey's HSD\n\n", s.type, s.top.size());
-    md << "| # | configuration | F0.5 mean ± std | memory (classifier + reduction) | equivalent to the best |\n|---|---|---|---|---|\n";
+    const int best = best_group(s.tukey);
+    const int conf = static_cast<int>(std::lround(100 * (1 - s.tukey.alpha)));
+    md << fmt::format("| # | configuration | F0.5 mean ± std | difference to the best, Tukey {}% simultaneous interval | "
+                      "not significantly worse than the best | memory (classifier + reduction) |\n|---|---|---|---|---|---|\n",
+                      conf);
     for (std::size_t i = 0; i < s.top.size(); ++i) {
       const ConfigResult& c = s.top[i];
-      const bool eq = std::find(s.equivalent.begin(), s.equivalent.end(), static_cast<int>(i)) != s.equivalent.end();
-      md << fmt::format("| {} | {}{} | {:.3f} ± {:.3f} | {:.1f} + {:.1f} kB | {} |\n", i + 1, c.id(),
-                        static_cast<int>(i) == s.chosen ? " **(chosen)**" : "", c.mean_f05, c.std_f05,
-                        c.model_bytes / 1024.0, c.reduction_bytes / 1024.0, eq ? "yes" : "no");
+      const int ii = static_cast<int>(i);
+      const bool nw = std::find(s.not_worse.begin(), s.not_worse.end(), ii) != s.not_worse.end();
+      md << fmt::format("| {} | {}{} | {:.3f} ± {:.3f} | {} | {} | {:.1f} + {:.1f} kB |\n", i + 1, c.id(),
+                        ii == s.chosen ? " **(chosen)**" : "", c.mean_f05, c.std_f05,
+                        ii == best ? std::string("(the best)")
+                                   : fmt::format("{:+.3f} [{:+.3f}, {:+.3f}]", s.tukey.means[ii] - s.tukey.means[best],
+                                                 s.tukey.lower(ii, best), s.tukey.upper(ii, best)),
+                        nw ? "yes" : "no", c.model_bytes / 1024.0, c.reduction_bytes / 1024.0);
     }
-    md << fmt::format("\nTukey's HSD p-values (pooled MSE {:.3g}, df {:.0f}; p < 0.05: significantly different), "
-                      "like thesis tables B.1–B.3:\n\n|  |",
-                      s.tukey.mse, s.tukey.df);
+    md << fmt::format("\nTukey's HSD p-values, folds as blocks (every configuration saw the same folds: residual mean "
+                      "square after the fold effect {:.3g}, df (g − 1)(k − 1) = {:.0f}, q({:.2f}) = {:.3f}; p < {:.2f}: "
+                      "significantly different; \"not significantly worse\" is not \"equivalent\": the interval says how "
+                      "much worse it may be), like thesis tables B.1–B.3:\n\n|  |",
+                      s.tukey.mse, s.tukey.df, 1 - s.tukey.alpha, s.tukey.q_critical, s.tukey.alpha);
     for (std::size_t j = 0; j < s.top.size(); ++j) md << " " << j + 1 << " |";
     md << "\n|---|";
     for (std::size_t j = 0; j < s.top.size(); ++j) md << "---|";

@@ -12,6 +12,7 @@
 #include "doorsim/core/hash.h"
 #include "doorsim/core/input_error.h"
 #include "doorsim/ensemble/cross_validation.h"
+#include "doorsim/ensemble/model_file.h"
 
 namespace doorsim::ensemble {
 std::string MemberSpec::id() const {
@@ -52,7 +53,8 @@ MemberBank MemberBank::train(const std::vector<MemberSpec>& specs, const Labelle
     // model in any set (the protocol's bank and a rebuild from its configuration agree).
     std::uint64_t h = 0;
     for (char ch : specs[m].id()) h = mix64(h ^ static_cast<unsigned char>(ch));
-    bank.models_[m] = BinaryClassifier::train(specs[m].classifier, reduced[bank.reduction_of_[m]], y, hash_of(seed, h)).model();
+    bank.models_[m] =
+        BinaryClassifier::train(specs[m].classifier, reduced[bank.reduction_of_[m]], y, hash_of(seed, h), train.groups).model();
   });
   return bank;
 }
@@ -213,35 +215,44 @@ std::vector<Decision> decide(const cv::Mat& outputs, const std::array<float, 3>&
 }
 
 StackedEnsemble StackedEnsemble::assemble(MemberBank members, const LabelledSet& stack, const cv::Mat& stack_scores,
-                                          const Options& options, const std::string& manifest_hash) {
+                                          const Options& options, const std::string& manifest_hash, MarginBasis* basis) {
   StackedEnsemble e;
   e.members_ = std::move(members);
   e.min_precision_ = options.min_precision;
   e.manifest_hash_ = manifest_hash;
   e.seed_ = options.seed;
-  // Out-of-fold outputs: each stacking image is scored by an MLP that did not train on it.
-  cv::Mat labels(static_cast<int>(stack.types.size()), 1, CV_32S);
-  for (std::size_t i = 0; i < stack.types.size(); ++i) labels.at<int>(static_cast<int>(i)) = stack.types[i];
-  const std::vector<int> fold = stratified_folds(labels, options.folds, options.seed);
+  // Cross-fitting by scene variant: each fold's MLP trains on the other folds, and scores the
+  // images of its own, which it never saw. The margins are chosen on those out-of-fold outputs,
+  // and the shipped model is the same k MLPs (their outputs averaged at run time), so the margins
+  // are measured on the models that classify, never in-sample. (Retraining one MLP on all of
+  // `stack` instead would ship a model whose margins were measured on other models.)
+  const std::vector<int> fold = grouped_stratified_folds(stack.types, stack.groups, options.folds, options.seed);
   cv::Mat oof(stack_scores.rows, 3, CV_32F, cv::Scalar(0));
+  e.mlps_.resize(options.folds);
   tbb::parallel_for(0, options.folds, [&](int f) {
     std::vector<int> tr, va;
     for (int i = 0; i < stack_scores.rows; ++i) (fold[i] == f ? va : tr).push_back(i);
-    if (va.empty() || tr.empty()) return;
     cv::Mat X(static_cast<int>(tr.size()), stack_scores.cols, CV_32F), V(static_cast<int>(va.size()), stack_scores.cols, CV_32F);
     std::vector<int> y;
     for (std::size_t i = 0; i < tr.size(); ++i) stack_scores.row(tr[i]).copyTo(X.row(static_cast<int>(i))), y.push_back(stack.types[tr[i]]);
     for (std::size_t i = 0; i < va.size(); ++i) stack_scores.row(va[i]).copyTo(V.row(static_cast<int>(i)));
-    const cv::Mat o = StackingMlp::train(X, y, options.hidden_layers, options.seed + f + 1).outputs(V);
+    e.mlps_[f] = StackingMlp::train(X, y, options.hidden_layers, options.seed + f + 1);
+    const cv::Mat o = e.mlps_[f].outputs(V);
     for (std::size_t i = 0; i < va.size(); ++i) o.row(static_cast<int>(i)).copyTo(oof.row(va[i]));
   });
   e.margins_ = choose_reject_margins(oof, stack.types, options.min_precision, stack.vetoed);
-  e.mlp_ = StackingMlp::train(stack_scores, stack.types, options.hidden_layers, options.seed);
+  if (basis) basis->out_of_fold = oof, basis->folds = fold;
   return e;
 }
 
+cv::Mat StackedEnsemble::outputs(const cv::Mat& member_scores) const {
+  cv::Mat sum(member_scores.rows, 3, CV_32F, cv::Scalar(0));
+  for (const StackingMlp& m : mlps_) sum += m.outputs(member_scores);  // in fold order: deterministic
+  return sum / static_cast<double>(mlps_.size());
+}
+
 std::vector<Decision> StackedEnsemble::classify_scores(const cv::Mat& member_scores) const {
-  return decide(mlp_.outputs(member_scores), margins_);
+  return decide(outputs(member_scores), margins_);
 }
 
 std::vector<Decision> StackedEnsemble::classify(const std::vector<cv::Mat>& images) const {
@@ -251,13 +262,27 @@ std::vector<Decision> StackedEnsemble::classify(const std::vector<cv::Mat>& imag
 
 std::size_t StackedEnsemble::memory_bytes() const {
   std::size_t mlp = 0;
-  for (const cv::Mat& w : {mlp_.model()->getWeights(0)}) mlp += w.total() * w.elemSize();
-  const cv::Mat layers = mlp_.model()->getLayerSizes();
-  for (int l = 1; l < static_cast<int>(layers.total()); ++l) {
-    const cv::Mat w = mlp_.model()->getWeights(l);
-    mlp += w.total() * w.elemSize();
+  for (const StackingMlp& m : mlps_) {
+    const cv::Mat layers = m.model()->getLayerSizes();
+    for (int l = 0; l <= static_cast<int>(layers.total()); ++l) {
+      const cv::Mat w = m.model()->getWeights(l);
+      mlp += w.total() * w.elemSize();
+    }
   }
   return members_.memory_bytes() + mlp;
+}
+
+void StackedEnsemble::verify_dataset(const std::filesystem::path& manifest) const {
+  const std::string actual = file_hash(manifest);
+  const std::string name = source_.empty() ? std::string("ensemble (in memory)") : source_;
+  if (actual.empty()) {
+    throw InputError(name, "manifest_hash", manifest_hash_, "cannot read the dataset manifest " + manifest.string() + " to verify it");
+  }
+  if (actual != manifest_hash_) {
+    throw InputError(name, "manifest_hash", manifest_hash_,
+                     fmt::format("built from another dataset: {} hashes to {} (stored {})", manifest.string(), actual,
+                                 manifest_hash_.empty() ? "none" : manifest_hash_));
+  }
 }
 
 void StackedEnsemble::save(const std::filesystem::path& file) const {
@@ -268,12 +293,18 @@ void StackedEnsemble::save(const std::filesystem::path& file) const {
        << manifest_hash_ << "seed" << static_cast<double>(seed_) << "min_precision" << min_precision_ << "margins"
        << std::vector<float>(margins_.begin(), margins_.end());
     members_.write(fs);
-    mlp_.write(fs, "stacking");
+    fs << "stacking_folds" << "[";
+    for (const StackingMlp& m : mlps_) {
+      fs << "{";
+      m.write(fs, "stacking");
+      fs << "}";
+    }
+    fs << "]";
     fs.release();
   });
 }
 
-StackedEnsemble StackedEnsemble::load(const std::filesystem::path& file) {
+StackedEnsemble StackedEnsemble::load(const std::filesystem::path& file, const std::optional<std::filesystem::path>& manifest) {
   const std::string name = file.string();
   if (!std::filesystem::is_regular_file(file)) throw InputError(name, "", "", "no such ensemble file");
   cv::FileStorage fs;
@@ -301,12 +332,25 @@ StackedEnsemble StackedEnsemble::load(const std::filesystem::path& file) {
     std::copy(margins.begin(), margins.end(), e.margins_.begin());
     part = "members";
     e.members_ = MemberBank::read(fs.root());
-    part = "stacking";
-    e.mlp_ = StackingMlp::read(fs["stacking"]);
-    if (e.mlp_.inputs() != static_cast<int>(e.members_.specs().size())) {
-      throw InputError(name, "stacking.inputs", std::to_string(e.mlp_.inputs()),
-                       "the MLP takes another number of member scores than the file has members (" +
-                           std::to_string(e.members_.specs().size()) + ")");
+    if (version == 1) {
+      part = "stacking";
+      e.mlps_.push_back(StackingMlp::read(fs["stacking"]));
+    } else {
+      part = "stacking_folds";
+      const cv::FileNode folds = fs["stacking_folds"];
+      if (!folds.isSeq() || folds.size() == 0) throw InputError(name, part, "", "missing: no stacking MLPs");
+      int index = 0;
+      for (const auto& n : folds) {
+        part = fmt::format("stacking_folds[{}]", index++);
+        e.mlps_.push_back(StackingMlp::read(n["stacking"]));
+      }
+    }
+    for (const StackingMlp& m : e.mlps_) {
+      if (m.inputs() != static_cast<int>(e.members_.specs().size())) {
+        throw InputError(name, part + ".inputs", std::to_string(m.inputs()),
+                         "the MLP takes another number of member scores than the file has members (" +
+                             std::to_string(e.members_.specs().size()) + ")");
+      }
     }
   } catch (const InputError&) {
     throw;
@@ -315,6 +359,8 @@ StackedEnsemble StackedEnsemble::load(const std::filesystem::path& file) {
   } catch (const std::exception& ex) {
     throw InputError(name, part, "", ex.what());
   }
+  e.source_ = name;
+  if (manifest) e.verify_dataset(*manifest);
   return e;
 }
 

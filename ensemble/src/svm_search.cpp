@@ -1,6 +1,7 @@
 #include "doorsim/ensemble/svm_search.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <opencv2/ml.hpp>
@@ -42,7 +43,7 @@ class LookupKernel : public cv::ml::SVM::Kernel {
 
 SvmParameters search_svm_parameters(SvmKernel kernel, const cv::Mat& samples, const cv::Mat& labels,
                                     const std::vector<double>& c_values, const std::vector<double>& gamma_values,
-                                    int folds, std::uint64_t seed) {
+                                    int folds, std::uint64_t seed, const std::vector<int>& groups) {
   CV_Assert(samples.type() == CV_32F && labels.type() == CV_32S && samples.rows == labels.rows);
   if (c_values.empty() || gamma_values.empty() || folds < 2) throw std::invalid_argument("search_svm_parameters: empty grid");
   const int n = samples.rows;
@@ -56,7 +57,13 @@ SvmParameters search_svm_parameters(SvmKernel kernel, const cv::Mat& samples, co
     sq_dist = ((-2.0f * gram).colwise() + norm).rowwise() + norm.transpose();
     sq_dist = sq_dist.cwiseMax(0.0f);
   }
-  const std::vector<int> fold = stratified_folds(labels, folds, seed);
+  // Inner folds by scene variant too (a variant's near-copies on both sides would favour the
+  // least regularized pair); too few groups for the folds: row by row.
+  std::vector<int> distinct(groups);
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  const bool grouped = static_cast<int>(distinct.size()) >= folds && groups.size() == static_cast<std::size_t>(n);
+  const std::vector<int> fold = grouped_stratified_folds(labels, grouped ? groups : std::vector<int>{}, folds, seed);
   std::vector<cv::Mat> idx_train(folds), y_train(folds), idx_held(folds), y_held(folds);
   for (int f = 0; f < folds; ++f) {
     for (int i = 0; i < n; ++i) {

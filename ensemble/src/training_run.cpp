@@ -17,6 +17,7 @@
 #include "doorsim/core/input_error.h"
 #include "doorsim/core/yaml_node.h"
 #include "doorsim/ensemble/cross_validation.h"
+#include "doorsim/ensemble/model_file.h"
 
 namespace doorsim::ensemble {
 namespace fs = std::filesystem;
@@ -98,6 +99,31 @@ std::vector<ConfigResult> read_grid_results(const fs::path& dir) {
   return out;
 }
 
+namespace {
+const char* kGridFolds = "grouped by scene variant, stratified by type";
+}  // namespace
+
+void verify_grid_dataset(const fs::path& dir, const fs::path& manifest) {
+  const fs::path record = dir / "dataset.yaml";
+  if (!fs::exists(record)) {
+    throw InputError(record.string(), "", "",
+                     "missing: a grid from before the folds were grouped by scene variant (or not a `doorsim train` "
+                     "folder); run the grid again");
+  }
+  const YamlNode root = YamlNode::load_file(record);
+  root.allow_only({"manifest", "manifest_hash", "folds"});
+  const std::string stored = root.string_or("manifest_hash", ""), folds = root.string_or("folds", "");
+  if (folds != kGridFolds) {
+    throw InputError(record.string(), "folds", "'" + folds + "'", std::string("not folds ") + kGridFolds + "; run the grid again");
+  }
+  const std::string actual = file_hash(manifest);
+  if (actual != stored) {
+    throw InputError(record.string(), "manifest_hash", stored,
+                     fmt::format("the grid was run on another dataset: {} hashes to {} (stored {})", manifest.string(),
+                                 actual.empty() ? "nothing (unreadable)" : actual, stored.empty() ? "none" : stored));
+  }
+}
+
 Grid load_grid(const std::string& name) {
   Grid g;
   if (name == "quick") {
@@ -150,6 +176,13 @@ LabelledImages read_split(const fs::path& dataset, const std::string& split) {
   const std::vector<std::string> header = split_csv(line);
   const bool has_geometry = header.size() >= 17 && header[8] == "kind" && header[14] == "extent_x_m" &&
                             header[15] == "extent_y_m" && header[16] == "extent_z_m";
+  if (header.size() < 6 || header[3] != "scene" || header[5] != "variant") {
+    throw InputError(manifest.string(), "header", line, "no scene and variant columns: the folds cannot keep scene variants whole");
+  }
+  int off_grasp_column = -1;
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == "off_grasp") off_grasp_column = static_cast<int>(i);
+  std::map<std::string, int> group_ids;
   LabelledImages out;
   int row = 1;
   while (std::getline(in, line)) {
@@ -160,8 +193,14 @@ LabelledImages read_split(const fs::path& dataset, const std::string& split) {
       throw InputError(manifest.string(), "row " + std::to_string(row), "'" + label + "'", "bad label");
     }
     if (f[1] != split) continue;
+    if (f.size() < 6) throw InputError(manifest.string(), "row " + std::to_string(row), line, "too few columns");
     out.files.push_back(f[0]);
     out.types.push_back(label[4] - '0');
+    const std::string group = f[3] + "/" + f[5];
+    const auto id = group_ids.emplace(group, static_cast<int>(out.group_names.size())).first;
+    if (id->second == static_cast<int>(out.group_names.size())) out.group_names.push_back(group);
+    out.groups.push_back(id->second);
+    out.off_grasp.push_back(off_grasp_column >= 0 && static_cast<int>(f.size()) > off_grasp_column && f[off_grasp_column] == "1");
     if (!has_geometry) continue;
     CandidateGeometry g;
     try {
@@ -201,11 +240,17 @@ std::vector<ConfigResult> run_grid(const fs::path& dataset, const Grid& grid, co
   const std::vector<cv::Mat> images = read_images(dataset, train.files);
   std::map<FeatureKind, cv::Mat> features;
   for (FeatureKind k : grid.features) features[k] = feature_matrix(images, k);
-  // One fold assignment, stratified by type, for every problem; per feature, the reductions of
-  // each fold are fitted once (all components) and shared by every type and classifier.
+  // One fold assignment for every problem, whole scene variants to folds (their views are
+  // near-copies: split between folds they would inflate every estimate), stratified by type as
+  // far as the variants allow; per feature, the reductions of each fold are fitted once (all
+  // components) and shared by every type and classifier.
   cv::Mat types(static_cast<int>(train.types.size()), 1, CV_32S);
   for (std::size_t i = 0; i < train.types.size(); ++i) types.at<int>(static_cast<int>(i)) = train.types[i];
-  const std::vector<int> fold = stratified_folds(types, grid.folds, grid.seed);
+  if (train.group_names.size() < static_cast<std::size_t>(grid.folds)) {
+    throw InputError((dataset / "manifest.csv").string(), "train", std::to_string(train.group_names.size()) + " scene variants",
+                     "too few scene variants for " + std::to_string(grid.folds) + "-fold cross-validation by variant");
+  }
+  const std::vector<int> fold = grouped_stratified_folds(types, train.groups, grid.folds, grid.seed);
   struct Job {
     int type;
     FeatureKind feature;
@@ -235,7 +280,7 @@ std::vector<ConfigResult> run_grid(const fs::path& dataset, const Grid& grid, co
       cv::Mat y(types.rows, 1, CV_32S);
       for (int i = 0; i < types.rows; ++i) y.at<int>(i) = types.at<int>(i) == w.type ? 1 : 0;
       const auto t0 = std::chrono::steady_clock::now();
-      results[mine[m]] = cross_validate(reduced[w.pca_index], y, w.clf, grid.seed);
+      results[mine[m]] = cross_validate(reduced[w.pca_index], y, w.clf, grid.seed, train.groups);
       seconds[mine[m]] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       {
         // What has finished so far, rewritten (atomically) as each configuration ends: an
@@ -308,6 +353,9 @@ std::vector<ConfigResult> run_grid(const fs::path& dataset, const Grid& grid, co
   write_text_atomically(out / "summary.csv", sum.str());
   write_text_atomically(out / "misclassified.csv", mis.str());
   write_text_atomically(out / "tables.md", md.str());
+  write_text_atomically(out / "dataset.yaml", fmt::format("manifest: \"{}\"\nmanifest_hash: \"{}\"\nfolds: {}\n",
+                                                          (dataset / "manifest.csv").string(),
+                                                          file_hash(dataset / "manifest.csv"), kGridFolds));
   return summary;
 }
 

@@ -20,11 +20,14 @@ inline ensemble::LabelledSet synthetic_images(int n, std::uint64_t seed) {
     if (t == 2) cv::rectangle(img, {cx - 40, cy - 5}, {cx + 20, cy + 5}, cv::Scalar(255), cv::FILLED);
     s.images.push_back(img);
     s.types.push_back(t);
+    s.groups.push_back(i / 3);  // "scene variants" of three images, one of each type
   }
   return s;
 }
 
-inline ensemble::StackedEnsemble synthetic_ensemble() {
+inline ensemble::StackedEnsemble synthetic_ensemble(const std::string& manifest_hash = "cafe",
+                                                    ensemble::StackedEnsemble::MarginBasis* basis = nullptr,
+                                                    cv::Mat* stack_scores = nullptr) {
   const ensemble::LabelledSet train = synthetic_images(90, 1), stack = synthetic_images(60, 2);
   std::vector<ensemble::MemberSpec> specs;
   for (int t = 0; t < 3; ++t) specs.push_back({t, ensemble::FeatureKind::kCovariance, 0.85, *ensemble::classifier_from_name("KNN-3")});
@@ -35,7 +38,8 @@ inline ensemble::StackedEnsemble synthetic_ensemble() {
   o.hidden_layers = 1;
   o.folds = 3;
   o.min_precision = 0.95;
-  return ensemble::StackedEnsemble::assemble(std::move(bank), stack, scores, o, "cafe");
+  if (stack_scores) *stack_scores = scores;
+  return ensemble::StackedEnsemble::assemble(std::move(bank), stack, scores, o, manifest_hash, basis);
 }
 
 }  // namespace doorsim::testing

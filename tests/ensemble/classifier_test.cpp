@@ -95,8 +95,8 @@ TEST(CrossValidation, NothingLeaksFromTheValidationFold) {
   cv::Mat X, y;
   blobs(200, 5, X, y);
   const auto spec = *classifier_from_name("KNN-3");
-  const CvResult a = cross_validate(X, y, 0.85, spec, 5, 11);
-  const auto folds = stratified_folds(y, 5, 11);
+  const CvResult a = cross_validate(X, y, {}, 0.85, spec, 5, 11);
+  const auto folds = grouped_stratified_folds(y, {}, 5, 11);
   cv::Mat Xp = X.clone();
   for (int i = 0; i < X.rows; ++i) {
     if (folds[i] == 0) {
@@ -104,7 +104,7 @@ TEST(CrossValidation, NothingLeaksFromTheValidationFold) {
       Xp.at<float>(i, 3) *= -50.0f;
     }
   }
-  const CvResult b = cross_validate(Xp, y, 0.85, spec, 5, 11);
+  const CvResult b = cross_validate(Xp, y, {}, 0.85, spec, 5, 11);
   ASSERT_EQ(a.folds.size(), 5u);
   EXPECT_EQ(a.folds[0].train.tp, b.folds[0].train.tp);
   EXPECT_EQ(a.folds[0].train.fp, b.folds[0].train.fp);

@@ -55,31 +55,117 @@ TEST(TukeyHsd, KnownAnswer) {
   EXPECT_LT(r.p[1][2], 0.01);  // five
   EXPECT_EQ(r.p[2][0], r.p[0][2]);
   // The best is the third group; the other two are significantly worse.
-  EXPECT_EQ(equivalent_to_best(r), std::vector<int>({2}));
+  EXPECT_EQ(not_significantly_worse(r), std::vector<int>({2}));
   // Two groups with no variance: equal means are equivalent, different means are not.
   const TukeyResult flat = tukey_hsd({{1, 1}, {1, 1}, {0.5, 0.5}});
   EXPECT_EQ(flat.p[0][1], 1.0);
   EXPECT_EQ(flat.p[0][2], 0.0);
 }
 
+TEST(TukeyHsdBlocked, MatchesAPublishedRandomizedCompleteBlockDesign) {
+  // Montgomery, Design and Analysis of Experiments, example 4.1 (vascular grafts): four extrusion
+  // pressures (treatments) × six batches of resin (blocks). Its ANOVA table (table 4.4):
+  //   treatments SS 178.17, df 3;  blocks SS 192.25, df 5;  error SS 109.89, df 15, MS 7.33;
+  //   total SS 480.31, df 23.
+  const std::vector<std::vector<double>> y = {{90.3, 89.2, 98.2, 93.9, 87.4, 97.9},
+                                              {92.5, 89.5, 90.6, 94.7, 87.0, 95.8},
+                                              {85.5, 90.8, 89.6, 86.2, 88.0, 93.4},
+                                              {82.5, 89.5, 85.6, 87.4, 78.9, 90.7}};
+  const TukeyResult r = tukey_hsd_blocked(y);
+  EXPECT_TRUE(r.blocked);
+  EXPECT_DOUBLE_EQ(r.df, 15.0);  // (g − 1)(k − 1) = 3 · 5
+  EXPECT_NEAR(r.mse * r.df, 109.89, 0.005);
+  EXPECT_NEAR(r.mse, 7.33, 0.005);
+  EXPECT_NEAR(r.means[0], 92.82, 0.005);
+  EXPECT_NEAR(r.means[3], 85.77, 0.005);
+  // q(0.95; 4, 15) = 4.08 in the tables; every difference studentized by sqrt(MSE / 6) = 1.105,
+  // so Tukey's HSD is 4.08 · 1.105 = 4.51 psi-units of strength.
+  EXPECT_NEAR(r.q_critical, 4.08, 0.005);
+  EXPECT_NEAR(r.se[0][3], std::sqrt(109.88625 / 15 / 6), 1e-9);
+  // By hand: 9100 psi is 7.05 below 8500 (q = 6.38: p ≈ 0.002); 8900 is 3.90 below (q = 3.53,
+  // under 4.08) and 8700 1.13 below: not significantly worse.
+  EXPECT_NEAR(r.p[0][3], 1.0 - studentized_range_cdf(7.05 / 1.10496, 4, 15), 1e-3);
+  EXPECT_LT(r.p[0][3], 0.01);
+  EXPECT_GT(r.p[0][2], 0.05);
+  EXPECT_GT(r.p[0][1], 0.5);
+  EXPECT_EQ(not_significantly_worse(r), std::vector<int>({0, 1, 2}));
+  // The simultaneous 95% interval of 9100 − 8500: −7.05 ± 4.51, all below zero; 8900 − 8500
+  // reaches zero.
+  EXPECT_NEAR(r.lower(3, 0), -7.05 - 4.08 * 1.10496, 0.02);
+  EXPECT_NEAR(r.upper(3, 0), -7.05 + 4.08 * 1.10496, 0.02);
+  EXPECT_LT(r.upper(3, 0), 0.0);
+  EXPECT_GT(r.upper(2, 0), 0.0);
+  // The one-way form on the same numbers counts the batches' differences as noise: its MSE is
+  // the within-treatment variance (302.14 / 20 = 15.11 by hand), twice the blocked one, and every
+  // p-value is larger.
+  const TukeyResult one_way = tukey_hsd(y);
+  EXPECT_NEAR(one_way.mse, 15.107, 0.001);
+  EXPECT_DOUBLE_EQ(one_way.df, 20.0);
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) EXPECT_LT(r.p[i][j], one_way.p[i][j]) << i << " " << j;
+}
+
+TEST(TukeyHsdBlocked, TwoByThreeByHand) {
+  // Configurations a = (0.9, 0.8, 0.7), b = (0.8, 0.6, 0.7) on three folds. Means 0.8, 0.7; fold
+  // means 0.85, 0.7, 0.7; grand 0.75. Residuals yᵢⱼ − ȳᵢ. − ȳ.ⱼ + ȳ..: a: 0, 0.05, −0.05; b: 0,
+  // −0.05, 0.05. SS = 4 · 0.0025 = 0.01, df = 1 · 2, MSE = 0.005, se = sqrt(0.005 / 3).
+  const TukeyResult r = tukey_hsd_blocked({{0.9, 0.8, 0.7}, {0.8, 0.6, 0.7}});
+  EXPECT_NEAR(r.mse, 0.005, 1e-12);
+  EXPECT_DOUBLE_EQ(r.df, 2.0);
+  EXPECT_NEAR(r.se[0][1], std::sqrt(0.005 / 3), 1e-12);
+  // With two groups the studentized range is √2·|t|: q = 0.1 / 0.040825 = 2.449, t = 1.732 on 2
+  // df, two-sided p = 0.2254 (t distribution: p = 1 − t / sqrt(t² + 2) for 2 df).
+  const double t = 0.1 / std::sqrt(0.005 / 3) / std::sqrt(2.0);
+  EXPECT_NEAR(r.p[0][1], 1.0 - t / std::sqrt(t * t + 2.0), 1e-5);
+  EXPECT_NEAR(r.p[0][1], 0.2254, 1e-4);
+  EXPECT_THROW(tukey_hsd_blocked({{0.9, 0.8}, {0.8}}), std::invalid_argument);  // not the same folds
+}
+
+TEST(TukeyHsdBlocked, AConsistentSmallGainOverHardAndEasyFoldsIsSignificant) {
+  // Fold difficulty varies a lot (σ 0.05) and is shared; configuration a beats b on every fold
+  // by 0.01 ± 0.002. Paired, that is certain; unpaired, the fold spread hides it.
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> n01;
+  std::vector<double> a, b;
+  for (int f = 0; f < 10; ++f) {
+    const double fold = 0.9 + 0.05 * n01(rng);
+    b.push_back(fold);
+    a.push_back(fold + 0.01 + 0.002 * n01(rng));
+  }
+  const TukeyResult paired = tukey_hsd_blocked({a, b}), unpaired = tukey_hsd({a, b});
+  EXPECT_LT(paired.p[0][1], 0.001);
+  EXPECT_GT(unpaired.p[0][1], 0.3);
+  EXPECT_EQ(not_significantly_worse(paired), std::vector<int>({0}));
+  EXPECT_EQ(not_significantly_worse(unpaired), std::vector<int>({0, 1}));
+}
+
 TEST(TukeyHsd, SimulatedEqualMeansAreRarelyFlagged) {
-  // Under the null hypothesis the family-wise error rate of Tukey's test is at most alpha.
+  // Under the null hypothesis the family-wise error rate of Tukey's test is at most alpha, in
+  // both forms (the blocked one on data with a fold effect added, which it removes).
   std::mt19937_64 rng(5);
   std::normal_distribution<double> n01;
-  int flagged = 0;
+  int flagged = 0, flagged_blocked = 0;
   const int trials = 100;
   for (int t = 0; t < trials; ++t) {
     std::vector<std::vector<double>> g(5, std::vector<double>(10));
     for (auto& v : g)
       for (auto& x : v) x = 0.9 + 0.02 * n01(rng);
     const TukeyResult r = tukey_hsd(g);
-    bool any = false;
+    for (int f = 0; f < 10; ++f) {
+      const double fold = 0.1 * n01(rng);
+      for (auto& v : g) v[f] += fold;
+    }
+    const TukeyResult rb = tukey_hsd_blocked(g);
+    bool any = false, any_blocked = false;
     for (int i = 0; i < 5; ++i)
-      for (int j = i + 1; j < 5; ++j) any = any || r.p[i][j] < 0.05;
+      for (int j = i + 1; j < 5; ++j) any = any || r.p[i][j] < 0.05, any_blocked = any_blocked || rb.p[i][j] < 0.05;
     flagged += any;
+    flagged_blocked += any_blocked;
   }
   EXPECT_LE(flagged, trials * 0.05 + 3 * std::sqrt(trials * 0.05));  // 5% ± 3σ
   EXPECT_GE(flagged, 1);
+  EXPECT_LE(flagged_blocked, trials * 0.05 + 3 * std::sqrt(trials * 0.05));
+  EXPECT_GE(flagged_blocked, 1);
 }
 
 ConfigResult config(int type, const char* clf, double pca, std::vector<double> folds, std::size_t bytes,
@@ -118,7 +204,7 @@ TEST(Selection, SmallestEquivalentFootprintAndComplementarySets) {
   ASSERT_EQ(sel.size(), 1u);
   const TypeSelection& s = sel[0];
   EXPECT_EQ(s.top[s.chosen].id(), "HOG-75-KNN-3");
-  EXPECT_EQ(std::count(s.equivalent.begin(), s.equivalent.end(), 4), 0);  // RT-7 is last in `top`
+  EXPECT_EQ(std::count(s.not_worse.begin(), s.not_worse.end(), 4), 0);  // RT-7 is last in `top`
   ASSERT_EQ(s.sets.size(), 3u);
   EXPECT_EQ(s.sets[0].size(), 1u);
   EXPECT_EQ(s.sets[1][1].id(), "HOG-99-RT-19");  // right on all four of KNN-3's errors

@@ -3,11 +3,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <opencv2/imgproc.hpp>
 #include <random>
 #include <sstream>
 
 #include "doorsim/core/input_error.h"
+#include "doorsim/ensemble/model_file.h"
 #include "doorsim/ensemble/stacked_ensemble.h"
 #include "synthetic_ensemble.h"
 
@@ -152,6 +155,68 @@ TEST(EnsembleFile, RoundTripClassifiesIdentically) {
   fs::remove(file);
 }
 
+TEST(StackedEnsemble, TheMarginsAreChosenOnTheModelsThatClassify) {
+  // Each stacking image's margin-defining outputs come from a fold MLP that did not train on it,
+  // and that fold MLP is one of the shipped ones: the run-time output is the fold MLPs' average.
+  StackedEnsemble::MarginBasis basis;
+  cv::Mat scores;
+  const StackedEnsemble e = testing::synthetic_ensemble("cafe", &basis, &scores);
+  const LabelledSet stack = images(60, 2);
+  ASSERT_EQ(e.mlps().size(), 3u);  // one per fold
+  ASSERT_EQ(basis.out_of_fold.rows, scores.rows);
+  // The folds keep the "scene variants" whole, and each fold MLP never saw its own fold.
+  std::map<int, std::set<int>> folds_of;
+  for (int i = 0; i < scores.rows; ++i) folds_of[stack.groups[i]].insert(basis.folds[i]);
+  for (const auto& [g, f] : folds_of) EXPECT_EQ(f.size(), 1u) << g;
+  for (int i = 0; i < scores.rows; ++i) {
+    const cv::Mat o = e.mlps()[basis.folds[i]].outputs(scores.row(i));
+    for (int t = 0; t < 3; ++t) EXPECT_EQ(o.at<float>(0, t), basis.out_of_fold.at<float>(i, t)) << i;
+  }
+  EXPECT_EQ(e.margins(), choose_reject_margins(basis.out_of_fold, stack.types, 0.95));
+  // What classifies is the average of those same MLPs, in the file as in memory.
+  cv::Mat mean(scores.rows, 3, CV_32F, cv::Scalar(0));
+  for (const auto& m : e.mlps()) mean += m.outputs(scores);
+  mean /= 3.0;
+  EXPECT_EQ(cv::norm(mean, e.outputs(scores), cv::NORM_INF), 0.0);
+  const auto d = e.classify_scores(scores);
+  for (int i = 0; i < scores.rows; ++i)
+    for (int t = 0; t < 3; ++t) EXPECT_EQ(d[i].outputs[t], mean.at<float>(i, t));
+  const fs::path file = fs::temp_directory_path() / "doorsim_ensemble_folds.yml.gz";
+  e.save(file);
+  const StackedEnsemble back = StackedEnsemble::load(file);
+  ASSERT_EQ(back.mlps().size(), 3u);
+  for (int f = 0; f < 3; ++f) EXPECT_EQ(cv::norm(back.mlps()[f].outputs(scores), e.mlps()[f].outputs(scores), cv::NORM_INF), 0.0);
+  fs::remove(file);
+}
+
+TEST(EnsembleFile, VerifiesTheDatasetItWasBuiltFrom) {
+  const fs::path manifest = fs::temp_directory_path() / "doorsim_ens_manifest.csv";
+  std::ofstream(manifest) << "image,split,label,scene,family,variant\nval/type0/a.png,val,type0,s,f,0\n";
+  const std::string hash = file_hash(manifest);
+  const fs::path file = fs::temp_directory_path() / "doorsim_ens_hash.yml.gz";
+  testing::synthetic_ensemble(hash).save(file);
+  EXPECT_NO_THROW(StackedEnsemble::load(file, manifest));
+  EXPECT_NO_THROW(StackedEnsemble::load(file).verify_dataset(manifest));
+  // Another dataset: an InputError naming the ensemble file and both hashes.
+  std::ofstream(manifest, std::ios::app) << "val/type1/b.png,val,type1,s,f,1\n";
+  const std::string other = file_hash(manifest);
+  ASSERT_NE(other, hash);
+  std::string message;
+  try {
+    StackedEnsemble::load(file, manifest);
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find(file.string()), std::string::npos) << message;
+  EXPECT_NE(message.find(hash), std::string::npos) << message;
+  EXPECT_NE(message.find(other), std::string::npos) << message;
+  EXPECT_NE(message.find(manifest.string()), std::string::npos) << message;
+  EXPECT_THROW(StackedEnsemble::load(file).verify_dataset(manifest), InputError);
+  EXPECT_THROW(StackedEnsemble::load(file, fs::temp_directory_path() / "doorsim_no_manifest.csv"), InputError);
+  fs::remove(file);
+  fs::remove(manifest);
+}
+
 TEST(EnsembleFile, BadFilesAreRejectedWithTheirReason) {
   const StackedEnsemble e = small_ensemble();
   const fs::path plain = fs::temp_directory_path() / "doorsim_ensemble_plain.yml";
@@ -169,7 +234,7 @@ TEST(EnsembleFile, BadFilesAreRejectedWithTheirReason) {
     return p;
   };
   EXPECT_NE(error_of(fs::temp_directory_path() / "doorsim_no_such.yml.gz").find("no such ensemble file"), std::string::npos);
-  EXPECT_NE(error_of(variant("doorsim_ens_newer.yml", "format_version: 1", "format_version: 7")).find("format_version"),
+  EXPECT_NE(error_of(variant("doorsim_ens_newer.yml", "format_version: 2", "format_version: 7")).find("format_version"),
             std::string::npos);
   EXPECT_NE(error_of(variant("doorsim_ens_feature.yml", "feature_length: 1296", "feature_length: 1000"))
                 .find("another feature configuration"),

@@ -30,7 +30,7 @@ void ring(int n, int dims, cv::Mat& X, cv::Mat& y) {
 // same inner folds.
 int direct_errors(SvmKernel kernel, const cv::Mat& X, const cv::Mat& y, double c, double gamma, int folds,
                   std::uint64_t seed) {
-  const auto fold = stratified_folds(y, folds, seed);
+  const auto fold = grouped_stratified_folds(y, {}, folds, seed);
   int errors = 0;
   for (int f = 0; f < folds; ++f) {
     cv::Mat xt, yt, xh, yh;

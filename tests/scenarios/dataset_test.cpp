@@ -51,13 +51,20 @@ TEST(Dataset, LayoutLabelsDeterminismAndResume) {
   std::string line;
   std::getline(manifest, line);
   EXPECT_EQ(line.substr(0, 12), "image,split,");
+  EXPECT_EQ(line.substr(line.rfind(',') + 1), "off_grasp");
   int rows = 0, handles = 0;
   while (std::getline(manifest, line)) {
     ++rows;
     std::vector<std::string> cell;
     std::stringstream ss(line);
     for (std::string x; std::getline(ss, x, ',');) cell.push_back(x);
-    ASSERT_EQ(cell.size(), 17u) << line;
+    ASSERT_EQ(cell.size(), 18u) << line;
+    // Off-grasp candidates (on a handle, grasp point over 5 cm off): only in the test split, as Type 0.
+    ASSERT_TRUE(cell[17] == "0" || cell[17] == "1") << line;
+    if (cell[17] == "1") {
+      EXPECT_EQ(cell[1], "test") << line;
+      EXPECT_EQ(cell[2], "type0") << line;
+    }
     // The candidate's measured extents (what the geometry check decides on): a size, not a blank.
     const double width_m = std::stod(cell[14]), height_m = std::stod(cell[15]), depth_m = std::stod(cell[16]);
     EXPECT_GT(width_m, 0.0) << line;

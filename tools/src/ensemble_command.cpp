@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "doorsim/core/input_error.h"
 #include "default_ensemble.h"
 
 namespace doorsim::tools {
@@ -28,8 +29,21 @@ void add_ensemble_command(CLI::App& app, Runner& run) {
   cmd->callback([&run, config, data, out, jobs, if_missing] {
     run = [config, data, out, jobs, if_missing] {
       if (*if_missing && std::filesystem::exists(*out)) {
-        std::cout << "ensemble " << *out << " exists: kept (run without --if-missing to rebuild it)\n";
-        return 0;
+        const std::filesystem::path manifest = std::filesystem::path(*data) / "manifest.csv";
+        if (!std::filesystem::exists(manifest)) {
+          std::cout << "ensemble " << *out << " exists: kept (its dataset " << *data
+                    << " is not there to verify it against; run without --if-missing to rebuild it)\n";
+          return 0;
+        }
+        try {
+          ensemble::StackedEnsemble::load(*out, manifest);
+          std::cout << "ensemble " << *out << " exists, built from " << manifest.string()
+                    << ": kept (run without --if-missing to rebuild it)\n";
+          return 0;
+        } catch (const InputError& e) {
+          // Another dataset (or an unreadable, older or corrupted file): not the ensemble asked for.
+          std::cout << "ensemble " << *out << " is not this dataset's: " << e.what() << "; rebuilding it\n";
+        }
       }
       const auto ev = build_ensemble_file(*config, *data, *out, *jobs);
       std::cout << fmt::format("ensemble written to {} ({:.1f} MB)\n", *out, std::filesystem::file_size(*out) / 1e6);

@@ -28,12 +28,12 @@ void run_protocol(const std::string& data, const std::vector<ensemble::ConfigRes
   });
   std::cout << "ensemble protocol: reports in " << out << "/ (selection.md, stacking.md, evaluation.md)\n";
   for (const auto& s : r.selection) {
-    std::cout << fmt::format("  type {}: {} of the top {} equivalent to the best; chosen {}\n", s.type, s.equivalent.size(),
+    std::cout << fmt::format("  type {}: {} of the top {} not significantly worse than the best (Tukey, paired folds); chosen {}\n", s.type, s.not_worse.size(),
                              s.top.size(), s.top[s.chosen].id());
   }
   const auto& c = r.candidates[r.chosen];
-  std::cout << fmt::format("  stacking: {} of {} candidates equivalent; chosen {} (F0.5 {:.3f} ± {:.3f} on val folds)\n",
-                           r.equivalent.size(), r.candidates.size(), c.id(), c.mean_f05, c.std_f05);
+  std::cout << fmt::format("  stacking: {} of {} candidates not significantly worse than the best; chosen {} (F0.5 {:.3f} ± {:.3f} on val folds)\n",
+                           r.not_worse.size(), r.candidates.size(), c.id(), c.mean_f05, c.std_f05);
   std::cout << fmt::format("  test split: F0.5 {:.3f} (argmax), {:.3f} at the safety operating point; Type 1 precision "
                            "{:.4f}, Type 2 precision {:.4f}\n",
                            r.evaluation.argmax.macro.f05, r.evaluation.operating.macro.f05,
@@ -72,6 +72,8 @@ void add_train_command(CLI::App& app, Runner& run) {
       const ensemble::Grid g = ensemble::load_grid(*grid);
       if (!grid_results->empty()) {
         if (!*with_ensemble) throw InputError("command line", "--grid-results", *grid_results, "only with --ensemble");
+        // The grid's folds and misclassified images are of one dataset: this one, or refuse.
+        ensemble::verify_grid_dataset(*grid_results, std::filesystem::path(*data) / "manifest.csv");
         run_protocol(*data, ensemble::read_grid_results(*grid_results), g.seed, *out);
         return 0;
       }

@@ -27,8 +27,10 @@ std::optional<ClassifierSpec> classifier_from_name(const std::string& name);
 /// A trained binary classifier. `samples` N×D CV_32F, `labels` N×1 CV_32S of 0/1.
 class BinaryClassifier {
  public:
+  /// `groups` (one id per row, or empty: each row its own): the SVMs' inner parameter folds keep
+  /// whole groups (scene variants) on one side, like every other fold.
   static BinaryClassifier train(const ClassifierSpec& spec, const cv::Mat& samples, const cv::Mat& labels,
-                                std::uint64_t seed);
+                                std::uint64_t seed, const std::vector<int>& groups = {});
   /// Predicted labels (N×1 CV_32S of 0/1): score > 0.
   cv::Mat predict(const cv::Mat& samples) const;
   /// Scores (N×1 CV_32F) in [−1, 1], positive for class 1; see classifier_scores.

@@ -43,6 +43,7 @@ struct DatasetSplits {
   LabelledSet train, stack, test;
   std::vector<std::string> test_files;
   std::string manifest_hash;
+  std::filesystem::path manifest;  ///< DIR/manifest.csv
 };
 /// Whether a check outside the ensemble turns a Type `type` answer for a candidate of this
 /// geometry "unsure" (the handle-geometry check; the ensemble library does not know it).
@@ -60,12 +61,15 @@ struct EnsembleEvaluation {
   MultiClassResult operating;           ///< at the safety margins ("unsure" counts as Type 0)
   int rejected[3] = {};                 ///< "unsure" answers by true type
   int geometry_vetoes = 0;              ///< of them: above the margin, turned "unsure" by the geometry check
+  int off_grasp = 0;                    ///< Type 0 test images on a handle but off its grasp point
+  int off_grasp_accepted[3] = {};       ///< of them, answered Type t at the operating point (1, 2: false positives)
   std::string markdown;
 };
 EnsembleEvaluation evaluate_ensemble(const StackedEnsemble& ensemble, const cv::Mat& test_scores,
                                      const LabelledSet& test, const std::string& name);
 
-/// Trains the configured members on `train`, the MLP and margins on `stack`, evaluates on `test`.
+/// Trains the configured members on `train`, the MLPs and margins on `stack`, evaluates on `test`.
+/// A `stack` split with fewer scene variants than the configuration's folds is an InputError.
 StackedEnsemble build_ensemble(const DatasetSplits& splits, const EnsembleConfig& config, EnsembleEvaluation* evaluation);
 
 struct ProtocolOptions {
@@ -87,8 +91,8 @@ struct StackingCandidate {
 struct ProtocolResult {
   std::vector<TypeSelection> selection;
   std::vector<StackingCandidate> candidates;
-  TukeyResult stacking_tukey;
-  std::vector<int> equivalent;  ///< candidates not significantly worse than the best
+  TukeyResult stacking_tukey;   ///< blocked by fold: every candidate saw the same folds
+  std::vector<int> not_worse;   ///< candidates not significantly worse than the best
   int chosen = 0;               ///< index into candidates
   EnsembleConfig config;
   EnsembleEvaluation evaluation;

@@ -1,13 +1,15 @@
 #pragma once
 // The stacked ensemble (thesis 6.2.5, 7.4, 8.4, 9.4): binary one-vs-rest members (feature,
 // normalization + PCA, cv::ml classifier; reductions shared between members that use the same
-// feature and PCA), an MLP over their scores, and the safety operating point: per handle type, a
-// minimum margin of the MLP's winning output over the runner-up, below which a Type 1/2 answer is
+// feature and PCA), the stacking MLPs over their scores (one per fold of the ensemble-training
+// split; the run-time output is their average), and the safety operating point: per handle type,
+// a minimum margin of the winning output over the runner-up, below which a Type 1/2 answer is
 // reported as "unsure" and never as a handle. One file (cv::FileStorage YAML, gzip, base64
 // matrices) holds all of it with a format version; loading validates every part.
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,7 +20,9 @@
 
 namespace doorsim::ensemble {
 
-constexpr int kEnsembleFormatVersion = 1;
+/// 1: one MLP trained on all of `val` (its margins from other, out-of-fold MLPs); 2: the fold MLPs
+/// themselves, averaged. Version 1 files are still read.
+constexpr int kEnsembleFormatVersion = 2;
 
 struct MemberSpec {
   int type = 0;  ///< the type it recognizes against the rest
@@ -35,6 +39,10 @@ struct LabelledSet {
   /// Per image: whether a Type t answer for it is turned "unsure" by a check outside the
   /// ensemble (the handle-geometry check on the candidate's extents). Empty: never.
   std::vector<std::array<bool, 3>> vetoed;
+  /// Per image, its scene variant (a group id): folds keep a group whole. Empty: each image its own.
+  std::vector<int> groups;
+  /// Per image: a candidate on a handle but off its grasp point (labelled Type 0). Empty: none.
+  std::vector<bool> off_grasp;
 };
 
 /// Trained binary members with their shared reductions.
@@ -91,25 +99,47 @@ class StackedEnsemble {
  public:
   struct Options {
     int hidden_layers = 4;
-    int folds = 10;               ///< for the out-of-fold outputs that set the margins
+    int folds = 10;               ///< the MLPs: one per fold of `stack`, by scene variant
     double min_precision = 0.995;
     std::uint64_t seed = 1;
   };
-  /// Trains the MLP on the members' scores of `stack` (images the members never saw), sets the
-  /// reject margins on out-of-fold outputs of `stack`.
+  /// What the margins were chosen on (for tests and reports): each stacking image's outputs from
+  /// the fold MLP that did not train on it, and the fold of each image.
+  struct MarginBasis {
+    cv::Mat out_of_fold;     ///< N×3
+    std::vector<int> folds;  ///< per image, 0 … k−1: mlps()[folds[i]] scored it
+  };
+  /// Cross-fits the stacking MLP on the members' scores of `stack` (images the members never
+  /// saw): k folds by scene variant (grouped_stratified_folds on stack.groups), one MLP per fold
+  /// trained on the other k − 1, the margins chosen on each image's output from the MLP that did
+  /// not train on it. The shipped model is those k MLPs, their outputs averaged: the margins
+  /// describe the models that classify, each measured where it was not fitted (an MLP retrained
+  /// on all of `stack` would be a model the margins were never measured on, and its outputs on
+  /// `stack` itself in-sample). Throws std::invalid_argument when `stack` has fewer groups than
+  /// folds.
   static StackedEnsemble assemble(MemberBank members, const LabelledSet& stack, const cv::Mat& stack_scores,
-                                  const Options& options, const std::string& manifest_hash);
+                                  const Options& options, const std::string& manifest_hash,
+                                  MarginBasis* basis = nullptr);
 
   std::vector<Decision> classify(const std::vector<cv::Mat>& images) const;
   std::vector<Decision> classify_scores(const cv::Mat& member_scores) const;
+  /// N×3: the mean of the fold MLPs' outputs (what classify_scores decides on).
+  cv::Mat outputs(const cv::Mat& member_scores) const;
 
   void save(const std::filesystem::path& file) const;
   /// Any problem (missing, truncated, corrupted, newer format, another feature configuration,
-  /// parts that do not fit together) is an InputError naming the file and the key.
-  static StackedEnsemble load(const std::filesystem::path& file);
+  /// parts that do not fit together) is an InputError naming the file and the key. With
+  /// `manifest` (the dataset's manifest.csv, where the dataset is at hand): verify_dataset too.
+  static StackedEnsemble load(const std::filesystem::path& file,
+                              const std::optional<std::filesystem::path>& manifest = std::nullopt);
+  /// Whether this ensemble was built from the dataset whose manifest is `manifest`: an InputError
+  /// naming the ensemble file and both hashes when the manifest's hash is not the one stored (or
+  /// the manifest is unreadable).
+  void verify_dataset(const std::filesystem::path& manifest) const;
 
   const MemberBank& members() const { return members_; }
-  const StackingMlp& mlp() const { return mlp_; }
+  /// The fold MLPs (version 1 files: the one MLP).
+  const std::vector<StackingMlp>& mlps() const { return mlps_; }
   const std::array<float, 3>& margins() const { return margins_; }
   double min_precision() const { return min_precision_; }
   const std::string& manifest_hash() const { return manifest_hash_; }
@@ -117,7 +147,8 @@ class StackedEnsemble {
 
  private:
   MemberBank members_;
-  StackingMlp mlp_;
+  std::vector<StackingMlp> mlps_;
+  std::string source_;  ///< the file it was loaded from ("" when built in memory)
   std::array<float, 3> margins_{};
   double min_precision_ = 0.995;
   std::string manifest_hash_;

@@ -30,10 +30,11 @@ std::vector<double> svm_c_values(SvmKernel kernel);
 std::vector<double> svm_gamma_values(SvmKernel kernel, int dims);
 
 /// `samples` N×D CV_32F, `labels` N×1 CV_32S of 0/1 with both classes present. Inner folds are
-/// stratified (deterministic from `seed`); ties go to the smaller γ, then the smaller C (the
-/// smoother model).
+/// grouped and stratified (grouped_stratified_folds; `groups` empty or with fewer groups than
+/// folds: each row its own group), deterministic from `seed`; ties go to the smaller γ, then the
+/// smaller C (the smoother model).
 SvmParameters search_svm_parameters(SvmKernel kernel, const cv::Mat& samples, const cv::Mat& labels,
                                     const std::vector<double>& c_values, const std::vector<double>& gamma_values,
-                                    int folds, std::uint64_t seed);
+                                    int folds, std::uint64_t seed, const std::vector<int>& groups = {});
 
 }  // namespace doorsim::ensemble

@@ -37,6 +37,14 @@ struct LabelledImages {
   std::vector<std::string> files;  ///< relative to the dataset folder
   std::vector<int> types;          ///< 0, 1, 2
   std::vector<CandidateGeometry> geometry;  ///< per image; empty when the manifest has no extents
+  /// Per image, its scene variant (the manifest's scene and variant) as a dense id 0, 1, … in
+  /// order of first appearance in the split: the unit every fold keeps whole (its views are
+  /// near-copies of each other).
+  std::vector<int> groups;
+  std::vector<std::string> group_names;  ///< "scene/variant" of each id
+  /// Per image: a candidate on a handle but more than 5 cm from its grasp point (labelled Type 0;
+  /// only the test split has them). All false for a manifest without the column.
+  std::vector<bool> off_grasp;
 };
 
 /// Images of one split from DIR/manifest.csv; a missing or malformed manifest is an InputError.
@@ -67,9 +75,16 @@ struct ConfigResult {
 /// protocol on a finished grid); a missing or malformed file is an InputError.
 std::vector<ConfigResult> read_grid_results(const std::filesystem::path& dir);
 
+/// Whether the grid in `dir` was run on the dataset whose manifest is `manifest`, with folds by
+/// scene variant: its dataset.yaml (written by run_grid: the manifest's hash and the fold
+/// method) against the manifest's hash. A mismatch is an InputError naming dir/dataset.yaml and
+/// both hashes; a grid without the record (from before the folds were grouped) is one too.
+void verify_grid_dataset(const std::filesystem::path& dir, const std::filesystem::path& manifest);
+
 using TrainProgress = std::function<void(int done, int total)>;
 
-/// Runs the grid on the dataset's training split and writes the reports into `out`.
+/// Runs the grid on the dataset's training split and writes the reports into `out`, and
+/// out/dataset.yaml (the manifest's hash, the fold method: what verify_grid_dataset checks).
 std::vector<ConfigResult> run_grid(const std::filesystem::path& dataset, const Grid& grid,
                                    const std::filesystem::path& out, int jobs, const TrainProgress& progress = {});
 

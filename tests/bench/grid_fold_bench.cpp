@@ -50,6 +50,7 @@ fs::path dataset_dir() {
 struct FeatureFold {
   std::vector<ensemble::ReducedFold> by_retained;  // index as the grid's retained variances
   cv::Mat type1;                                   // labels of every training image, 0/1
+  std::vector<int> groups;                         // scene variant of every training image
 };
 
 const FeatureFold* feature_fold(ensemble::FeatureKind kind, std::string* error) {
@@ -78,15 +79,17 @@ const FeatureFold* feature_fold(ensemble::FeatureKind kind, std::string* error) 
     types.at<int>(i) = train.types[static_cast<std::size_t>(i)];
     type1.at<int>(i) = types.at<int>(i) == 1 ? 1 : 0;
   }
-  // The grid's fold assignment (stratified by type); fold 0 against the rest is a two-way split,
-  // so reduce_folds fits fold 0's reduction (and a small one for the other side, unused).
+  // The grid's fold assignment (by scene variant, stratified by type); fold 0 against the rest is
+  // a two-way split, so reduce_folds fits fold 0's reduction (and a small one for the other side,
+  // unused).
   const ensemble::Grid& grid = thesis_grid();
-  std::vector<int> two_way = ensemble::stratified_folds(types, grid.folds, grid.seed);
+  std::vector<int> two_way = ensemble::grouped_stratified_folds(types, train.groups, grid.folds, grid.seed);
   for (int& f : two_way) f = f == 0 ? 0 : 1;
   const auto reduced = ensemble::reduce_folds(features, two_way, 2, grid.retained_variance);
   FeatureFold ff;
   for (const auto& per_fold : reduced) ff.by_retained.push_back(per_fold[0]);
   ff.type1 = type1;
+  ff.groups = train.groups;
   return &(cache[kind] = std::move(ff));
 }
 
@@ -104,7 +107,7 @@ void BM_GridFold(benchmark::State& state, ensemble::FeatureKind kind, std::size_
   double seconds = 0.0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
-    r = ensemble::cross_validate({fold}, ff->type1, spec, thesis_grid().seed);
+    r = ensemble::cross_validate({fold}, ff->type1, spec, thesis_grid().seed, ff->groups);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // No DoNotOptimize on the double: with this GCC and Google Benchmark 1.7 its "+m,r"
     // constraint wrote a general register's bits back into it. The result is used below.

@@ -4,6 +4,8 @@
 
 #include "file_bytes.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -33,6 +35,17 @@ TEST(EnsembleEndToEnd, ProtocolThenReproducibleRebuild) {
   o.folds = 3;
   o.seed = 3;
   const ensemble::DatasetSplits splits = ensemble::load_splits(dir / "data");
+  // Scene variants as groups; off-grasp candidates only in the test split.
+  ASSERT_EQ(splits.stack.groups.size(), splits.stack.types.size());
+  EXPECT_GE(*std::max_element(splits.stack.groups.begin(), splits.stack.groups.end()) + 1, o.folds);
+  for (bool off : splits.stack.off_grasp) EXPECT_FALSE(off);
+  for (bool off : splits.train.off_grasp) EXPECT_FALSE(off);
+  int off_grasp = 0;
+  for (std::size_t i = 0; i < splits.test.off_grasp.size(); ++i)
+    if (splits.test.off_grasp[i]) {
+      ++off_grasp;
+      EXPECT_EQ(splits.test.types[i], 0);
+    }
   const auto r = ensemble::run_ensemble_protocol(splits, grid, o, dir / "out");
   ASSERT_EQ(r.selection.size(), 3u);
   EXPECT_EQ(r.candidates.size(), 4u);  // C-1, C-2 × 1, 2 hidden layers
@@ -41,6 +54,8 @@ TEST(EnsembleEndToEnd, ProtocolThenReproducibleRebuild) {
   // Better than chance on families none of its parts saw (chance macro F0.5 is about 0.33), from
   // a few hundred images.
   EXPECT_GT(r.evaluation.argmax.macro.f05, 0.5);
+  EXPECT_EQ(r.evaluation.off_grasp, off_grasp);  // counted in the evaluation, as Type 0
+  std::printf("test split: %d off-grasp candidates of %zu images\n", off_grasp, splits.test.types.size());
   // The safety operating point never accepts more handles than the argmax.
   for (int t = 1; t < 3; ++t) {
     EXPECT_LE(r.evaluation.operating.per_type[t].tp + r.evaluation.operating.per_type[t].fp,
@@ -53,7 +68,7 @@ TEST(EnsembleEndToEnd, ProtocolThenReproducibleRebuild) {
   ensemble::build_ensemble(splits, c, nullptr).save(dir / "b.yml.gz");
   EXPECT_TRUE(testing::file_bytes(dir / "a.yml.gz") == testing::file_bytes(dir / "b.yml.gz"));
   EXPECT_TRUE(testing::file_bytes(dir / "a.yml.gz") == testing::file_bytes(dir / "out" / "ensemble.yml.gz"));
-  const auto loaded = ensemble::StackedEnsemble::load(dir / "a.yml.gz");
+  const auto loaded = ensemble::StackedEnsemble::load(dir / "a.yml.gz", dir / "data" / "manifest.csv");
   EXPECT_EQ(loaded.members().specs().size(), c.members.size());
   if (!HasFailure()) fs::remove_all(dir);
 }

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <string>
 
+#include "doorsim/core/input_error.h"
+#include "doorsim/ensemble/model_file.h"
 #include "doorsim/ensemble/training_run.h"
 #include "doorsim/scenarios/dataset.h"
 
@@ -38,6 +40,19 @@ TEST(TrainEndToEnd, SmallDatasetThenGridBeatsChance) {
   int rows = 0;
   for (std::string line; std::getline(finished, line);) rows += !line.empty();
   EXPECT_EQ(rows, 1 + 4);
+  // The grid records its dataset: the same manifest passes, another is an InputError naming the
+  // record and both hashes.
+  EXPECT_NO_THROW(ensemble::verify_grid_dataset(dir / "out", dir / "data" / "manifest.csv"));
+  std::ofstream(dir / "other.csv") << "image,split,label,scene,family,variant\n";
+  try {
+    ensemble::verify_grid_dataset(dir / "out", dir / "other.csv");
+    ADD_FAILURE() << "another dataset's manifest passed";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find((dir / "out" / "dataset.yaml").string()), std::string::npos) << m;
+    EXPECT_NE(m.find(ensemble::file_hash(dir / "data" / "manifest.csv")), std::string::npos) << m;
+    EXPECT_NE(m.find(ensemble::file_hash(dir / "other.csv")), std::string::npos) << m;
+  }
   fs::remove_all(dir);
 }
 

@@ -25,7 +25,7 @@ void add_ensemble_command(CLI::App& app, Runner& run) {
       ->capture_default_str();
   cmd->add_option("--out", *out, "Ensemble file to write")->capture_default_str();
   cmd->add_option("--jobs", *jobs, "Worker threads (the result does not depend on it)")->capture_default_str()->check(CLI::Range(1, 64));
-  cmd->add_flag("--if-missing", *if_missing, "Do nothing when the output file already exists");
+  cmd->add_flag("--if-missing", *if_missing, "Do nothing when the output file exists and was built from this dataset (the manifest hash it stores); rebuild it when it was not");
   cmd->callback([&run, config, data, out, jobs, if_missing] {
     run = [config, data, out, jobs, if_missing] {
       if (*if_missing && std::filesystem::exists(*out)) {

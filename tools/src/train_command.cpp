@@ -66,7 +66,7 @@ void add_train_command(CLI::App& app, Runner& run) {
                 "layers) on the val split, safety margins, test evaluation: selection.md, stacking.md, evaluation.md, "
                 "ensemble.yaml, ensemble.yml.gz");
   cmd->add_option("--grid-results", *grid_results,
-                  "With --ensemble: take the grid from this earlier `doorsim train` output folder instead of running it");
+                  "With --ensemble: take the grid from this earlier `doorsim train` output folder instead of running it (it must have been run on --data: its dataset.yaml is checked)");
   cmd->callback([&run, data, grid, out, jobs, save_best, with_ensemble, grid_results] {
     run = [data, grid, out, jobs, save_best, with_ensemble, grid_results] {
       const ensemble::Grid g = ensemble::load_grid(*grid);

@@ -1,4 +1,5 @@
 #include "doorsim/reports/run_folder.h"
+#include "doorsim/scenarios/suite_runner.h"
 
 #include <fmt/format.h>
 
@@ -113,16 +114,7 @@ RunFolder load_run_folder(const fs::path& dir) {
     if (r.views_file.empty()) r.views_file = s.path;
     std::ifstream in(s.path);
     std::string line;
-    nlohmann::json h;
-    try {
-      std::getline(in, line);
-      h = nlohmann::json::parse(line);
-    } catch (const std::exception&) {
-      throw InputError(s.path.string(), "header", "", "not a doorsim shard file");
-    }
-    if (h.value("format", "") != "doorsim.shard/1") {
-      throw InputError(s.path.string(), "format", "'" + h.value("format", "") + "'", "expected doorsim.shard/1");
-    }
+    const nlohmann::json h = scenarios::read_shard_header(in, s.path);
     if (h.value("suite", "") != r.suite) {
       throw InputError(s.path.string(), "suite", h.value("suite", ""), "report.json says " + r.suite);
     }

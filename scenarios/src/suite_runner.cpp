@@ -202,6 +202,22 @@ fs::path write_shard_file(const SuiteSpec& suite, const RunOptions& o, const std
   return file;
 }
 
+nlohmann::json read_shard_header(std::istream& in, const fs::path& file) {
+  std::string line;
+  nlohmann::json h;
+  try {
+    std::getline(in, line);
+    h = nlohmann::json::parse(line);
+  } catch (const std::exception&) {
+    throw InputError(file.string(), "header", "", "not a doorsim shard file");
+  }
+  if (!h.is_object() || h.value("format", "") != "doorsim.shard/1") {
+    throw InputError(file.string(), "format", h.is_object() ? "'" + h.value("format", "") + "'" : "",
+                     "not a doorsim shard file (expected doorsim.shard/1)");
+  }
+  return h;
+}
+
 std::vector<ViewResult> merge_shards(const SuiteSpec& suite, const std::vector<fs::path>& dirs, const fs::path& out,
                                      std::string* filter, std::string* model) {
   std::vector<ViewResult> views;
@@ -221,14 +237,7 @@ std::vector<ViewResult> merge_shards(const SuiteSpec& suite, const std::vector<f
   for (const auto& f : files) {
     std::ifstream in(f);
     std::string line;
-    nlohmann::json h;
-    try {
-      std::getline(in, line);
-      h = nlohmann::json::parse(line);
-    } catch (const std::exception&) {
-      throw InputError(f.string(), "header", "", "not a doorsim shard file");
-    }
-    if (h.value("format", "") != "doorsim.shard/1") throw InputError(f.string(), "format", "", "not a doorsim shard file");
+    const nlohmann::json h = read_shard_header(in, f);
     if (h.value("suite_hash", "") != suite.hash) {
       throw InputError(f.string(), "suite_hash", h.value("suite_hash", ""), "a shard of another suite (or another version of " + suite.file + ")");
     }

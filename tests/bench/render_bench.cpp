@@ -81,18 +81,23 @@ void BM_FrameDepthLabels(benchmark::State& state) {
 }
 BENCHMARK(BM_FrameDepthLabels)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The robot 1.1 m from the door, 0.3 rad off facing it, the head on the handle.
+sim::ViewRequest typical_request() {
+  sim::ViewRequest view;
+  view.X_WB = robot_model::base_pose({1.1, 0.0, 0.3});
+  view.aim = sim::HeadAim::kLookAtHandle;
+  return view;
+}
+
 // A new scene's first sensor frame (xtion profile): what every scenario of a suite pays once per
 // block of views — compile, a GL and MuJoCo context, and the first renders, which compile
 // llvmpipe's shaders for that context — against the same frame once warm.
 void BM_NewSceneFirstSensorFrame(benchmark::State& state) {
   auto robot = std::make_shared<robot_model::ReemModel>(robot_model::ReemModel::load_default());
   const sim::SensorProfile xtion = sim::load_sensor_profile("xtion");
-  sim::ViewRequest view;
-  view.X_WB = robot_model::base_pose({1.1, 0.0, 0.3});
-  view.aim = sim::HeadAim::kLookAtHandle;
   for (auto _ : state) {
     sim::FrameSource source(compile(), robot, xtion);
-    auto frame = source.render(view);
+    auto frame = source.render(typical_request());
     benchmark::DoNotOptimize(frame.cloud_C.get());
   }
 }
@@ -101,11 +106,8 @@ BENCHMARK(BM_NewSceneFirstSensorFrame)->Unit(benchmark::kMillisecond)->UseRealTi
 void BM_WarmSensorFrame(benchmark::State& state) {
   auto robot = std::make_shared<robot_model::ReemModel>(robot_model::ReemModel::load_default());
   sim::FrameSource source(compile(), robot, sim::load_sensor_profile("xtion"));
-  sim::ViewRequest view;
-  view.X_WB = robot_model::base_pose({1.1, 0.0, 0.3});
-  view.aim = sim::HeadAim::kLookAtHandle;
   for (auto _ : state) {
-    auto frame = source.render(view);
+    auto frame = source.render(typical_request());
     benchmark::DoNotOptimize(frame.cloud_C.get());
   }
 }

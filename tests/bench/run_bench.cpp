@@ -26,16 +26,17 @@ scenarios:
   - scenes: [oak_lever_matte, office_knob_chrome, wall_switches_sign]
 )";
 
-void BM_RunViews(benchmark::State& state) {
+// Runs the suite's every view (no resuming, no triage) once per iteration on state.range(0) threads.
+void run_views(benchmark::State& state, const char* suite_text, const char* name) {
   const auto file = ensemble::default_ensemble_path();
   if (!fs::exists(file)) {
     state.SkipWithError("no default ensemble: run `doorsim ensemble` first");
     return;
   }
   const ensemble::StackedEnsemble e = ensemble::StackedEnsemble::load(file);
-  const fs::path dir = fs::temp_directory_path() / "doorsim_run_bench";
+  const fs::path dir = fs::temp_directory_path() / name;
   fs::create_directories(dir);
-  std::ofstream(dir / "bench.yaml") << kSuite;
+  std::ofstream(dir / "bench.yaml") << suite_text;
   const scenarios::SuiteSpec suite = scenarios::load_suite(dir / "bench.yaml");
   scenarios::RunOptions o;
   o.jobs = static_cast<int>(state.range(0));
@@ -49,6 +50,8 @@ void BM_RunViews(benchmark::State& state) {
   state.counters["views_per_s"] = benchmark::Counter(static_cast<double>(views), benchmark::Counter::kIsRate);
   fs::remove_all(dir);
 }
+
+void BM_RunViews(benchmark::State& state) { run_views(state, kSuite, "doorsim_run_bench"); }
 BENCHMARK(BM_RunViews)->Arg(2)->Arg(1)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 // The exam's shape: generated scenes (free seed range, not the exam's) with 20 views each over the
@@ -62,29 +65,7 @@ scenarios:
   - generated: {config: default, seeds: [1000, 1005]}
 )";
 
-void BM_RunGeneratedViews(benchmark::State& state) {
-  const auto file = ensemble::default_ensemble_path();
-  if (!fs::exists(file)) {
-    state.SkipWithError("no default ensemble: run `doorsim ensemble` first");
-    return;
-  }
-  const ensemble::StackedEnsemble e = ensemble::StackedEnsemble::load(file);
-  const fs::path dir = fs::temp_directory_path() / "doorsim_run_bench_generated";
-  fs::create_directories(dir);
-  std::ofstream(dir / "bench.yaml") << kGeneratedSuite;
-  const scenarios::SuiteSpec suite = scenarios::load_suite(dir / "bench.yaml");
-  scenarios::RunOptions o;
-  o.jobs = static_cast<int>(state.range(0));
-  o.triage = false;
-  o.model = "default";
-  std::size_t views = 0;
-  for (auto _ : state) {
-    fs::remove_all(dir / "out");
-    views += scenarios::run_suite(suite, e, o, dir / "out").views.size();
-  }
-  state.counters["views_per_s"] = benchmark::Counter(static_cast<double>(views), benchmark::Counter::kIsRate);
-  fs::remove_all(dir);
-}
+void BM_RunGeneratedViews(benchmark::State& state) { run_views(state, kGeneratedSuite, "doorsim_run_bench_generated"); }
 BENCHMARK(BM_RunGeneratedViews)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 }  // namespace

@@ -6,6 +6,7 @@
 // byte for byte. Finished views are kept in OUT/.views/ as they complete, so an interrupted run
 // resumes where it stopped.
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <functional>
 #include <string>
 #include <vector>
@@ -45,6 +46,10 @@ ShardOutput run_suite(const SuiteSpec& suite, const ensemble::StackedEnsemble& m
 /// suite, suite_hash, shard, shard_count, filter, model, views) and one view record per line.
 /// `doorsim merge` writes the merged views this way as shard-0-of-1.jsonl, so a merged folder
 /// holds the view records a single run's does. Returns the file.
+/// Reads a shard file's header line (`doorsim.shard/1`) from `in`, opened on `file`; anything else
+/// is an InputError naming the file.
+nlohmann::json read_shard_header(std::istream& in, const std::filesystem::path& file);
+
 std::filesystem::path write_shard_file(const SuiteSpec& suite, const RunOptions& options, const std::vector<ViewResult>& views,
                                        const std::filesystem::path& out);
 

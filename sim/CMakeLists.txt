@@ -1,6 +1,7 @@
 doorsim_module(sim
   SOURCES src/scene_model.cpp src/renderer.cpp src/frame_source.cpp src/frame_io.cpp
-          src/sensor_profile.cpp src/sensor_model.cpp src/incidence.cpp src/sensor_check.cpp
+          src/sensor_profile.cpp src/sensor_model.cpp src/correlated_field.cpp src/incidence.cpp src/sensor_check.cpp
+          src/plane_patch.cpp src/sensor_compare.cpp
   DEPS doorsim::robot_model doorsim::scenes opencv_core Eigen3::Eigen
   PRIVATE_DEPS mujoco::mujoco PkgConfig::OSMESA fmt::fmt ${PCL_LIBRARIES} opencv_imgcodecs nlohmann_json::nlohmann_json)
 target_include_directories(doorsim_sim SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

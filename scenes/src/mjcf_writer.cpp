@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <sstream>
@@ -39,6 +40,8 @@ std::pair<double, double> specular_shininess(Material m) {
     case Material::kPainted: return {0.3, 0.3};
     case Material::kBrushed: return {0.6, 0.5};
     case Material::kChrome: return {1.0, 1.0};
+    case Material::kGlass: return {1.0, 1.0};
+    case Material::kDark: return {0.05, 0.05};
   }
   return {0.2, 0.2};
 }
@@ -58,7 +61,9 @@ std::string to_mjcf(const SceneBuild& build, const MjcfOptions& options) {
     if (it == materials.end()) {
       const std::string name = to_string(g.material) + "_" + std::to_string(materials.size());
       const auto [spec, shin] = specular_shininess(g.material);
-      assets << "    <material name=\"" << name << "\" rgba=\"" << nums({g.rgba[0], g.rgba[1], g.rgba[2], g.rgba[3]})
+      // Glass is see-through in the colour image too (the sensor model hides it for depth).
+      const double alpha = g.material == Material::kGlass ? std::min(g.rgba[3], 0.3) : g.rgba[3];
+      assets << "    <material name=\"" << name << "\" rgba=\"" << nums({g.rgba[0], g.rgba[1], g.rgba[2], alpha})
              << "\" specular=\"" << num(spec) << "\" shininess=\"" << num(shin) << "\"/>\n";
       it = materials.emplace(key, name).first;
     }

@@ -107,7 +107,7 @@ int thesis_type(SemanticClass c) {
 std::string to_string(Material m) { return material_names()[static_cast<int>(m)]; }
 
 const std::vector<std::string>& material_names() {
-  static const std::vector<std::string> names = {"matte", "painted", "brushed", "chrome"};
+  static const std::vector<std::string> names = {"matte", "painted", "brushed", "chrome", "glass", "dark"};
   return names;
 }
 

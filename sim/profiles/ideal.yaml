@@ -8,3 +8,5 @@ thin: {enabled: false}
 axial_noise: {enabled: false}
 lateral_noise: {enabled: false}
 quantization: {enabled: false}
+correlated_noise: {enabled: false}
+dark: {enabled: false}

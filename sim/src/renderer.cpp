@@ -68,6 +68,7 @@ struct Renderer::Impl {
   std::vector<unsigned char> rgb_rows;  // bottom-up, as read
   std::vector<float> depth_rows;
   std::vector<int> segid_to_geom;
+  std::vector<bool> glass;  // per geom id: Material::kGlass
 
   void make_current() {
     if (!OSMesaMakeCurrent(gl, gl_buffer.data(), GL_UNSIGNED_BYTE, width, height)) {
@@ -78,8 +79,20 @@ struct Renderer::Impl {
   // Scene geoms from the static data, and a camera that reproduces the pinhole intrinsics: the
   // vertical extent of the near plane is set from fy, MuJoCo matches the horizontal one to the
   // aspect ratio (square pixels), and the principal point is the image centre.
-  void update_scene(const mjModel* m, const Eigen::Isometry3d& X_WC) {
+  void update_scene(const mjModel* m, const Eigen::Isometry3d& X_WC, const std::vector<bool>* hidden = nullptr) {
     mjv_updateScene(m, data, &opt, &pert, &cam, mjCAT_ALL, &scn);
+    const int segids = scn.ngeom;
+    if (hidden != nullptr) {
+      // Leave the hidden geoms out of the visual scene (their segids stay unique and unused).
+      int kept = 0;
+      for (int i = 0; i < scn.ngeom; ++i) {
+        const mjvGeom& g = scn.geoms[i];
+        const bool hide = g.objtype == mjOBJ_GEOM && g.objid >= 0 && g.objid < static_cast<int>(hidden->size()) &&
+                          (*hidden)[g.objid];
+        if (!hide) scn.geoms[kept++] = g;
+      }
+      scn.ngeom = kept;
+    }
     const Eigen::Vector3d p = X_WC.translation();
     const Eigen::Vector3d forward = X_WC.linear().col(2);
     const Eigen::Vector3d up = -X_WC.linear().col(1);
@@ -98,7 +111,7 @@ struct Renderer::Impl {
       c.frustum_far = static_cast<float>(clip.far_m);
     }
     scn.enabletransform = 0;
-    segid_to_geom.assign(scn.ngeom + 1, -1);
+    segid_to_geom.assign(segids + 1, -1);
     for (int i = 0; i < scn.ngeom; ++i) {
       const mjvGeom& g = scn.geoms[i];
       if (g.objtype == mjOBJ_GEOM && g.segid >= 0 && g.segid < static_cast<int>(segid_to_geom.size())) {
@@ -163,6 +176,8 @@ Renderer::Renderer(std::shared_ptr<const SceneModel> scene, RenderClipping clipp
       s.con.offHeight < s.height) {
     throw std::runtime_error("MuJoCo offscreen buffer unavailable or smaller than the image");
   }
+  s.glass.assign(m->ngeom, false);
+  for (int id = 0; id < m->ngeom; ++id) s.glass[id] = scene_->geom_material(id) == scenes::Material::kGlass;
   s.rgb_rows.resize(static_cast<std::size_t>(s.width) * s.height * 3);
   s.depth_rows.resize(static_cast<std::size_t>(s.width) * s.height);
 }
@@ -179,14 +194,14 @@ Renderer::~Renderer() {
   if (s.data != nullptr) mj_deleteData(s.data);
 }
 
-RenderImages Renderer::render(const Eigen::Isometry3d& X_WC, bool with_rgb) {
+RenderImages Renderer::render(const Eigen::Isometry3d& X_WC, bool with_rgb, bool see_through_glass) {
   Impl& s = *impl_;
   const mjModel* m = scene_->model();
   s.make_current();
   const mjrRect viewport{0, 0, s.width, s.height};
   RenderImages out;
 
-  s.update_scene(m, X_WC);
+  s.update_scene(m, X_WC, see_through_glass ? &s.glass : nullptr);
   s.set_segmentation(true);
   mjr_render(viewport, &s.scn, &s.con);
   s.depth_rows.resize(static_cast<std::size_t>(s.width) * s.height);
@@ -221,14 +236,14 @@ RenderImages Renderer::render(const Eigen::Isometry3d& X_WC, bool with_rgb) {
   return out;
 }
 
-void Renderer::render_depth(const Eigen::Isometry3d& X_WC, int margin_px, cv::Mat& depth_m) {
+void Renderer::render_depth(const Eigen::Isometry3d& X_WC, int margin_px, cv::Mat& depth_m, bool see_through_glass) {
   Impl& s = *impl_;
   if (margin_px < 0 || margin_px > kProjectorMarginPx) throw std::invalid_argument("render_depth: bad margin");
   s.make_current();
   const int w = s.width + 2 * margin_px;
   // MuJoCo widens the frustum to the viewport's aspect ratio, so the focal length stays fy.
   const mjrRect viewport{0, 0, w, s.height};
-  s.update_scene(scene_->model(), X_WC);
+  s.update_scene(scene_->model(), X_WC, see_through_glass ? &s.glass : nullptr);
   s.set_segmentation(true);  // unlit: the cheapest pass
   mjr_render(viewport, &s.scn, &s.con);
   s.depth_rows.resize(static_cast<std::size_t>(w) * s.height);

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <limits>
 #include <map>
 
 #include "doorsim/scenes/scene_builder.h"
+#include "doorsim/sim/plane_patch.h"
 #include "doorsim/sim/sensor_model.h"
 
 namespace doorsim::sim {
@@ -51,6 +53,18 @@ CheckRow row(std::string check, std::string unit, double expected, double measur
   return {std::move(check), std::move(unit), expected, measured, std::move(tol), pass};
 }
 
+// Sum of the autocorrelation of `e` along one direction over lags 1, 2, … up to its first
+// non-positive value (beyond, the estimate is noise): Σ_{k≥1} ρ(k).
+double autocorrelation_sum(const cv::Mat& e, bool along_rows) {
+  double sum = 0.0;
+  for (int lag = 1; lag <= 40; ++lag) {
+    const double rho = along_rows ? autocorrelation(e, lag, 0) : autocorrelation(e, 0, lag);
+    if (!(rho > 0.0)) break;
+    sum += rho;
+  }
+  return sum;
+}
+
 void wall_noise(const SensorProfile& p, std::uint64_t seed, std::vector<CheckRow>& rows) {
   const auto k = CameraIntrinsics::xtion();
   for (double z : {1.0, 2.0, 3.0}) {
@@ -58,11 +72,13 @@ void wall_noise(const SensorProfile& p, std::uint64_t seed, std::vector<CheckRow
     double sum = 0, sum2 = 0;
     int n = 0;
     std::map<float, int> levels;
+    cv::Mat error(k.height, k.width, CV_32FC1, std::numeric_limits<float>::quiet_NaN());
     for (int v = 0; v < k.height; ++v) {
       for (int u = 0; u < k.width; ++u) {
         const float zi = r.ideal.depth_m.at<float>(v, u), zs = r.sensed.depth_m.at<float>(v, u);
         if (!std::isfinite(zs) || !std::isfinite(zi)) continue;
         const double e = zs - zi;
+        error.at<float>(v, u) = static_cast<float>(e);
         sum += e;
         sum2 += e * e;
         ++n;
@@ -74,8 +90,15 @@ void wall_noise(const SensorProfile& p, std::uint64_t seed, std::vector<CheckRow
     const double published = p.sigma_z(z, 0.0);
     rows.push_back(row(fmt::format("sigma_z, wall at {:.1f} m", z), "mm", published * 1e3, sd * 1e3, "±15%",
                        std::abs(sd / published - 1.0) <= 0.15));
+    // The mean error against its own standard error: neighbouring errors are correlated, so the
+    // image holds fewer independent samples than pixels — N_eff = N / ((1 + 2Σρ_row)(1 + 2Σρ_col))
+    // for a separable correlation. Three standard errors: a 0.3% false-alarm rate.
+    const double inflation = (1.0 + 2.0 * autocorrelation_sum(error, true)) * (1.0 + 2.0 * autocorrelation_sum(error, false));
+    const double n_eff = n / std::max(1.0, inflation);
+    const double se = n_eff > 1 ? sd / std::sqrt(n_eff) : 0.0;
     rows.push_back(row(fmt::format("mean error, wall at {:.1f} m", z), "mm", 0.0, mean * 1e3,
-                       fmt::format("within 2 sigma ({:.1f} mm)", 2e3 * published), std::abs(mean) <= 2 * published));
+                       fmt::format("±3 SE ({:.3f} mm, N_eff {:.0f})", 3e3 * se, n_eff),
+                       n > 0 && std::abs(mean) <= 3 * se));
     if (z == 2.0) {
       // Adjacent populated depth levels: the disparity quantization step.
       std::vector<float> values;
@@ -92,6 +115,43 @@ void wall_noise(const SensorProfile& p, std::uint64_t seed, std::vector<CheckRow
       const double published_step = p.depth_step(z, k.fx);
       rows.push_back(row("quantization step at 2.0 m", "mm", published_step * 1e3, step * 1e3, "±10%",
                          std::abs(step / published_step - 1.0) <= 0.10));
+    }
+  }
+}
+
+// Autocorrelation of the noise on a wall at 1.3 m (the real Kinect floor patch's distance),
+// measured as on the real frame: boxes of the real patch's size (101 × 81 px), plane fitted,
+// residual, normalized autocorrelation; averaged over a grid of 30 such boxes tiling the image,
+// so the rendered side's own sampling error is small against the ±0.1 tolerance.
+void wall_autocorrelation(const SensorProfile& p, std::uint64_t seed, std::vector<CheckRow>& rows) {
+  if (p.target_lags_px.empty()) return;
+  const auto k = CameraIntrinsics::xtion();
+  const Rendered r = render(wall_scene(), camera_looking({1.3, 0, 1.5}, {-1, 0, 0}), p, seed);
+  const std::size_t nl = p.target_lags_px.size();
+  std::vector<double> row_sum(nl, 0.0), col_sum(nl, 0.0);
+  std::vector<int> row_n(nl, 0), col_n(nl, 0);
+  for (int v0 = 0; v0 + 81 <= k.height; v0 += 96) {
+    for (int u0 = 0; u0 + 101 <= k.width; u0 += 106) {
+      PlanePatch patch;
+      try {
+        patch = measure_plane_patch(r.sensed.depth_m, k, {u0, v0, u0 + 100, v0 + 80}, p.target_lags_px);
+      } catch (const std::exception&) {
+        continue;  // too few returns in this box
+      }
+      for (std::size_t i = 0; i < nl; ++i) {
+        if (std::isfinite(patch.row_autocorr[i])) row_sum[i] += patch.row_autocorr[i], ++row_n[i];
+        if (std::isfinite(patch.col_autocorr[i])) col_sum[i] += patch.col_autocorr[i], ++col_n[i];
+      }
+    }
+  }
+  for (int along_rows = 1; along_rows >= 0; --along_rows) {
+    for (std::size_t i = 0; i < nl; ++i) {
+      const double target = along_rows ? p.target_row_autocorr[i] : p.target_col_autocorr[i];
+      const int n = along_rows ? row_n[i] : col_n[i];
+      const double measured = n ? (along_rows ? row_sum[i] : col_sum[i]) / n : 0.0;
+      rows.push_back(row(fmt::format("noise autocorrelation along a {} at {} px, wall 1.3 m", along_rows ? "row" : "column",
+                                     p.target_lags_px[i]),
+                         "", target, measured, "±0.10", n > 0 && std::abs(measured - target) <= 0.10));
     }
   }
 }
@@ -200,6 +260,7 @@ void incidence(const SensorProfile& p, std::uint64_t seed, std::vector<CheckRow>
 std::vector<CheckRow> run_sensor_check(const SensorProfile& profile, std::uint64_t seed) {
   std::vector<CheckRow> rows;
   wall_noise(profile, seed, rows);
+  wall_autocorrelation(profile, seed, rows);
   box_shadow(profile, seed, rows);
   lever_head_on(profile, seed, rows);
   incidence(profile, seed, rows);

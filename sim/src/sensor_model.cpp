@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "correlated_field.h"
 #include "doorsim/core/hash.h"
 
 namespace doorsim::sim {
@@ -14,7 +15,7 @@ constexpr unsigned char kOk = static_cast<unsigned char>(Dropout::kReturn);
 struct PixelRandom {
   std::uint64_t seed;
   // Streams: one per effect, so switching one effect off leaves the others' draws unchanged.
-  enum Stream : std::uint64_t { kSpecular = 1, kLateral = 2, kAxial = 3 };
+  enum Stream : std::uint64_t { kSpecular = 1, kLateral = 2, kAxial = 3, kCorrelated = 4, kDark = 5 };
   // splitmix64 over the pixel index, from a per-(seed, stream) starting key.
   std::uint64_t bits(std::uint64_t pixel, std::uint64_t stream) const {
     return mix64(mix64(seed ^ (stream * 0xD1B54A32D192ED03ull)) + pixel * 0x9E3779B97F4A7C15ull);
@@ -99,30 +100,49 @@ void thin_mask(const cv::Mat& geom_id, int k, cv::Mat& full, cv::Mat& thin) {
 
 }  // namespace
 
-SensorModel::SensorModel(SensorProfile profile) : profile_(std::move(profile)) {}
+SensorModel::SensorModel(SensorProfile profile) : profile_(std::move(profile)) {
+  if (profile_.axial_noise && profile_.correlated_noise) {
+    field_ = std::make_unique<CorrelatedField>(RecursiveFilter1D{profile_.row_pole, profile_.row_passes},
+                                               RecursiveFilter1D{profile_.col_pole, profile_.col_passes});
+  }
+}
+SensorModel::~SensorModel() = default;
+SensorModel::SensorModel(SensorModel&&) noexcept = default;
+SensorModel& SensorModel::operator=(SensorModel&&) noexcept = default;
 
 bool SensorModel::is_ideal() const {
   const SensorProfile& p = profile_;
+  // Glass is not an effect that can be switched off: it is what the sensor sees through.
   return !(p.range || p.projector_shadow || p.specular || p.grazing || p.thin || p.axial_noise ||
-           p.lateral_noise || p.quantization);
+           p.lateral_noise || p.quantization || p.dark);
 }
 
-SensorOutput SensorModel::apply(const RenderImages& ideal, const Eigen::Isometry3d& X_WC, Renderer& renderer,
+SensorOutput SensorModel::apply(const RenderImages& first_hit, const Eigen::Isometry3d& X_WC, Renderer& renderer,
                                 std::uint64_t seed) {
   const SensorProfile& p = profile_;
   const SceneModel& scene = renderer.scene();
   const auto& k = scene.intrinsics();
-  const int rows = ideal.depth_m.rows, cols = ideal.depth_m.cols;
+  const int rows = first_hit.depth_m.rows, cols = first_hit.depth_m.cols;
   const PixelRandom rnd{mix64(seed)};
   SensorOutput out;
+
+  // Material per geom id, looked up once.
+  std::vector<scenes::Material> material(scene.geom_count());
+  bool glass = false;
+  for (int id = 0; id < scene.geom_count(); ++id) {
+    material[id] = scene.geom_material(id);
+    glass = glass || material[id] == scenes::Material::kGlass;
+  }
+  // 0. Glass: the projector's light passes through a pane and the camera sees the pattern on
+  //    what is behind it, so the sensor model works on a render with glass hidden (and the
+  //    projector's render hides it too). A pane with nothing behind returns nothing (kGlass).
+  RenderImages through;
+  if (glass) through = renderer.render(X_WC, false, /*see_through_glass=*/true);
+  const RenderImages& ideal = glass ? through : first_hit;
   incidence_cosines(ideal.depth_m, ideal.geom_id, scene, X_WC, cos_incidence_);
   out.dropout.create(rows, cols, CV_8UC1);
   const float cos_grazing = static_cast<float>(std::cos(p.max_incidence_rad));
   const float cos_chrome = static_cast<float>(std::cos(p.chrome_cone_rad));
-
-  // Material per geom id, looked up once.
-  std::vector<scenes::Material> material(scene.geom_count());
-  for (int id = 0; id < scene.geom_count(); ++id) material[id] = scene.geom_material(id);
 
   // 1–4 in one pass over the pixels, the first reason that applies winning:
   //  1. geometric dropouts on the ideal surface: nothing hit, out of range, grazing incidence;
@@ -138,7 +158,7 @@ SensorOutput SensorModel::apply(const RenderImages& ideal, const Eigen::Isometry
   if (p.projector_shadow) {
     Eigen::Isometry3d X_CP = Eigen::Isometry3d::Identity();
     X_CP.translation().x() = p.baseline_m;
-    renderer.render_depth(X_WC * X_CP, margin, depth_P_);
+    renderer.render_depth(X_WC * X_CP, margin, depth_P_, /*see_through_glass=*/glass);
   }
   const double fb_shadow = k.fx * p.baseline_m;
   const double tan80 = std::tan(80.0 * M_PI / 180.0);
@@ -149,12 +169,14 @@ SensorOutput SensorModel::apply(const RenderImages& ideal, const Eigen::Isometry
     const int* id = ideal.geom_id.ptr<int>(v);
     const unsigned char* t = thin ? thin_.ptr<unsigned char>(v) : nullptr;
     const float* zP_row = p.projector_shadow ? depth_P_.ptr<float>(v) : nullptr;
+    const int* first_id = first_hit.geom_id.ptr<int>(v);
     unsigned char* d = out.dropout.ptr<unsigned char>(v);
     float* o = out.depth_m.ptr<float>(v);
     for (int u = 0; u < cols; ++u) {
       Dropout why = Dropout::kReturn;
       if (!std::isfinite(z[u]) || !std::isfinite(c[u])) {
-        why = Dropout::kNoHit;
+        why = glass && first_id[u] >= 0 && material[first_id[u]] == scenes::Material::kGlass ? Dropout::kGlass
+                                                                                            : Dropout::kNoHit;
       } else if (p.range && (z[u] < p.min_range_m || z[u] > p.max_range_m)) {
         why = Dropout::kRange;
       } else if (p.grazing && c[u] < cos_grazing) {
@@ -185,6 +207,13 @@ SensorOutput SensorModel::apply(const RenderImages& ideal, const Eigen::Isometry
               why = Dropout::kSpecular;
             }
           }
+        }
+        if (why == Dropout::kReturn && p.dark && material[id[u]] == scenes::Material::kDark) {
+          // The pattern's signal on a Lambertian surface: albedo·cosθ/z². Returns fray between
+          // ½ and 1½ × the threshold rather than stopping at a sharp line.
+          const double signal = p.dark_albedo * c[u] / (static_cast<double>(z[u]) * z[u]);
+          const double u01 = rnd.uniform(static_cast<std::uint64_t>(v) * cols + u, PixelRandom::kDark);
+          if (signal < p.min_signal * (0.5 + u01)) why = Dropout::kDark;
         }
       }
       d[u] = static_cast<unsigned char>(why);
@@ -224,7 +253,10 @@ SensorOutput SensorModel::apply(const RenderImages& ideal, const Eigen::Isometry
       unsigned char* d = out.dropout.ptr<unsigned char>(v);
       float* o = out.depth_m.ptr<float>(v);
       for (int u = 0; u < cols; ++u) {
-        if (!er[u] || d[u] == static_cast<unsigned char>(Dropout::kNoHit)) continue;
+        if (!er[u] || d[u] == static_cast<unsigned char>(Dropout::kNoHit) ||
+            d[u] == static_cast<unsigned char>(Dropout::kGlass)) {
+          continue;
+        }
         const double sigma = p.sigma_lateral_px(std::isfinite(c[u]) ? angle_of(c[u]) : 0.0);
         const auto [nu, nv] = rnd.normals(static_cast<std::uint64_t>(v) * cols + u, PixelRandom::kLateral);
         const int su = std::clamp(u + round_to_int(nu * sigma), 0, cols - 1);
@@ -243,6 +275,12 @@ SensorOutput SensorModel::apply(const RenderImages& ideal, const Eigen::Isometry
   // 6. Axial noise and disparity quantization, in the disparity domain d = f·b/z. The noise is
   //    sized so that noise and quantization together have the published σz (Sheppard's
   //    correction: quantization adds Δz²/12 of variance).
+  if (field_) {
+    // The correlated field: white normals per pixel of its padded grid from the hash (two per
+    // draw), filtered; independent of which pixels return, so dropouts never move the noise.
+    field_->generate(rows, cols, [&rnd](std::uint64_t i) { return rnd.normals(i, PixelRandom::kCorrelated); },
+                     noise_);
+  }
   if (p.axial_noise || p.quantization) {
     // Single precision: disparities are 10–100 px resolved to 1/8 px, far inside float's range.
     const float fb = static_cast<float>(k.fx * p.baseline_m);
@@ -252,6 +290,7 @@ SensorOutput SensorModel::apply(const RenderImages& ideal, const Eigen::Isometry
     const float z0 = static_cast<float>(p.axial_z0_m);
     for (int v = 0; v < rows; ++v) {
       const float* c = cos_incidence_.ptr<float>(v);
+      const float* field = field_ ? noise_.ptr<float>(v) : nullptr;
       unsigned char* d = out.dropout.ptr<unsigned char>(v);
       float* z = out.depth_m.ptr<float>(v);
       for (int u = 0; u < cols; ++u) {
@@ -265,8 +304,8 @@ SensorOutput SensorModel::apply(const RenderImages& ideal, const Eigen::Isometry
           if (std::isfinite(c[u]) && c[u] < cos_grazing_term) sz = static_cast<float>(p.sigma_z(zu, angle_of(c[u])));
           const float step = p.quantization ? zu * zu / (subpixel * fb) : 0.0f;
           const float sn = std::sqrt(std::max(0.0f, sz * sz - step * step * (1.0f / 12.0f)));
-          disparity += sn * disparity * inv_z *
-                       rnd.normals(static_cast<std::uint64_t>(v) * cols + u, PixelRandom::kAxial).first;
+          const float unit = field ? field[u] : rnd.normals(static_cast<std::uint64_t>(v) * cols + u, PixelRandom::kAxial).first;
+          disparity += sn * disparity * inv_z * unit;
         }
         if (p.quantization) disparity = static_cast<float>(round_to_int(disparity * subpixel)) / subpixel;
         if (disparity <= 0.0f) {

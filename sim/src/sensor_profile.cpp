@@ -45,7 +45,7 @@ SensorProfile load_sensor_profile_file(const std::filesystem::path& file) {
   const YamlNode root = YamlNode::load_file(file);
   if (!root.is_map()) root.fail("a sensor profile must be a YAML map");
   root.allow_only({"name", "range", "projector_shadow", "specular", "grazing", "thin", "axial_noise",
-                   "lateral_noise", "quantization"});
+                   "lateral_noise", "quantization", "correlated_noise", "dark"});
   SensorProfile p;
   p.name = root.string_or("name", file.stem().string());
   if ((p.range = section(root, "range", {"min_m", "max_m"}))) {
@@ -85,6 +85,30 @@ SensorProfile load_sensor_profile_file(const std::filesystem::path& file) {
   }
   if ((p.quantization = section(root, "quantization", {"subpixel"}))) {
     p.disparity_subpixel = root["quantization"].integer_or("subpixel", p.disparity_subpixel, 1, 64);
+  }
+  p.correlated_noise = section(root, "correlated_noise", {"row_pole", "row_passes", "col_pole", "col_passes",
+                                                           "target_lags_px", "target_rows", "target_cols"});
+  if (root.has("correlated_noise")) {
+    // The targets are read even when the effect is off: sensor-check then shows what white noise
+    // gives against them.
+    const YamlNode s = root["correlated_noise"];
+    p.row_pole = s.number_or("row_pole", p.row_pole, 0.0, 0.98);
+    p.row_passes = s.integer_or("row_passes", p.row_passes, 1, 4);
+    p.col_pole = s.number_or("col_pole", p.col_pole, 0.0, 0.98);
+    p.col_passes = s.integer_or("col_passes", p.col_passes, 1, 4);
+    if (s.has("target_lags_px")) {
+      const YamlNode lags = s["target_lags_px"];
+      if (!lags.is_sequence() || lags.size() == 0 || lags.size() > 16) s.fail_key("target_lags_px", "must be a list of 1-16 lags");
+      for (std::size_t i = 0; i < lags.size(); ++i) p.target_lags_px.push_back(static_cast<int>(lags.at(i).as_number(1, 64)));
+      const std::vector<double> none(p.target_lags_px.size(), 0.0);
+      p.target_row_autocorr = s.numbers_or("target_rows", none, -1.0, 1.0);
+      p.target_col_autocorr = s.numbers_or("target_cols", none, -1.0, 1.0);
+    }
+  }
+  if ((p.dark = section(root, "dark", {"albedo", "min_signal"}))) {
+    const YamlNode s = root["dark"];
+    p.dark_albedo = s.number_or("albedo", p.dark_albedo, 0.0, 1.0);
+    p.min_signal = s.number_or("min_signal", p.min_signal, 0.0, 10.0);
   }
   // The disparity model needs a baseline even when shadows are off.
   if ((p.quantization || p.axial_noise) && root.has("projector_shadow") &&

@@ -47,12 +47,12 @@ int line_count(const std::string& s) { return static_cast<int>(std::count(s.begi
 TEST(Cli, HelpExplainsEverySubcommand) {
   const Result r = run("--help");
   EXPECT_EQ(r.status, 0);
-  for (const char* sub : {"demo", "scenes", "render", "detect", "sensor-check", "dataset", "train", "ensemble", "classify",
-                          "run", "merge"}) {
+  for (const char* sub : {"demo", "scenes", "render", "detect", "sensor-check", "sensor-compare", "dataset", "train",
+                          "ensemble", "classify", "run", "merge"}) {
     EXPECT_NE(r.out.find(sub), std::string::npos) << sub;
   }
   for (const char* sub : {"demo", "scenes", "render", "scenes list", "scenes export", "detect", "sensor-check",
-                          "dataset", "train", "ensemble", "classify", "run", "merge"}) {
+                          "sensor-compare", "dataset", "train", "ensemble", "classify", "run", "merge"}) {
     const Result h = run(std::string(sub) + " --help");
     EXPECT_EQ(h.status, 0) << sub;
     EXPECT_NE(h.out.find("Usage"), std::string::npos) << sub;
@@ -189,9 +189,62 @@ TEST(Cli, DetectOnTheRealKinectCloud) {
 TEST(Cli, SensorCheckPassesOnXtion) {
   const Result r = run("sensor-check --sensor xtion --seed 2");
   EXPECT_EQ(r.status, 0) << r.out;
-  EXPECT_NE(r.out.find("14 of 14 checks within tolerance"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("24 of 24 checks within tolerance"), std::string::npos) << r.out;
   const Result ideal = run("sensor-check --sensor ideal");
   EXPECT_EQ(ideal.status, 1) << ideal.out;  // a perfect sensor is not an Xtion
+}
+
+// The real Kinect frame's floor patch against the same plane rendered through kinect_v1: both
+// columns, with numbers a real Kinect and the profile give.
+TEST(Cli, SensorCompareOnTheRealKinectFloor) {
+  const std::string pcd = std::string(DOORSIM_TEST_DATA_DIR) + "/real-kinect/floor_laptop_box.pcd";
+  const Result r = run("sensor-compare --real " + pcd + " --box \"20 60 120 140\" --sensor kinect_v1 --seed 3");
+  ASSERT_EQ(r.status, 0) << r.out;
+  // "| measure | real | sim |" rows: read both columns of a row by its label.
+  auto columns = [&r](const std::string& label) {
+    const auto at = r.out.find("| " + label);
+    EXPECT_NE(at, std::string::npos) << label << "\n" << r.out;
+    std::istringstream line(r.out.substr(at, r.out.find('\n', at) - at));
+    std::string bar, skip;
+    std::getline(line, skip, '|');
+    std::getline(line, skip, '|');
+    std::string real, sim;
+    std::getline(line, real, '|');
+    std::getline(line, sim, '|');
+    return std::pair<double, double>{std::stod(real), std::stod(sim)};
+  };
+  EXPECT_NE(r.out.find("|      real |       sim |"), std::string::npos) << r.out;
+  const auto [real_sigma, sim_sigma] = columns("residual sigma in depth (mm)");
+  // Depth (z) residual of the floor at 1.27 m and 60° incidence: 3.33 mm measured; Nguyen's
+  // model gives less (2.6 head-on, more at this slant).
+  EXPECT_GT(real_sigma, 3.0);
+  EXPECT_LT(real_sigma, 3.6);
+  EXPECT_GT(sim_sigma, 2.0);
+  EXPECT_LT(sim_sigma, 3.6);
+  const auto [real_normal, sim_normal] = columns("residual sigma along the normal (mm)");
+  EXPECT_GT(real_normal, 1.6);
+  EXPECT_LT(real_normal, 2.2);
+  EXPECT_GT(sim_normal, 1.0);
+  const auto [real_lag1, sim_lag1] = columns("autocorrelation along a row, lag 1 px");
+  EXPECT_NEAR(real_lag1, 0.82, 0.02);
+  EXPECT_NEAR(sim_lag1, real_lag1, 0.1);
+  const auto [real_col1, sim_col1] = columns("autocorrelation along a column, lag 1 px");
+  EXPECT_NEAR(real_col1, 0.67, 0.02);
+  EXPECT_NEAR(sim_col1, real_col1, 0.15);
+  const auto [real_step, sim_step] = columns("smallest depth step (mm)");
+  EXPECT_NEAR(real_step, 4.0, 0.5);  // 1/8 px of disparity at 1.14 m, the box's nearest depth
+  EXPECT_NEAR(sim_step, real_step, 0.8);
+  const auto [real_none, sim_none] = columns("pixels without return (%)");
+  EXPECT_LT(real_none, 5.0);
+  EXPECT_LT(sim_none, 5.0);
+  // Bad input: one line, exit 2.
+  for (const std::string& args : std::vector<std::string>{"sensor-compare --real " + pcd + " --box \"600 400 700 470\"",
+                                  "sensor-compare --real " + pcd + " --box \"20 60 120\"",
+                                  "sensor-compare --real /nonexistent.pcd --box \"20 60 120 140\""}) {
+    const Result bad = run(args);
+    EXPECT_EQ(bad.status, 2) << args << "\n" << bad.out;
+    EXPECT_EQ(line_count(bad.out), 1) << args << "\n" << bad.out;
+  }
 }
 
 TEST(Cli, DatasetThenTrainWithABestModelSaved) {

@@ -12,6 +12,7 @@ void add_scenes_command(CLI::App& app, Runner& run);
 void add_render_command(CLI::App& app, Runner& run);
 void add_demo_command(CLI::App& app, Runner& run);
 void add_sensor_check_command(CLI::App& app, Runner& run);
+void add_sensor_compare_command(CLI::App& app, Runner& run);
 void add_detect_command(CLI::App& app, Runner& run);
 void add_dataset_command(CLI::App& app, Runner& run);
 void add_train_command(CLI::App& app, Runner& run);

@@ -23,13 +23,13 @@ void add_sensor_check_command(CLI::App& app, Runner& run) {
       const sim::SensorProfile profile = sim::load_sensor_profile(*sensor);
       const auto rows = sim::run_sensor_check(profile, *seed);
       std::cout << fmt::format("sensor profile '{}', seed {}\n\n", profile.name, *seed);
-      std::cout << fmt::format("| {:<50} | {:>10} | {:>10} | {:<26} | {:<4} |\n", "check", "published", "measured",
+      std::cout << fmt::format("| {:<56} | {:>10} | {:>10} | {:<32} | {:<4} |\n", "check", "published", "measured",
                                "tolerance", "ok");
-      std::cout << fmt::format("|{:-<52}|{:->12}|{:->12}|{:-<28}|{:-<6}|\n", "", "", "", "", "");
+      std::cout << fmt::format("|{:-<58}|{:->12}|{:->12}|{:-<34}|{:-<6}|\n", "", "", "", "", "");
       int failed = 0;
       for (const auto& r : rows) {
         failed += r.pass ? 0 : 1;
-        std::cout << fmt::format("| {:<50} | {:>7.2f} {:<2} | {:>7.2f} {:<2} | {:<26} | {:<4} |\n", r.check, r.expected,
+        std::cout << fmt::format("| {:<56} | {:>7.2f} {:<2} | {:>7.2f} {:<2} | {:<32} | {:<4} |\n", r.check, r.expected,
                                  r.unit, r.measured, r.unit, r.tolerance, r.pass ? "yes" : "NO");
       }
       std::cout << fmt::format("\n{} of {} checks within tolerance\n", rows.size() - failed, rows.size());

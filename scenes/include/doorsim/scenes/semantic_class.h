@@ -75,8 +75,10 @@ bool is_clutter(SemanticClass c);
 int thesis_type(SemanticClass c);
 
 /// Surface finish. Chrome reflects the projector's pattern away (the sensor returns nothing
-/// except near the mirror direction); brushed metal drops out partly.
-enum class Material : std::uint8_t { kMatte = 0, kPainted = 1, kBrushed = 2, kChrome = 3 };
+/// except near the mirror direction); brushed metal drops out partly. Glass lets the projector's
+/// light through (the sensor sees what is behind a pane, or nothing); dark (black matte paint,
+/// dark rubber) returns too little of the pattern at distance and at grazing angles.
+enum class Material : std::uint8_t { kMatte = 0, kPainted = 1, kBrushed = 2, kChrome = 3, kGlass = 4, kDark = 5 };
 std::string to_string(Material m);
 std::optional<Material> material_from_string(const std::string& s);
 const std::vector<std::string>& material_names();

@@ -39,13 +39,14 @@ class Renderer {
 
   /// Renders depth and geom ids (one unlit segmentation pass), plus a lit colour pass without
   /// shadows or reflections when `with_rgb`. X_WC is the optical frame (z forward, x right,
-  /// y down) in the world.
-  RenderImages render(const Eigen::Isometry3d& X_WC, bool with_rgb);
+  /// y down) in the world. With `see_through_glass`, geoms of Material::kGlass are left out of
+  /// the scene (what the structured-light sensor sees: its projector's light passes through).
+  RenderImages render(const Eigen::Isometry3d& X_WC, bool with_rgb, bool see_through_glass = false);
 
   /// Depth only, for the projector's view: the same focal length, but `margin_px` wider on each
   /// side (width + 2·margin_px columns, principal point cx + margin_px), so a projector offset
   /// from the camera still covers the whole camera image. margin_px ≤ kProjectorMarginPx.
-  void render_depth(const Eigen::Isometry3d& X_WC, int margin_px, cv::Mat& depth_m);
+  void render_depth(const Eigen::Isometry3d& X_WC, int margin_px, cv::Mat& depth_m, bool see_through_glass = false);
 
   /// Extra offscreen-buffer columns on each side reserved for render_depth: 96 px covers the
   /// projector-camera shift f·b/z (87 px at the sensor's 0.5 m minimum range).

@@ -3,6 +3,7 @@
 // profiles and the published figures each number comes from). Lengths in m, angles in rad.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace doorsim::sim {
 
@@ -41,6 +42,27 @@ struct SensorProfile {
 
   bool quantization = false;
   int disparity_subpixel = 8;  ///< disparity resolved to 1/subpixel px
+
+  /// Spatially correlated axial noise: the disparity error is a unit-variance random field (made
+  /// by recursive filters along rows and columns, see correlated_field.h) scaled per pixel by the
+  /// σz above, instead of white noise. The correlation window is fixed in pixels on the sensor's
+  /// matching, so the field's correlation is in pixels and does not change with depth.
+  bool correlated_noise = false;
+  double row_pole = 0.0;  ///< recursive filter pole along a row (u) …
+  int row_passes = 1;     ///< … and its passes (1 exponential, 2 smoother)
+  double col_pole = 0.0;  ///< the same along a column (v)
+  int col_passes = 1;
+  /// Targets the field is fitted to: autocorrelation of a plane patch's residual (measured on a
+  /// real sensor) at these lags, px, along rows and along columns. Checked by sensor-check.
+  std::vector<int> target_lags_px;
+  std::vector<double> target_row_autocorr, target_col_autocorr;
+
+  /// Low-albedo (Material::kDark) surfaces: the pattern's signal ∝ albedo·cosθ/z² (Lambertian
+  /// surface lit by the projector; z in m) must reach min_signal, else no return. Between
+  /// ½ and 1½ × min_signal a pixel returns with a probability growing linearly (fraying).
+  bool dark = false;
+  double dark_albedo = 0.05;
+  double min_signal = 0.0125;
 
   /// Published total axial standard deviation σz(z, θ), m (Nguyen et al. 2012).
   double sigma_z(double z_m, double theta_rad) const;

@@ -17,7 +17,8 @@ door:
   recess_m: [0.0, 0.04]      # leaf face behind the wall surface: flush to 4 cm deep
   p_ajar: 0.2                # the leaf stands open, away from the robot, by ajar_deg
   ajar_deg: [3, 30]
-  material: {painted: 3, matte: 2, brushed: 1}
+  material: {painted: 3, matte: 2, brushed: 1, glass: 0.25, dark: 0.25}   # glass: a glazed leaf (the
+                             # sensor sees through it); dark: black paint (returns fade with range)
   grey: [0.1, 0.95]          # channels scaled by up to ±30%: white, wood tones, greys, tints
 casing:
   p: 0.6                     # an architrave around the opening; otherwise none
@@ -26,7 +27,7 @@ casing:
 handle:
   p_none: 0.3                # doors without a handle (with p_no_door: 38% of scenes have none)
   # kinds: {lever: 2, knob: 1}   # default: every handle kind (fixture_kinds) equally
-  material: {matte: 1, painted: 1, brushed: 1, chrome: 1}
+  material: {matte: 1, painted: 1, brushed: 1, chrome: 1, dark: 0.4}   # dark: black matte / rubber
   height_m: [0.85, 1.10]     # centre height; each kind's own limits also apply
   backset_m: [0.055, 0.075]  # knobs and levers: spindle to the latch edge
   pull_backset_m: [0.10, 0.30]  # pulls: centre to the latch edge (the part must stay on the leaf)
@@ -38,7 +39,7 @@ look_alikes:
   p_near_handle: 0.4         # placed at the handle's height ±25 cm, within 25 cm of it (door) or
                              # just beyond the casing on the latch side (wall); otherwise half of
                              # them at 0.7–1.2 m, the rest anywhere 0.15–2.0 m the kind allows
-  material: {matte: 1, painted: 1, brushed: 1, chrome: 1}
+  material: {matte: 1, painted: 1, brushed: 1, chrome: 1, dark: 0.4}
 clutter:
   count: [0, 3]              # furniture and objects beside the door, within a metre of its casing,
                              # 0–40 cm out from the wall (or on it: radiators, pipes)

@@ -127,8 +127,10 @@ YAML::Node fixture_node(const FixtureKind& kind) {
 void add_look(YAML::Node& n, const FixtureKind& kind, const FixtureSpec& sizes, Draw& d, const Weights& materials) {
   const std::string material = d.pick(materials);
   n["material"] = material;
-  // Painted and matte parts come in any colour some of the time; metal keeps its own.
+  // Painted and matte parts come in any colour some of the time; metal keeps its own; dark parts
+  // (black matte, rubber) are black.
   if ((material == "painted" || material == "matte") && d.p(0.5)) n["color"] = tinted(d, d.u(0.05, 0.95), 0.3);
+  if (material == "dark") n["color"] = colour(0.06, 0.06, 0.06);
   for (const ParamDef& p : kind.params)
     if (!(p.fallback == 0.0 && p.lo == 0.0)) n[p.name] = num(sizes.params.at(p.name));
 }
@@ -326,6 +328,9 @@ GeneratedScene generate_scene(const GeneratorConfig& c, std::uint64_t seed) {
     door["hinge_side"] = lay.s > 0 ? "left" : "right";
     door["color"] = tinted(d, d.u(c.door_grey), 0.3);
     door["material"] = d.pick(c.door_material);
+    // A black door looks black: the colour image agrees with the IR albedo the sensor model uses.
+    if (door["material"].as<std::string>() == "dark") door["color"] = colour(0.06, 0.06, 0.06);
+    if (door["material"].as<std::string>() == "glass") door["color"] = colour(0.75, 0.85, 0.9);
     root["door"] = door;
     YAML::Node frame;
     lay.casing = d.p(c.p_casing) ? std::stod(num(d.u(c.casing_width_m))) : 0.0;

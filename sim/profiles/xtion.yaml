@@ -36,7 +36,7 @@ quantization: {enabled: true, subpixel: 8}
 # depth residual, normalized autocorrelation (`doorsim sensor-compare`, sim/plane_patch.h).
 # Poles and passes: fitted so that the *rendered* wall at 1.3 m, quantization included, matches
 # the targets (sensor-check): quantization adds a nearly white part, so the field itself is
-# smoother than the targets (field alone, lag 1: 0.93 rows, 0.85 columns).
+# smoother than the targets (field alone, lag 1: 0.95 rows, 0.88 columns).
 correlated_noise:
   enabled: true
   row_pole: 0.60      # along a row (u); rows are more correlated than columns, as measured

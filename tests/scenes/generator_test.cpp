@@ -90,7 +90,24 @@ TEST(Generator, DrawsTheWholeDesignSpace) {
   }
   EXPECT_EQ(handle_kinds, all_handles);
   EXPECT_EQ(look_alike_kinds, all_look_alikes);
-  EXPECT_EQ(handle_finishes, (std::set<std::string>{"matte", "painted", "brushed", "chrome"}));
+  EXPECT_EQ(handle_finishes, (std::set<std::string>{"matte", "painted", "brushed", "chrome", "dark"}));
+}
+
+// Glass and dark door leaves are drawn, rarely (issue 18: materials the sensor meets in buildings).
+TEST(Generator, DrawsGlassAndDarkDoorsRarely) {
+  const GeneratorConfig c = resolve_generator_config("default");
+  int doors = 0, glass = 0, dark = 0;
+  for (int seed = 0; seed < 400; ++seed) {
+    const SceneSpec s = generate_scene(c, 9000 + seed).spec;
+    if (!s.door.present) continue;
+    ++doors;
+    glass += s.door.material == Material::kGlass;
+    dark += s.door.material == Material::kDark;
+  }
+  EXPECT_GT(glass, 0);
+  EXPECT_GT(dark, 0);
+  EXPECT_LT(glass, doors / 10);
+  EXPECT_LT(dark, doors / 10);
 }
 
 TEST(Generator, WritesFilesAndAnIndex) {

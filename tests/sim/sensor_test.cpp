@@ -179,3 +179,108 @@ TEST(SensorProfile, ShippedProfilesAndBadFiles) {
 
 }  // namespace
 }  // namespace doorsim::sim
+
+namespace doorsim::sim {
+namespace {
+
+// Camera optical frame at p_W looking horizontally along `forward`.
+Eigen::Isometry3d looking(const Eigen::Vector3d& p_W, const Eigen::Vector3d& forward) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d z = forward.normalized(), y(0, 0, -1);
+  X.linear().col(0) = y.cross(z);
+  X.linear().col(1) = y;
+  X.linear().col(2) = z;
+  X.translation() = p_W;
+  return X;
+}
+
+scenes::SceneBuild wall_with(const std::string& wall_material) {
+  return scenes::build_scene(scenes::parse_scene_spec(
+      "family: calibration\nwall: {width: 10, height: 5, material: " + wall_material + "}\n", "test wall"));
+}
+
+// A 1 m pane of glass at x = pane_x (facing +x), 1.5 m up.
+void add_pane(scenes::SceneBuild& b, double pane_x) {
+  scenes::GeomSpec g;
+  g.name = "glass_pane";
+  g.shape = scenes::GeomShape::kBox;
+  g.size = {0.004, 0.5, 0.5};
+  g.X_WG.translation() = Eigen::Vector3d(pane_x, 0.0, 1.5);
+  g.rgba = {0.7, 0.8, 0.85, 1};
+  g.material = scenes::Material::kGlass;
+  g.cls = scenes::SemanticClass::kDoor;
+  b.geoms.push_back(g);
+  b.truth.geoms.push_back({g.name, g.cls, g.material, -1});
+}
+
+// Glass: the pane is in the ideal render (labels, ideal depth) but the sensor returns the wall
+// behind it; a pane with nothing behind returns nothing (Dropout::kGlass).
+TEST(SensorModel, GlassReturnsWhatIsBehindThePaneOrNothing) {
+  scenes::SceneBuild b = wall_with("matte");
+  add_pane(b, 0.5);
+  const auto scene = SceneModel::compile(b, robot_model::CameraIntrinsics::xtion());
+  Renderer renderer(scene);
+  const Eigen::Isometry3d X = looking({1.5, 0, 1.5}, {-1, 0, 0});
+  const RenderImages img = renderer.render(X, false);
+  const int pane_id = img.geom_id.at<int>(240, 320);
+  ASSERT_EQ(scene->geom_material(pane_id), scenes::Material::kGlass);
+  EXPECT_NEAR(img.depth_m.at<float>(240, 320), 1.5 - 0.504, 0.002);  // the ideal render sees the pane
+  SensorModel model(load_sensor_profile("xtion"));
+  const SensorOutput out = model.apply(img, X, renderer, 3);
+  int n = 0, wall = 0;
+  for (int v = 200; v < 280; ++v)
+    for (int u = 280; u < 360; ++u) {
+      ++n;
+      const float z = out.depth_m.at<float>(v, u);
+      wall += std::isfinite(z) && std::abs(z - 1.5f) < 0.03f ? 1 : 0;
+    }
+  EXPECT_GT(wall, n * 95 / 100);
+  // The same pane seen with nothing behind it (looking away from the wall, level).
+  scenes::SceneBuild b2 = wall_with("matte");
+  add_pane(b2, 1.5);
+  const auto scene2 = SceneModel::compile(b2, robot_model::CameraIntrinsics::xtion());
+  Renderer r2(scene2);
+  const Eigen::Isometry3d X2 = looking({0.5, 0, 1.5}, {1, 0, 0});
+  const RenderImages img2 = r2.render(X2, false);
+  ASSERT_EQ(scene2->geom_material(img2.geom_id.at<int>(240, 320)), scenes::Material::kGlass);
+  SensorModel model2(load_sensor_profile("xtion"));
+  const SensorOutput out2 = model2.apply(img2, X2, r2, 3);
+  EXPECT_FALSE(std::isfinite(out2.depth_m.at<float>(240, 320)));
+  EXPECT_EQ(out2.dropout.at<unsigned char>(240, 320), static_cast<unsigned char>(Dropout::kGlass));
+  // Deterministic with glass too.
+  SensorModel again(load_sensor_profile("xtion"));
+  const SensorOutput o1 = again.apply(img, X, renderer, 3);
+  EXPECT_TRUE(same_depth(o1.depth_m, out.depth_m));
+}
+
+double return_fraction(const std::string& material, double distance_m, double incidence_deg) {
+  const auto scene = SceneModel::compile(wall_with(material), robot_model::CameraIntrinsics::xtion());
+  Renderer renderer(scene);
+  const double a = incidence_deg * M_PI / 180.0;
+  const Eigen::Vector3d forward(-std::cos(a), std::sin(a), 0.0);
+  const Eigen::Vector3d hit(0.0, 0.0, 1.5);
+  const Eigen::Isometry3d X = looking(hit - distance_m * forward, forward);
+  const RenderImages img = renderer.render(X, false);
+  SensorModel model(load_sensor_profile("xtion"));
+  const SensorOutput out = model.apply(img, X, renderer, 5);
+  int n = 0, returned = 0;
+  for (int v = 220; v < 260; ++v)
+    for (int u = 300; u < 340; ++u) {
+      ++n;
+      returned += std::isfinite(out.depth_m.at<float>(v, u)) ? 1 : 0;
+    }
+  return static_cast<double>(returned) / n;
+}
+
+// Dark surfaces: as bright as matte up close and head-on, but the signal falls with distance and
+// obliquity, so at 3 m, or at 70° from 1.5 m, they return much less than a matte wall.
+TEST(SensorModel, DarkSurfacesDropOutAtDistanceAndGrazing) {
+  EXPECT_GT(return_fraction("dark", 1.0, 0.0), 0.99);
+  EXPECT_GT(return_fraction("matte", 3.0, 0.0), 0.99);
+  EXPECT_LT(return_fraction("dark", 3.0, 0.0), 0.05);
+  EXPECT_GT(return_fraction("matte", 1.5, 70.0), 0.95);
+  EXPECT_LT(return_fraction("dark", 1.5, 70.0), 0.3);
+}
+
+}  // namespace
+}  // namespace doorsim::sim

@@ -49,13 +49,13 @@ struct GeneratorConfig {
   Range casing_depth_m{0.008, 0.03};
   double p_ajar = 0.2;           ///< the leaf stands open by ajar_deg
   Range ajar_deg{3.0, 30.0};
-  Weights door_material{{"painted", 3}, {"matte", 2}, {"brushed", 1}};
+  Weights door_material{{"painted", 3}, {"matte", 2}, {"brushed", 1}, {"glass", 0.25}, {"dark", 0.25}};
   Range door_grey{0.1, 0.95};
 
   // The handle.
   double p_no_handle = 0.3;     ///< doors with no handle (at least a quarter)
   Weights handle_kinds;          ///< empty: every handle kind, equally
-  Weights handle_material{{"matte", 1}, {"painted", 1}, {"brushed", 1}, {"chrome", 1}};
+  Weights handle_material{{"matte", 1}, {"painted", 1}, {"brushed", 1}, {"chrome", 1}, {"dark", 0.4}};
   Range handle_height_m{0.85, 1.10};
   Range backset_m{0.055, 0.075};       ///< knobs and levers (a grasp point)
   Range pull_backset_m{0.10, 0.30};  ///< handles with a graspable span (pull bars, D pulls)
@@ -64,7 +64,7 @@ struct GeneratorConfig {
   std::pair<int, int> look_alikes{0, 5};  ///< count, drawn uniformly
   Weights look_alike_kinds;               ///< empty: every look-alike kind, equally
   double p_near_handle = 0.4;             ///< a look-alike placed at handle height beside the handle
-  Weights look_alike_material{{"matte", 1}, {"painted", 1}, {"brushed", 1}, {"chrome", 1}};
+  Weights look_alike_material{{"matte", 1}, {"painted", 1}, {"brushed", 1}, {"chrome", 1}, {"dark", 0.4}};
   std::pair<int, int> clutter{0, 3};
   Weights clutter_kinds;  ///< empty: every clutter kind, equally
 

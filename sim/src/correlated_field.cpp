@@ -47,30 +47,34 @@ CorrelatedField::CorrelatedField(RecursiveFilter1D rows, RecursiveFilter1D cols)
   scale_ = static_cast<float>(1.0 / std::sqrt(rows_.white_gain() * cols_.white_gain()));
 }
 
-void CorrelatedField::generate(int height, int width,
-                               const std::function<std::pair<float, float>(std::uint64_t)>& white, cv::Mat& field) {
-  const int H = height + 2 * pad_v_, W = width + 2 * pad_u_;
-  padded_.create(H, W, CV_32FC1);
-  // White noise, two normals per counter.
-  float* all = padded_.ptr<float>(0);
-  const std::size_t n = static_cast<std::size_t>(H) * W;
-  for (std::size_t i = 0; i + 1 < n; i += 2) {
-    const auto [a, b] = white(i / 2);
-    all[i] = a;
-    all[i + 1] = b;
-  }
-  if (n % 2) all[n - 1] = white(n / 2).first;
-
-  // Along rows (u), each row on its own: a dependency chain per row.
+void CorrelatedField::filter_and_crop(int height, int width, cv::Mat& field) {
+  const int H = padded_.rows, W = padded_.cols;
+  // Along rows (u): a dependency chain per row, so eight rows advance together (independent
+  // chains keep the FPU busy; each row's arithmetic, and so the result, is unchanged).
   const float ar = static_cast<float>(rows_.pole);
   if (ar > 0.0f) {
-    for (int v = 0; v < H; ++v) {
-      float* r = padded_.ptr<float>(v);
+    constexpr int kLanes = 8;
+    for (int v0 = 0; v0 < H; v0 += kLanes) {
+      const int lanes = std::min(kLanes, H - v0);
+      float* r[kLanes];
+      for (int j = 0; j < lanes; ++j) r[j] = padded_.ptr<float>(v0 + j);
       for (int p = 0; p < rows_.passes; ++p) {
-        if (p % 2 == 0) {
-          for (int u = 1; u < W; ++u) r[u] += ar * r[u - 1];
+        if (lanes == kLanes) {
+          if (p % 2 == 0) {
+            for (int u = 1; u < W; ++u)
+              for (int j = 0; j < kLanes; ++j) r[j][u] += ar * r[j][u - 1];
+          } else {
+            for (int u = W - 2; u >= 0; --u)
+              for (int j = 0; j < kLanes; ++j) r[j][u] += ar * r[j][u + 1];
+          }
         } else {
-          for (int u = W - 2; u >= 0; --u) r[u] += ar * r[u + 1];
+          for (int j = 0; j < lanes; ++j) {
+            if (p % 2 == 0) {
+              for (int u = 1; u < W; ++u) r[j][u] += ar * r[j][u - 1];
+            } else {
+              for (int u = W - 2; u >= 0; --u) r[j][u] += ar * r[j][u + 1];
+            }
+          }
         }
       }
     }

@@ -9,7 +9,6 @@
 // image's pixels are all stationary (the margin is discarded), and scaled by the filter's exact
 // white-noise gain so each pixel has unit variance.
 #include <cstdint>
-#include <functional>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -32,13 +31,28 @@ struct RecursiveFilter1D {
 class CorrelatedField {
  public:
   CorrelatedField(RecursiveFilter1D rows, RecursiveFilter1D cols);
-  /// Fills `field` (CV_32FC1, height × width) with the field for `white`, a function giving two
-  /// independent standard normals for a counter (the padded grid's pixel index / 2): pure in the
-  /// counter, so the field is a pure function of it too.
-  void generate(int height, int width, const std::function<std::pair<float, float>(std::uint64_t)>& white,
-                cv::Mat& field);
+  /// Fills `field` (CV_32FC1, height × width) with the field for `white`, a callable that writes
+  /// four independent standard normals for a counter (the padded grid's pixel index / 4) into
+  /// its float[4] argument: pure in the counter, so the field is a pure function of it too.
+  template <class White>
+  void generate(int height, int width, const White& white, cv::Mat& field) {
+    const int H = height + 2 * pad_v_, W = width + 2 * pad_u_;
+    padded_.create(H, W, CV_32FC1);
+    float* all = padded_.ptr<float>(0);  // continuous: create() allocates one block
+    const std::size_t n = static_cast<std::size_t>(H) * W;
+    std::size_t i = 0;
+    for (; i + 4 <= n; i += 4) white(i / 4, all + i);
+    if (i < n) {
+      float last[4];
+      white(i / 4, last);
+      for (std::size_t j = 0; i + j < n; ++j) all[i + j] = last[j];
+    }
+    filter_and_crop(height, width, field);
+  }
 
  private:
+  void filter_and_crop(int height, int width, cv::Mat& field);
+
   RecursiveFilter1D rows_, cols_;  // rows_: along a row (u); cols_: along a column (v)
   int pad_u_ = 0, pad_v_ = 0;
   float scale_ = 1.0f;

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "correlated_field.h"
+
 #include "doorsim/core/hash.h"
 
 namespace doorsim::sim {
@@ -29,6 +30,17 @@ struct PixelRandom {
     const std::uint64_t b = bits(pixel, s);
     const auto& table = normal_quantiles();
     return {table[b >> 48], table[(b >> 16) & 0xffff]};
+  }
+
+  // Four standard normals from one 64-bit draw (its four 16-bit quarters: splitmix64's output
+  // bits are all well mixed), for the correlated field's white noise.
+  void normals4(std::uint64_t counter, Stream s, float* out) const {
+    const std::uint64_t b = bits(counter, s);
+    const float* table = normal_quantiles().data();
+    out[0] = table[b >> 48];
+    out[1] = table[(b >> 32) & 0xffff];
+    out[2] = table[(b >> 16) & 0xffff];
+    out[3] = table[b & 0xffff];
   }
 
   static const std::vector<float>& normal_quantiles() {
@@ -276,9 +288,9 @@ SensorOutput SensorModel::apply(const RenderImages& first_hit, const Eigen::Isom
   //    sized so that noise and quantization together have the published σz (Sheppard's
   //    correction: quantization adds Δz²/12 of variance).
   if (field_) {
-    // The correlated field: white normals per pixel of its padded grid from the hash (two per
+    // The correlated field: white normals per pixel of its padded grid from the hash (four per
     // draw), filtered; independent of which pixels return, so dropouts never move the noise.
-    field_->generate(rows, cols, [&rnd](std::uint64_t i) { return rnd.normals(i, PixelRandom::kCorrelated); },
+    field_->generate(rows, cols, [&rnd](std::uint64_t i, float* out) { rnd.normals4(i, PixelRandom::kCorrelated, out); },
                      noise_);
   }
   if (p.axial_noise || p.quantization) {

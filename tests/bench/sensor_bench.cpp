@@ -38,6 +38,23 @@ void BM_SensorModelXtion(benchmark::State& state) {
 }
 BENCHMARK(BM_SensorModelXtion)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The same with white axial noise (correlated_noise off): the correlated field's cost is the
+// difference, measured back to back in one process.
+void BM_SensorModelXtionWhiteNoise(benchmark::State& state) {
+  Setup s;
+  sim::Renderer renderer(s.scene);
+  const sim::RenderImages ideal = renderer.render(s.X_WC, false);
+  sim::SensorProfile profile = sim::load_sensor_profile("xtion");
+  profile.correlated_noise = false;
+  sim::SensorModel model(profile);
+  std::uint64_t seed = 0;
+  for (auto _ : state) {
+    auto out = model.apply(ideal, s.X_WC, renderer, ++seed);
+    benchmark::DoNotOptimize(out.depth_m.data);
+  }
+}
+BENCHMARK(BM_SensorModelXtionWhiteNoise)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // Its parts: the projector's depth render, and the per-pixel incidence angles.
 void BM_ProjectorRender(benchmark::State& state) {
   Setup s;

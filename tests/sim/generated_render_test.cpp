@@ -18,18 +18,25 @@ namespace {
 
 TEST(GeneratedScenes, ASampleOfFiftyCoveringEveryKindAndFinishRenders) {
   const scenes::GeneratorConfig config = scenes::resolve_generator_config("default");
-  std::set<std::string> wanted_kinds, wanted_finishes{"matte", "painted", "brushed", "chrome"};
+  std::set<std::string> wanted_kinds, wanted_finishes{"matte", "painted", "brushed", "chrome", "dark"};
+  // Door leaves too: glass and dark ones are drawn rarely, and must render (labels, ideal depth).
+  const std::set<std::string> wanted_leaves{"painted", "matte", "brushed", "glass", "dark"};
   for (const auto& k : scenes::fixture_kinds())
     if (static_cast<int>(k.cls) >= 10 && static_cast<int>(k.cls) < 20) wanted_kinds.insert(k.name);
   // Greedy: from several seed ranges in turn, keep a scene when it brings a handle kind or finish
   // not yet in the sample, then fill up to 50 with the next seeds (walls and handle-less doors).
   std::vector<scenes::GeneratedScene> sample;
-  std::set<std::string> kinds, finishes;
+  std::set<std::string> kinds, finishes, leaves;
   int walls = 0;
   for (std::uint64_t i = 0; sample.size() < 50 && i < 4000; ++i) {
     const std::uint64_t seed = std::vector<std::uint64_t>{7, 40000, 77000, 12345}[i % 4] + i / 4;
     scenes::GeneratedScene g = scenes::generate_scene(config, seed);
-    bool brings = kinds.size() == wanted_kinds.size() && finishes.size() == wanted_finishes.size();
+    bool brings = kinds.size() == wanted_kinds.size() && finishes.size() == wanted_finishes.size() &&
+                  leaves.size() == wanted_leaves.size();
+    if (g.spec.door.present) {
+      brings = brings || !leaves.count(scenes::to_string(g.spec.door.material));
+      leaves.insert(scenes::to_string(g.spec.door.material));
+    }
     for (const auto& f : g.spec.fixtures) {
       const int cls = static_cast<int>(scenes::find_fixture_kind(f.kind)->cls);
       if (cls < 10 || cls >= 20) continue;
@@ -42,6 +49,7 @@ TEST(GeneratedScenes, ASampleOfFiftyCoveringEveryKindAndFinishRenders) {
   }
   EXPECT_EQ(kinds, wanted_kinds);
   EXPECT_EQ(finishes, wanted_finishes);
+  EXPECT_EQ(leaves, wanted_leaves);
   ASSERT_EQ(sample.size(), 50u);
 
   auto robot = std::make_shared<robot_model::ReemModel>(robot_model::ReemModel::load_default());

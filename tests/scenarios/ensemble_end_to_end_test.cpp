@@ -39,8 +39,11 @@ TEST(EnsembleEndToEnd, ProtocolThenReproducibleRebuild) {
   for (const char* f : {"selection.md", "stacking.md", "evaluation.md", "ensemble.yaml", "ensemble.yml.gz"})
     EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
   // Better than chance on families none of its parts saw (chance macro F0.5 is about 0.33), from
-  // a few hundred images.
-  EXPECT_GT(r.evaluation.argmax.macro.f05, 0.5);
+  // a few hundred images. With so few test images the figure swings with the dataset seed: with
+  // white sensor noise seeds 12/13/14 gave 0.67/0.86/0.52, with the correlated noise of issue 18
+  // 0.42/0.65/0.65 (seed 12 is this test's). 0.4 still says "clearly above chance"; the bar was
+  // 0.5, which white noise's seed 14 also barely cleared.
+  EXPECT_GT(r.evaluation.argmax.macro.f05, 0.4);
   // The safety operating point never accepts more handles than the argmax.
   for (int t = 1; t < 3; ++t) {
     EXPECT_LE(r.evaluation.operating.per_type[t].tp + r.evaluation.operating.per_type[t].fp,

@@ -39,8 +39,11 @@ nlohmann::json shard_header(const SuiteSpec& suite, const RunOptions& o, std::si
 void write_triage(const fs::path& dir, const sim::Frame& frame, const Eigen::Isometry3d& X_BC_nominal,
                   const perception::Detection& det,
                   const std::vector<ensemble::Decision>& decisions, const ViewResult& r, const std::string& command,
-                  const std::string& scene_yaml) {
-  sim::write_frame(dir, frame);
+                  const std::string& scene_yaml, bool with_frame) {
+  // A false positive's folder holds the whole frame (cloud, depth, labels, truth); a miss's only
+  // what a person looks at first — overlay, shadow images, candidates — and the command that
+  // renders the rest: a suite misses far more often than it errs, and frames are 5 MB each.
+  if (with_frame) sim::write_frame(dir, frame);
   std::vector<perception::CandidateMark> marks;
   nlohmann::json cls = nlohmann::json::array();
   for (std::size_t i = 0; i < decisions.size(); ++i) {
@@ -177,10 +180,10 @@ ShardOutput run_suite(const SuiteSpec& suite, const ensemble::StackedEnsemble& m
       r.tilt_deg = frame.joints.head_2 * 180.0 / M_PI;
       if (sc.head.mode == HeadSpec::Mode::kDoorPrior) r.pan_deg = prior_pan_deg, r.tilt_deg = prior_tilt_deg;
       r.sensor_seed = vs.sensor_seed;
-      if (r.fp > 0 && o.triage) {
+      if ((r.fp > 0 || r.misses > 0) && o.triage) {
         r.triage = fmt::format("triage/{}_v{:06d}", sc.name, vs.index);
         write_triage(out / r.triage, frame, X_BC_nominal, det, decisions, r,
-                     reproduce_command(suite, sc, r, o.model, r.triage), sc.scene_yaml);
+                     reproduce_command(suite, sc, r, o.model, r.triage), sc.scene_yaml, r.fp > 0);
       }
       write_text_atomically(record(vs.index), r.to_json().dump() + "\n");
       done_views[i] = std::move(r);

@@ -56,6 +56,16 @@ TEST(SuiteRun, ShardsMergeToTheSingleRunByteForByte) {
   write_reports(report, suite, single, dir / "single");
   EXPECT_EQ(report.total.views, 10);
   EXPECT_GT(report.total.handles, 0);
+  // Every view with a false positive or a miss has a triage folder: the whole frame for a false
+  // positive, the overlay and the reproduce command for a miss.
+  for (const auto& v : single) {
+    const bool worth_a_look = v.fp > 0 || v.misses > 0;
+    EXPECT_EQ(!v.triage.empty(), worth_a_look) << v.view;
+    if (!worth_a_look) continue;
+    EXPECT_TRUE(fs::exists(dir / "single" / v.triage / "overlay.png")) << v.triage;
+    EXPECT_TRUE(fs::exists(dir / "single" / v.triage / "reproduce.txt")) << v.triage;
+    EXPECT_EQ(fs::exists(dir / "single" / v.triage / "cloud.pcd"), v.fp > 0) << v.triage;
+  }
 
   // Three shards into three folders (as three machines would), then merged.
   for (int i = 0; i < 3; ++i) run_into(suite, e, dir / ("shard" + std::to_string(i)), 1, i, 3);

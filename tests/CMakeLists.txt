@@ -35,7 +35,7 @@ doorsim_test(sensor_check_test SOURCES sim/sensor_check_test.cpp LIBS doorsim::s
 # The detector over the approach envelope on rendered catalog scenes (~250 views: not `quick`).
 doorsim_test(detector_accuracy_test SOURCES integration/detector_accuracy_test.cpp
   LIBS doorsim::scenarios LABELS integration)
-doorsim_test(perception_test SOURCES perception/detector_stages_test.cpp perception/cloud_io_test.cpp perception/handle_geometry_test.cpp
+doorsim_test(perception_test SOURCES perception/detector_stages_test.cpp perception/cloud_io_test.cpp perception/depth_image_io_test.cpp perception/handle_geometry_test.cpp
   LIBS doorsim::perception LABELS quick)
 doorsim_test(ensemble_test SOURCES ensemble/features_test.cpp ensemble/classifier_test.cpp ensemble/model_file_test.cpp
   ensemble/selection_stats_test.cpp ensemble/stacked_ensemble_test.cpp ensemble/svm_search_test.cpp

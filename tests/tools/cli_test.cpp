@@ -15,6 +15,7 @@
 #include <sstream>
 #include <opencv2/imgcodecs.hpp>
 #include <sys/wait.h>
+#include <Eigen/Geometry>
 
 namespace fs = std::filesystem;
 
@@ -416,4 +417,108 @@ TEST(Cli, ScenesGenerateWritesLoadableSpecsAndRefusesBadConfigs) {
   const Result unfit = run("scenes generate --config " + (out / "unfit.yaml").string() + " --seed 1 --out " + out.string());
   EXPECT_EQ(unfit.status, 2) << unfit.out;
   EXPECT_NE(unfit.out.find("cannot fit"), std::string::npos) << unfit.out;
+}
+
+namespace {
+
+// REEM's joints of a rendered frame (truth.json, rad) as `detect --joints` takes them (deg).
+std::string joints_deg(const nlohmann::json& truth) {
+  const auto& j = truth["joints_rad"];
+  std::string s;
+  for (const char* k : {"torso_1_joint", "torso_2_joint", "head_1_joint", "head_2_joint"}) {
+    s += (s.empty() ? "" : " ") + std::to_string(j[k].get<double>() * 180.0 / M_PI);
+  }
+  return s;
+}
+
+nlohmann::json read_json(const fs::path& f) {
+  std::ifstream in(f);
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEST(Cli, DetectOnADepthPngOfARenderedFrame) {
+  const fs::path frame = temp_dir("depth_frame");
+  const fs::path out = temp_dir("depth_detect");
+  ASSERT_EQ(run("render --scene oak_lever_matte --approach \"1.0 0 0\" --out " + frame.string()).status, 0);
+  const nlohmann::json truth = read_json(frame / "truth.json");
+  const nlohmann::json cam = truth["camera"];
+  // The frame's camera as a ROS camera_info YAML.
+  const fs::path info = frame / "camera_info.yaml";
+  std::ofstream(info) << "image_width: " << cam["width"] << "\nimage_height: " << cam["height"]
+                      << "\ncamera_matrix:\n  rows: 3\n  cols: 3\n  data: [" << cam["fx"] << ", 0, " << cam["cx"]
+                      << ", 0, " << cam["fy"] << ", " << cam["cy"] << ", 0, 0, 1]\n";
+  const std::string depth = (frame / "depth.png").string();
+  const Result r = run("detect --depth " + depth + " --rgb " + (frame / "rgb.png").string() + " --intrinsics " +
+                       info.string() + " --joints \"" + joints_deg(truth) + "\" --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const nlohmann::json j = read_json(out / "candidates.json");
+  ASSERT_FALSE(j["candidates"].empty()) << r.out;
+  // A candidate at the lever's grasp point (in B through the frame's camera pose).
+  const auto& q = truth["X_BC"]["quaternion_xyzw"];
+  const auto& t = truth["X_BC"]["translation"];
+  const auto& c_G = truth["handles"][0]["p_CG"];
+  const Eigen::Vector3d p_BG = Eigen::Quaterniond(q[3], q[0], q[1], q[2]) * Eigen::Vector3d(c_G[0], c_G[1], c_G[2]) +
+                               Eigen::Vector3d(t[0], t[1], t[2]);
+  double best = 1e9;
+  for (const auto& c : j["candidates"]) {
+    best = std::min(best, (Eigen::Vector3d(c["p_BG"][0], c["p_BG"][1], c["p_BG"][2]) - p_BG).norm());
+  }
+  EXPECT_LT(best, 0.05) << r.out;
+  EXPECT_TRUE(fs::exists(out / "overlay.png"));
+  // Four numbers work too.
+  const std::string k4 = "\"" + cam["fx"].dump() + " " + cam["fy"].dump() + " " + cam["cx"].dump() + " " + cam["cy"].dump() + "\"";
+  EXPECT_EQ(run("detect --depth " + depth + " --intrinsics " + k4 + " --joints \"" + joints_deg(truth) + "\" --out " +
+                (out / "k4").string()).status, 0);
+  // Bad input: one line, exit 2, naming what is wrong.
+  const fs::path rgb_as_depth = frame / "rgb.png";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"detect --depth " + rgb_as_depth.string() + " --intrinsics " + k4 + " --auto-level --out " + out.string(), "rgb.png"},
+      {"detect --depth " + depth + " --intrinsics \"570 570 900 240\" --auto-level --out " + out.string(), "cx = 900"},
+      {"detect --depth " + depth + " --intrinsics \"0 570 320 240\" --auto-level --out " + out.string(), "fx"},
+      {"detect --depth " + depth + " --intrinsics " + k4 + " --depth-scale 0 --auto-level --out " + out.string(), "--depth-scale"},
+      {"detect --depth " + depth + " --auto-level --out " + out.string(), "--intrinsics"},
+      {"detect --depth " + depth + " --intrinsics " + k4 + " --out " + out.string(), "--auto-level"},
+  };
+  for (const auto& [args, needle] : cases) {
+    const Result bad = run(args);
+    EXPECT_EQ(bad.status, 2) << args << "\n" << bad.out;
+    EXPECT_EQ(line_count(bad.out), 1) << args << "\n" << bad.out;
+    EXPECT_NE(bad.out.find(needle), std::string::npos) << args << "\n" << bad.out;
+  }
+  fs::remove_all(frame);
+  fs::remove_all(out);
+}
+
+TEST(Cli, DetectOnAFolderOfFramesWritesOneFolderEachAndASummary) {
+  const fs::path frames = temp_dir("frames_in");
+  const fs::path out = temp_dir("frames_out");
+  // Two frames from one camera pose (the same head joints), two approaches.
+  ASSERT_EQ(run("render --scene oak_lever_matte --approach \"1.0 0 0\" --head \"-15 10\" --out " + (frames / "a_near").string()).status, 0);
+  ASSERT_EQ(run("render --scene oak_lever_matte --approach \"1.3 0 0\" --head \"-15 10\" --out " + (frames / "b_far").string()).status, 0);
+  const nlohmann::json cam = read_json(frames / "a_near" / "truth.json")["camera"];
+  const std::string k4 = "\"" + cam["fx"].dump() + " " + cam["fy"].dump() + " " + cam["cx"].dump() + " " + cam["cy"].dump() + "\"";
+  const Result r = run("detect --frames " + frames.string() + " --intrinsics " + k4 + " --joints \"0 0 -15 10\" --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* f : {"a_near", "b_far"}) EXPECT_TRUE(fs::exists(out / f / "candidates.json")) << f;
+  std::ifstream in(out / "summary.csv");
+  std::string header, l1, l2, extra;
+  std::getline(in, header);
+  std::getline(in, l1);
+  std::getline(in, l2);
+  EXPECT_FALSE(static_cast<bool>(std::getline(in, extra)));
+  EXPECT_EQ(header, "frame,candidates,accepted,notes");
+  EXPECT_EQ(l1.rfind("a_near,", 0), 0u) << l1;
+  EXPECT_EQ(l2.rfind("b_far,", 0), 0u) << l2;
+  EXPECT_GT(std::stoi(l1.substr(7)), 0) << l1;
+  // A frame that cannot be read is a row with its error, and the run exits 2.
+  std::ofstream(frames / "c_broken.png") << "not a png";
+  const Result bad = run("detect --frames " + frames.string() + " --intrinsics " + k4 + " --joints \"0 0 -15 10\" --out " + out.string());
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  std::ifstream in2(out / "summary.csv");
+  const std::string all((std::istreambuf_iterator<char>(in2)), std::istreambuf_iterator<char>());
+  EXPECT_NE(all.find("c_broken,,,error: "), std::string::npos) << all;
+  fs::remove_all(frames);
+  fs::remove_all(out);
 }

@@ -3,13 +3,18 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <optional>
 
 #include "cli_values.h"
 #include "commands.h"
 #include "doorsim/core/input_error.h"
 #include "doorsim/perception/cloud_io.h"
+#include "doorsim/perception/depth_image_io.h"
+#include "doorsim/core/atomic_write.h"
 #include "doorsim/perception/detection_io.h"
 #include "doorsim/scenes/catalog.h"
 #include "doorsim/sim/frame_io.h"
@@ -23,6 +28,8 @@ namespace doorsim::tools {
 namespace {
 
 struct DetectArgs {
+  std::string depth, intrinsics, rgb, frames;
+  double depth_scale = 0.001;
   std::string cloud, joints, camera_pose, scene, approach, base, head, sensor = "xtion", params, band, out, extrinsics_error;
   std::string model;
   bool auto_level = false, look_at_door = false, extra_images = false;
@@ -96,6 +103,89 @@ void print_detection(const perception::Detection& det, const Eigen::Isometry3d* 
   }
 }
 
+struct FrameRow {
+  int candidates = 0;
+  std::optional<int> accepted;
+  std::vector<std::string> notes;
+};
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+// --frames DIR: every frame through the depth-image path, one output folder each, summary.csv.
+// A frame that cannot be read (or levelled) is a row with its error; the run then exits 2.
+template <typename DetectOne>
+int detect_frames(const DetectArgs& a, const std::optional<robot_model::CameraIntrinsics>& K_given,
+                  const DetectOne& detect_one) {
+  namespace fs = std::filesystem;
+  const fs::path dir = a.frames;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw InputError(a.frames, "--frames", "", "no such folder");
+  struct Item {
+    std::string name;
+    fs::path depth, rgb, camera_info;
+  };
+  std::vector<Item> items;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.is_directory() && fs::is_regular_file(e.path() / "depth.png")) {
+      Item it{e.path().filename().string(), e.path() / "depth.png", {}, {}};
+      if (fs::is_regular_file(e.path() / "rgb.png")) it.rgb = e.path() / "rgb.png";
+      if (fs::is_regular_file(e.path() / "camera_info.yaml")) it.camera_info = e.path() / "camera_info.yaml";
+      items.push_back(it);
+    } else if (e.is_regular_file() && e.path().extension() == ".png") {
+      items.push_back({e.path().stem().string(), e.path(), {}, {}});
+    }
+  }
+  std::sort(items.begin(), items.end(), [](const Item& x, const Item& y) { return x.name < y.name; });
+  if (items.empty()) throw InputError(a.frames, "--frames", "", "no DIR/*/depth.png frame folders and no DIR/*.png depth images");
+  const fs::path out = a.out;
+  fs::create_directories(out);
+  std::ostringstream csv;
+  csv << "frame,candidates,accepted,notes\n";
+  int failed = 0;
+  std::string first_error;
+  for (const auto& it : items) {
+    std::string cells;
+    try {
+      robot_model::CameraIntrinsics K;
+      std::string source = "--intrinsics";
+      if (K_given) {
+        K = *K_given;
+      } else if (!it.camera_info.empty()) {
+        K = perception::parse_intrinsics(it.camera_info.string());
+        source = it.camera_info.string();
+      } else {
+        throw InputError(it.depth.string(), "--intrinsics", "", "no --intrinsics and no camera_info.yaml beside the frame");
+      }
+      robot_model::CameraIntrinsics used;
+      const auto loaded = perception::load_depth_image(
+          it.depth, K, a.depth_scale, it.rgb.empty() ? std::nullopt : std::optional<fs::path>(it.rgb), source, &used);
+      const FrameRow row = detect_one(loaded, it.depth.string(), used, out / it.name);
+      std::string notes;
+      for (const auto& n : row.notes) notes += (notes.empty() ? "" : "; ") + n;
+      cells = fmt::format("{},{},{}", row.candidates, row.accepted ? std::to_string(*row.accepted) : "", csv_field(notes));
+    } catch (const InputError& e) {
+      ++failed;
+      if (first_error.empty()) first_error = e.what();
+      std::cout << fmt::format("  frame {}: {}\n", it.name, e.what());
+      cells = ",," + csv_field(std::string("error: ") + e.what());
+    }
+    csv << csv_field(it.name) << "," << cells << "\n";
+  }
+  write_text_atomically(out / "summary.csv", csv.str());
+  std::cout << fmt::format("{} frame(s) from {} into {}/ ({} failed), summary in {}\n", items.size(), a.frames,
+                           a.out, failed, (out / "summary.csv").string());
+  if (failed > 0) {
+    throw InputError(a.frames, "--frames", "", fmt::format("{} of {} frame(s) failed, first: {} (see summary.csv)",
+                                                            failed, items.size(), first_error));
+  }
+  return 0;
+}
+
 }  // namespace
 
 void add_detect_command(CLI::App& app, Runner& run) {
@@ -105,16 +195,28 @@ void add_detect_command(CLI::App& app, Runner& run) {
                 "candidates.json, overlay.png, shadow_NN.png");
   auto* cloud = cmd->add_option("--cloud", a->cloud, "Organized or unorganized PCD file, points in the camera frame");
   auto* scene = cmd->add_option("--scene", a->scene, "Catalog scene or scene spec YAML to render and detect in");
-  cloud->excludes(scene);
-  scene->excludes(cloud);
+  auto* depth = cmd->add_option("--depth", a->depth,
+                                "16-bit depth PNG (0 = no return; metres = value x --depth-scale), with --intrinsics");
+  auto* frames = cmd->add_option("--frames", a->frames,
+                                 "Folder of frames: DIR/*/depth.png (as `render` writes them; rgb.png and "
+                                 "camera_info.yaml beside it are used) or DIR/*.png; one output folder per frame "
+                                 "and --out/summary.csv");
+  cmd->add_option("--intrinsics", a->intrinsics,
+                  "With --depth/--frames: \"fx fy cx cy\" (px) or a ROS camera_info YAML (image_width, "
+                  "image_height, camera_matrix.data or K)");
+  cmd->add_option("--rgb", a->rgb, "With --depth: colour image of the same size (for the overlay)");
+  cmd->add_option("--depth-scale", a->depth_scale, "With --depth/--frames: metres per depth unit")->capture_default_str();
+  cloud->excludes(scene)->excludes(depth)->excludes(frames);
+  scene->excludes(cloud)->excludes(depth)->excludes(frames);
+  depth->excludes(frames);
   auto* joints = cmd->add_option("--joints", a->joints,
-                                 "With --cloud: REEM joints \"torso_1 torso_2 head_1 head_2\" in deg (camera pose "
+                                 "With --cloud/--depth/--frames: REEM joints \"torso_1 torso_2 head_1 head_2\" in deg (camera pose "
                                  "through robot_model)");
   auto* pose = cmd->add_option("--camera-pose", a->camera_pose,
-                               "With --cloud: camera in the base frame \"x y z roll pitch yaw\" (m, deg; body axes "
+                               "With --cloud/--depth/--frames: camera in the base frame \"x y z roll pitch yaw\" (m, deg; body axes "
                                "x forward, y left, z up)");
   auto* level = cmd->add_flag("--auto-level", a->auto_level,
-                              "With --cloud: estimate the camera height and tilt from the floor in the cloud");
+                              "With --cloud/--depth/--frames: estimate the camera height and tilt from the floor in the cloud");
   joints->excludes(pose)->excludes(level);
   pose->excludes(level);
   auto* approach = cmd->add_option("--approach", a->approach, "With --scene: \"distance_m lateral_m yaw_deg\"");
@@ -138,8 +240,9 @@ void add_detect_command(CLI::App& app, Runner& run) {
   cmd->add_option("--out", a->out, "Output folder")->required();
   cmd->callback([&run, a] {
     run = [a] {
-      if (a->cloud.empty() && a->scene.empty()) {
-        throw InputError("command line", "--cloud/--scene", "", "give a cloud to read or a scene to render");
+      if (a->cloud.empty() && a->scene.empty() && a->depth.empty() && a->frames.empty()) {
+        throw InputError("command line", "--cloud/--depth/--frames/--scene", "",
+                         "give a cloud or depth image(s) to read or a scene to render");
       }
       perception::DetectorParams params;
       if (!a->params.empty()) params = perception::load_detector_params(a->params);
@@ -160,40 +263,73 @@ void add_detect_command(CLI::App& app, Runner& run) {
         return classify(*model, det, params);
       };
 
-      if (!a->cloud.empty()) {
+      const bool real = !a->cloud.empty() || !a->depth.empty() || !a->frames.empty();
+      if (real) {
         if (!a->approach.empty() || !a->base.empty() || !a->head.empty() || a->look_at_door || !a->extrinsics_error.empty()) {
           throw InputError("command line", "--approach/--base/--head/--extrinsics-error", "", "only with --scene");
         }
-        const perception::LoadedCloud loaded = perception::load_pcd(a->cloud);
-        Eigen::Isometry3d X_BC;
-        if (!a->joints.empty()) {
-          const auto q = parse_numbers("--joints", a->joints, 4);
-          robot_model::JointValues jv{q[0] * M_PI / 180, q[1] * M_PI / 180, q[2] * M_PI / 180, q[3] * M_PI / 180};
-          X_BC = robot_model::ReemModel::load_default().X_BC(jv);
-        } else if (!a->camera_pose.empty()) {
-          X_BC = parse_camera_pose(a->camera_pose);
-        } else if (a->auto_level) {
-          X_BC = perception::auto_level(*loaded.cloud_C, a->cloud);
-        } else {
+        if (a->joints.empty() && a->camera_pose.empty() && !a->auto_level) {
           throw InputError("command line", "--joints/--camera-pose/--auto-level", "",
                            "a cloud needs its camera pose: give one of them");
         }
-        const perception::Detection det = detector.detect(*loaded.cloud_C, X_BC);
-        const auto cls = classified(det);
-        nlohmann::json extra = {{"source", a->cloud}};
-        if (cls) extra["classification"] = cls->json, extra["model"] = a->model;
-        perception::write_detection(a->out, *loaded.cloud_C, det, X_BC, loaded.has_colour, extra,
-                                    cls ? &cls->marks : nullptr);
-        std::cout << fmt::format("detected in {} ({}x{}, {}) into {}/\n", a->cloud, loaded.cloud_C->width,
-                                 loaded.cloud_C->height, loaded.organized ? "organized" : "unorganized", a->out);
-        const Eigen::Vector3d p = X_BC.translation();
-        std::cout << fmt::format("  camera in B at ({:.3f}, {:.3f}, {:.3f}) m\n", p.x(), p.y(), p.z());
-        print_detection(det, nullptr, cls ? &*cls : nullptr);
-        return 0;
+        if (a->cloud.empty() && a->intrinsics.empty() && a->frames.empty()) {
+          throw InputError("command line", "--intrinsics", "", "a depth image needs its intrinsics (\"fx fy cx cy\" or a camera_info YAML)");
+        }
+        if (!a->cloud.empty() && (!a->intrinsics.empty() || !a->rgb.empty())) {
+          throw InputError("command line", "--intrinsics/--rgb", "", "only with --depth or --frames");
+        }
+        // The camera pose, from the joints or the pose given, else from the floor.
+        std::optional<Eigen::Isometry3d> X_BC_given;
+        if (!a->joints.empty()) {
+          const auto q = parse_numbers("--joints", a->joints, 4);
+          robot_model::JointValues jv{q[0] * M_PI / 180, q[1] * M_PI / 180, q[2] * M_PI / 180, q[3] * M_PI / 180};
+          X_BC_given = robot_model::ReemModel::load_default().X_BC(jv);
+        } else if (!a->camera_pose.empty()) {
+          X_BC_given = parse_camera_pose(a->camera_pose);
+        }
+        std::optional<robot_model::CameraIntrinsics> K_given;
+        if (!a->intrinsics.empty()) K_given = perception::parse_intrinsics(a->intrinsics);
+        const auto detect_one = [&](const perception::LoadedCloud& loaded, const std::string& source,
+                                    const std::optional<robot_model::CameraIntrinsics>& K,
+                                    const std::filesystem::path& out) -> FrameRow {
+          const Eigen::Isometry3d X_BC = X_BC_given ? *X_BC_given : perception::auto_level(*loaded.cloud_C, source);
+          const perception::Detection det = detector.detect(*loaded.cloud_C, X_BC, K);
+          const auto cls = classified(det);
+          nlohmann::json extra = {{"source", source}};
+          if (cls) extra["classification"] = cls->json, extra["model"] = a->model;
+          perception::write_detection(out, *loaded.cloud_C, det, X_BC, loaded.has_colour, extra,
+                                      cls ? &cls->marks : nullptr);
+          std::cout << fmt::format("detected in {} ({}x{}, {}) into {}/\n", source, loaded.cloud_C->width,
+                                   loaded.cloud_C->height, loaded.organized ? "organized" : "unorganized", out.string());
+          const Eigen::Vector3d p = X_BC.translation();
+          std::cout << fmt::format("  camera in B at ({:.3f}, {:.3f}, {:.3f}) m\n", p.x(), p.y(), p.z());
+          print_detection(det, nullptr, cls ? &*cls : nullptr);
+          FrameRow row;
+          row.candidates = static_cast<int>(det.candidates.size());
+          if (cls) {
+            row.accepted = static_cast<int>(std::count_if(cls->decisions.begin(), cls->decisions.end(),
+                                                          [](const ensemble::Decision& d) { return d.is_handle(); }));
+          }
+          row.notes = det.notes;
+          return row;
+        };
+        if (!a->cloud.empty()) {
+          detect_one(perception::load_pcd(a->cloud), a->cloud, std::nullopt, a->out);
+          return 0;
+        }
+        if (!a->depth.empty()) {
+          robot_model::CameraIntrinsics K;
+          const auto loaded = perception::load_depth_image(
+              a->depth, *K_given, a->depth_scale,
+              a->rgb.empty() ? std::nullopt : std::optional<std::filesystem::path>(a->rgb), a->intrinsics, &K);
+          detect_one(loaded, a->depth, K, a->out);
+          return 0;
+        }
+        return detect_frames(*a, K_given, detect_one);
       }
 
       if (!a->joints.empty() || !a->camera_pose.empty() || a->auto_level) {
-        throw InputError("command line", "--joints/--camera-pose/--auto-level", "", "only with --cloud");
+        throw InputError("command line", "--joints/--camera-pose/--auto-level", "", "only with --cloud, --depth or --frames");
       }
       const scenes::SceneSpec spec = scenes::resolve_scene(a->scene);
       const sim::SensorProfile sensor = sim::load_sensor_profile(a->sensor);

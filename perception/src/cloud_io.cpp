@@ -8,7 +8,11 @@
 #include <pcl/sample_consensus/model_types.h>
 #include <pcl/segmentation/sac_segmentation.h>
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <mutex>
 
 #include "doorsim/core/input_error.h"
@@ -66,56 +70,120 @@ LoadedCloud load_pcd(const std::filesystem::path& file) {
   return out;
 }
 
+namespace {
+
+struct FoundPlane {
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();  ///< unit normal in C, towards the camera
+  double d = 0.0;                               ///< n·p + d = 0: the camera's distance to the plane
+  std::size_t inliers = 0;
+  pcl::PointIndices indices;
+};
+
+// One RANSAC plane; with `axis` only planes whose normal is within `eps_rad` of it.
+std::optional<FoundPlane> ransac_plane(const std::shared_ptr<CloudB>& pts, const Eigen::Vector3d* axis, double eps_rad) {
+  if (pts->size() < 3) return std::nullopt;
+  pcl::SACSegmentation<PointB> seg(false);
+  seg.setModelType(axis ? pcl::SACMODEL_PERPENDICULAR_PLANE : pcl::SACMODEL_PLANE);
+  if (axis) {
+    seg.setAxis(axis->cast<float>());
+    seg.setEpsAngle(eps_rad);
+  }
+  seg.setMethodType(pcl::SAC_RANSAC);
+  seg.setDistanceThreshold(0.02);
+  seg.setMaxIterations(1000);
+  seg.setOptimizeCoefficients(true);
+  seg.setInputCloud(pts);
+  FoundPlane f;
+  pcl::ModelCoefficients c;
+  seg.segment(f.indices, c);
+  if (f.indices.indices.size() < 3 || c.values.size() != 4) return std::nullopt;
+  f.n = Eigen::Vector3d(c.values[0], c.values[1], c.values[2]);
+  const double norm = f.n.norm();
+  if (!(norm > 0)) return std::nullopt;
+  f.n /= norm;
+  f.d = c.values[3] / norm;
+  if (f.d < 0) {  // normal towards the camera (the origin of C)
+    f.n = -f.n;
+    f.d = -f.d;
+  }
+  f.inliers = f.indices.indices.size();
+  return f;
+}
+
+std::shared_ptr<CloudB> without(const std::shared_ptr<CloudB>& pts, const pcl::PointIndices& inliers) {
+  pcl::ExtractIndices<PointB> extract;
+  extract.setInputCloud(pts);
+  extract.setIndices(std::make_shared<pcl::PointIndices>(inliers));
+  extract.setNegative(true);
+  auto rest = std::make_shared<CloudB>();
+  extract.filter(*rest);
+  return rest;
+}
+
+}  // namespace
+
 Eigen::Isometry3d auto_level(const CloudC& cloud_C, const std::string& source) {
-  // Work on a thinned copy: the floor is large.
+  // RANSAC that finds no plane of the asked orientation says so on stderr; we say it once, ourselves.
+  static std::mutex console_mutex;
+  std::lock_guard<std::mutex> lock(console_mutex);
+  const auto old_level = pcl::console::getVerbosityLevel();
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  struct Restore {
+    pcl::console::VERBOSITY_LEVEL level;
+    ~Restore() { pcl::console::setVerbosityLevel(level); }
+  } restore{old_level};
+  // A pixel-uniform sample (no voxel grid), so an inlier share is a share of the image's valid
+  // pixels: a floor in 3% of them is 3% of the sample, however far and slanted it is.
+  std::size_t valid = 0;
+  for (const auto& p : cloud_C) valid += std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+  const std::size_t step = std::max<std::size_t>(1, valid / 20000);
   auto pts = std::make_shared<CloudB>();
-  for (std::size_t i = 0; i < cloud_C.size(); i += 4) {
-    const auto& p = cloud_C[i];
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) pts->push_back(PointB(p.x, p.y, p.z));
+  std::size_t k = 0;
+  for (const auto& p : cloud_C) {
+    if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))) continue;
+    if (k++ % step == 0) pts->push_back(PointB(p.x, p.y, p.z));
   }
-  if (pts->size() < 500) throw InputError(source, "--auto-level", "", "too few points to find the floor");
-  pts = voxel_downsample(*pts, 0.02);
-  Eigen::Vector3d best_n = Eigen::Vector3d::Zero();
-  double best_d = 0.0;
-  bool found = false;
-  const Eigen::Vector3d up_C(0, -1, 0);  // the camera is roughly upright
-  for (int attempt = 0; attempt < 4 && pts->size() > 300; ++attempt) {
-    pcl::SACSegmentation<PointB> seg(false);
-    seg.setModelType(pcl::SACMODEL_PLANE);
-    seg.setMethodType(pcl::SAC_RANSAC);
-    seg.setDistanceThreshold(0.02);
-    seg.setMaxIterations(500);
-    seg.setOptimizeCoefficients(true);
-    seg.setInputCloud(pts);
-    pcl::PointIndices inliers;
-    pcl::ModelCoefficients c;
-    seg.segment(inliers, c);
-    if (inliers.indices.size() < 300 || c.values.size() != 4) break;
-    Eigen::Vector3d n(c.values[0], c.values[1], c.values[2]);
-    double d = c.values[3];
-    const double norm = n.norm();
-    n /= norm;
-    d /= norm;
-    if (d < 0) {  // normal towards the camera (the origin of C)
-      n = -n;
-      d = -d;
-    }
-    // The floor: faces the camera from below.
-    if (n.dot(up_C) > std::cos(70.0 * M_PI / 180.0)) {
-      best_n = n;
-      best_d = d;
-      found = true;
-      break;
-    }
-    pcl::ExtractIndices<PointB> extract;
-    extract.setInputCloud(pts);
-    extract.setIndices(std::make_shared<pcl::PointIndices>(inliers));
-    extract.setNegative(true);
-    auto rest = std::make_shared<CloudB>();
-    extract.filter(*rest);
-    pts = rest;
+  if (pts->size() < 200) {
+    throw InputError(source, "--auto-level", std::to_string(valid) + " valid points", "too few points to find the floor");
   }
-  if (!found) throw InputError(source, "--auto-level", "", "no floor plane facing the camera in the cloud");
+  const std::size_t total = pts->size();
+  const std::size_t min_inliers = std::max<std::size_t>(30, static_cast<std::size_t>(std::ceil(0.03 * total)));
+  // The floor faces the camera from below: its normal within 50 deg of C's -y (the camera looks
+  // down or up by up to 45 deg). Up to three such planes (a table top, a step, the floor).
+  const Eigen::Vector3d up_C(0, -1, 0);
+  constexpr double kEps = 50.0 * M_PI / 180.0;
+  std::vector<FoundPlane> candidates;
+  auto rest = pts;
+  for (int attempt = 0; attempt < 3 && rest->size() >= min_inliers; ++attempt) {
+    const auto f = ransac_plane(rest, &up_C, kEps);
+    if (!f || f->inliers < min_inliers) break;
+    // The sample consensus model allows eps both ways; keep planes facing the camera from below.
+    if (f->n.dot(up_C) >= std::cos(kEps)) candidates.push_back(*f);
+    rest = without(rest, f->indices);
+  }
+  if (candidates.empty()) {
+    // Say what was seen: the largest plane of any orientation.
+    const auto big = ransac_plane(pts, nullptr, 0.0);
+    if (!big) {
+      throw InputError(source, "--auto-level", "", fmt::format("no floor: no plane at all among {} points", total));
+    }
+    const auto r3 = [](double x) { return std::round(x * 1000.0) / 1000.0 + 0.0; };  // no "-0.000"
+    const double tilt = std::acos(std::clamp(big->n.dot(up_C), -1.0, 1.0)) * 180.0 / M_PI;
+    throw InputError(source, "--auto-level", "",
+                     fmt::format("no floor (a plane facing the camera from below, its normal within 50 deg of C's -y, "
+                                 "in at least 3% of the valid points); largest plane found: normal ({:.3f}, {:.3f}, "
+                                 "{:.3f}) in C ({:.0f} deg from -y), {:.2f} m from the camera, {} of {} sampled points "
+                                 "({:.1f}%)",
+                                 r3(big->n.x()), r3(big->n.y()), r3(big->n.z()), tilt, big->d, big->inliers, total,
+                                 100.0 * big->inliers / total));
+  }
+  // The largest; but a parallel plane farther away (the floor below a table top) is the floor.
+  FoundPlane best = candidates.front();
+  for (const auto& c : candidates) {
+    if (c.n.dot(best.n) > std::cos(10.0 * M_PI / 180.0) && c.d > best.d + 0.1) best = c;
+  }
+  const Eigen::Vector3d best_n = best.n;
+  const double best_d = best.d;
   // B in C: z up (the floor normal), x the viewing direction along the floor.
   const Eigen::Vector3d z_B = best_n;
   Eigen::Vector3d x_B = Eigen::Vector3d::UnitZ() - z_B.dot(Eigen::Vector3d::UnitZ()) * z_B;

@@ -96,5 +96,94 @@ TEST(RealKinect, FloorLaptopBoxHasNoHandle) {
   EXPECT_NEAR(k->fx, 525.0, 40.0);
 }
 
+// A synthetic organized 640x480 view: the camera `height_m` above a floor, pitched down by
+// `pitch_deg` (negative: up), a wall facing it `wall_m` ahead (horizontal distance); each pixel
+// sees the nearer of the two, with +-1 mm of deterministic noise. `with_floor` false: the wall only.
+struct LevelScene {
+  double height_m = 1.5, pitch_deg = 40.0, wall_m = 1.0;
+  bool with_floor = true;
+  Eigen::Isometry3d X_BC() const {
+    // Optical axes in B for a camera looking along +x, pitched down by pitch about B's y.
+    const double p = pitch_deg * M_PI / 180.0;
+    const Eigen::Vector3d z_C(std::cos(p), 0, -std::sin(p)), x_C(0, -1, 0);
+    const Eigen::Vector3d y_C = z_C.cross(x_C);
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() << x_C, y_C, z_C;
+    X.translation() = Eigen::Vector3d(0, 0, height_m);
+    return X;
+  }
+  CloudC cloud(double* floor_share = nullptr) const {
+    const auto k = robot_model::CameraIntrinsics::xtion();
+    const Eigen::Isometry3d X = X_BC();
+    CloudC c(640, 480);
+    c.is_dense = false;
+    std::size_t floor = 0;
+    for (int v = 0; v < 480; ++v) {
+      for (int u = 0; u < 640; ++u) {
+        const Eigen::Vector3d r_B = X.linear() * k.ray(u, v);
+        double t = 1e9;
+        bool on_floor = false;
+        if (with_floor && r_B.z() < -1e-9) t = -height_m / r_B.z(), on_floor = true;
+        if (r_B.x() > 1e-9 && wall_m / r_B.x() < t) t = wall_m / r_B.x(), on_floor = false;
+        auto& p = c.at(u, v);
+        const Eigen::Vector3d p_C = k.ray(u, v) * t;  // ray has z = 1 in C, so t is the depth
+        const double noise = 0.001 * (((u * 7919 + v * 104729) % 201) / 100.0 - 1.0);
+        p.x = p_C.x(), p.y = p_C.y(), p.z = p_C.z() + noise;
+        p.rgba = 0;
+        floor += on_floor;
+      }
+    }
+    if (floor_share) *floor_share = static_cast<double>(floor) / (640.0 * 480.0);
+    return c;
+  }
+};
+
+TEST(AutoLevel, FindsASmallFloorWithTheCameraPitched40Down) {
+  LevelScene s;
+  // Move the wall until the floor shows in about 5% of the pixels (the bottom rows).
+  double share = 0;
+  CloudC cloud;
+  for (s.wall_m = 0.6; s.wall_m < 3.0; s.wall_m += 0.01) {
+    cloud = s.cloud(&share);
+    if (share >= 0.05) break;
+  }
+  ASSERT_GT(share, 0.045);
+  ASSERT_LT(share, 0.07);
+  const Eigen::Isometry3d X_BC = auto_level(cloud, "synthetic");
+  EXPECT_NEAR(X_BC.translation().z(), 1.5, 0.01);
+  // The viewing direction: 40 deg below the horizon, within a degree; the image x axis level.
+  const Eigen::Vector3d z_C = X_BC.linear().col(2);
+  EXPECT_NEAR(std::asin(-z_C.z()) * 180.0 / M_PI, 40.0, 1.0);
+  EXPECT_NEAR(X_BC.linear().col(0).z(), 0.0, std::sin(1.0 * M_PI / 180.0));
+}
+
+// (Looking up: with the Xtion's 45 deg vertical field the floor leaves the image above ~20 deg up.)
+TEST(AutoLevel, ToleratesLookingDownBy45AndLevel) {
+  for (const double pitch : {45.0, 30.0, 20.0, 10.0, 0.0}) {
+    LevelScene s;
+    s.pitch_deg = pitch;
+    s.wall_m = 6.0;
+    const Eigen::Isometry3d X_BC = auto_level(s.cloud(), "synthetic");
+    EXPECT_NEAR(X_BC.translation().z(), 1.5, 0.02) << pitch;
+    EXPECT_NEAR(std::asin(-X_BC.linear().col(2).z()) * 180.0 / M_PI, pitch, 1.0) << pitch;
+  }
+}
+
+TEST(AutoLevel, WithoutAFloorTheErrorNamesTheLargestPlane) {
+  LevelScene s;
+  s.with_floor = false;
+  s.pitch_deg = 0.0;
+  s.wall_m = 2.0;
+  std::string error;
+  try {
+    auto_level(s.cloud(), "synthetic.pcd");
+  } catch (const InputError& e) {
+    error = e.what();
+  }
+  EXPECT_NE(error.find("synthetic.pcd"), std::string::npos) << error;
+  EXPECT_NE(error.find("largest plane found: normal (0.000, 0.000, -1.000) in C"), std::string::npos) << error;
+  EXPECT_NE(error.find("(100.0%)"), std::string::npos) << error;
+}
+
 }  // namespace
 }  // namespace doorsim::perception

@@ -278,6 +278,9 @@ void add_detect_command(CLI::App& app, Runner& run) {
         if (!a->cloud.empty() && (!a->intrinsics.empty() || !a->rgb.empty())) {
           throw InputError("command line", "--intrinsics/--rgb", "", "only with --depth or --frames");
         }
+        if (!a->rgb.empty() && a->depth.empty()) {
+          throw InputError("command line", "--rgb", a->rgb, "only with --depth (--frames takes FRAME/rgb.png)");
+        }
         // The camera pose, from the joints or the pose given, else from the floor.
         std::optional<Eigen::Isometry3d> X_BC_given;
         if (!a->joints.empty()) {

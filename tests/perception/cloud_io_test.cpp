@@ -102,6 +102,7 @@ TEST(RealKinect, FloorLaptopBoxHasNoHandle) {
 struct LevelScene {
   double height_m = 1.5, pitch_deg = 40.0, wall_m = 1.0;
   bool with_floor = true;
+  robot_model::CameraIntrinsics k = robot_model::CameraIntrinsics::xtion();
   Eigen::Isometry3d X_BC() const {
     // Optical axes in B for a camera looking along +x, pitched down by pitch about B's y.
     const double p = pitch_deg * M_PI / 180.0;
@@ -113,7 +114,6 @@ struct LevelScene {
     return X;
   }
   CloudC cloud(double* floor_share = nullptr) const {
-    const auto k = robot_model::CameraIntrinsics::xtion();
     const Eigen::Isometry3d X = X_BC();
     CloudC c(640, 480);
     c.is_dense = false;
@@ -161,6 +161,21 @@ TEST(AutoLevel, FindsASmallFloorWithTheCameraPitched40Down) {
 TEST(AutoLevel, ToleratesLookingDownBy45AndLevel) {
   for (const double pitch : {45.0, 30.0, 20.0, 10.0, 0.0}) {
     LevelScene s;
+    s.pitch_deg = pitch;
+    s.wall_m = 6.0;
+    const Eigen::Isometry3d X_BC = auto_level(s.cloud(), "synthetic");
+    EXPECT_NEAR(X_BC.translation().z(), 1.5, 0.02) << pitch;
+    EXPECT_NEAR(std::asin(-X_BC.linear().col(2).z()) * 180.0 / M_PI, pitch, 1.0) << pitch;
+  }
+}
+
+// Looking up: a wide-angle camera (120 deg across) still sees the floor at the bottom of the image.
+// (At 40-45 deg up a wall facing the camera is as near -y as the floor and can be taken for it:
+// orientation alone cannot tell them apart there.)
+TEST(AutoLevel, ToleratesLookingUpWithAWideCamera) {
+  for (const double pitch : {-15.0, -30.0}) {
+    LevelScene s;
+    s.k = robot_model::CameraIntrinsics::from_hfov(640, 480, 120.0 * M_PI / 180.0);
     s.pitch_deg = pitch;
     s.wall_m = 6.0;
     const Eigen::Isometry3d X_BC = auto_level(s.cloud(), "synthetic");

@@ -19,20 +19,35 @@
 #include "doorsim/perception/stages.h"
 
 namespace doorsim::perception {
+namespace {
+
+// PCL's console verbosity is process-wide: silenced for one call at a time, then restored.
+class QuietPclConsole {
+ public:
+  QuietPclConsole() : lock_(mutex()), level_(pcl::console::getVerbosityLevel()) {
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  }
+  ~QuietPclConsole() { pcl::console::setVerbosityLevel(level_); }
+  QuietPclConsole(const QuietPclConsole&) = delete;
+  QuietPclConsole& operator=(const QuietPclConsole&) = delete;
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
+  pcl::console::VERBOSITY_LEVEL level_;
+};
+
+}  // namespace
 
 LoadedCloud load_pcd(const std::filesystem::path& file) {
   const std::string name = file.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) throw InputError(name, "", "", "no such PCD file");
   // PCL reports problems on stderr itself; we report them once, in our own words.
-  static std::mutex console_mutex;
-  std::lock_guard<std::mutex> lock(console_mutex);
-  const auto old_level = pcl::console::getVerbosityLevel();
-  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-  struct Restore {
-    pcl::console::VERBOSITY_LEVEL level;
-    ~Restore() { pcl::console::setVerbosityLevel(level); }
-  } restore{old_level};
+  const QuietPclConsole quiet;
 
   pcl::PCDReader reader;
   pcl::PCLPointCloud2 header;
@@ -124,14 +139,7 @@ std::shared_ptr<CloudB> without(const std::shared_ptr<CloudB>& pts, const pcl::P
 
 Eigen::Isometry3d auto_level(const CloudC& cloud_C, const std::string& source) {
   // RANSAC that finds no plane of the asked orientation says so on stderr; we say it once, ourselves.
-  static std::mutex console_mutex;
-  std::lock_guard<std::mutex> lock(console_mutex);
-  const auto old_level = pcl::console::getVerbosityLevel();
-  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-  struct Restore {
-    pcl::console::VERBOSITY_LEVEL level;
-    ~Restore() { pcl::console::setVerbosityLevel(level); }
-  } restore{old_level};
+  const QuietPclConsole quiet;
   // A pixel-uniform sample (no voxel grid), so an inlier share is a share of the image's valid
   // pixels: a floor in 3% of them is 3% of the sample, however far and slanted it is.
   std::size_t valid = 0;

@@ -114,10 +114,9 @@ DatasetConfig load_dataset_config(const fs::path& file) {
   }
   c.head_door_prior = root.choice_or("head", "look_at_handle", {"look_at_handle", "door_prior"}) == "door_prior";
   if (root.has("extrinsics_error")) {
-    const YamlNode e = root["extrinsics_error"];
-    e.allow_only({"angle_deg", "offset_m"});
-    c.extrinsics_angle_deg = e.number_or("angle_deg", 0.0, 0.0, 0.5);
-    c.extrinsics_offset_m = e.number_or("offset_m", 0.0, 0.0, 0.5);
+    const ExtrinsicsError e = read_extrinsics_error(root["extrinsics_error"], {0.0, 0.0});
+    c.extrinsics_angle_deg = e.angle_deg;
+    c.extrinsics_offset_m = e.offset_m;
   }
   c.max_type0_per_view = root.integer_or("max_type0_per_view", 0, 0, 1000);
   if (!root.has("splits") && !c.generated_seeds.empty()) return c;

@@ -11,6 +11,7 @@
 #include "doorsim/core/input_error.h"
 #include "doorsim/core/yaml_node.h"
 #include "doorsim/scenarios/provenance.h"
+#include "doorsim/scenarios/view_perturbation.h"
 #include "doorsim/scenes/catalog.h"
 #include "doorsim/scenes/fixture_kinds.h"
 #include "doorsim/scenes/generator.h"
@@ -260,13 +261,7 @@ SuiteSpec load_suite(const fs::path& file) {
     suite.head_prior.along_m = h.number_or("along_m", suite.head_prior.along_m, 0, 0.5);
     suite.head_prior.height_m = h.number_or("height_m", suite.head_prior.height_m, 0, 0.5);
   }
-  if (root.has("extrinsics_error")) {
-    const YamlNode e = root["extrinsics_error"];
-    if (!e.is_map()) e.fail("expected {angle_deg: DEG, offset_m: M}");
-    e.allow_only({"angle_deg", "offset_m"});
-    suite.extrinsics_error.angle_deg = e.number_or("angle_deg", suite.extrinsics_error.angle_deg, 0, 0.5);
-    suite.extrinsics_error.offset_m = e.number_or("offset_m", suite.extrinsics_error.offset_m, 0, 0.5);
-  }
+  if (root.has("extrinsics_error")) suite.extrinsics_error = read_extrinsics_error(root["extrinsics_error"], suite.extrinsics_error);
   Defaults d;
   if (root.has("defaults")) {
     const YamlNode dn = root["defaults"];

@@ -58,4 +58,12 @@ CalibrationError draw_calibration_error(const ExtrinsicsError& error, std::uint6
   return e;
 }
 
+ExtrinsicsError read_extrinsics_error(const YamlNode& e, ExtrinsicsError fallback) {
+  if (!e.is_map()) e.fail("expected {angle_deg: DEG, offset_m: M}");
+  e.allow_only({"angle_deg", "offset_m"});
+  fallback.angle_deg = e.number_or("angle_deg", fallback.angle_deg, 0, 0.5);
+  fallback.offset_m = e.number_or("offset_m", fallback.offset_m, 0, 0.5);
+  return fallback;
+}
+
 }  // namespace doorsim::scenarios

@@ -22,10 +22,8 @@ GenerateSummary write_generated_scenes(const GeneratorConfig& config, std::uint6
     // The handle is the one fixture of a handle kind: its truth is in scene_builder, but the
     // generator draws at most one, so the index reads it from the spec.
     std::string handle = "none", material = "";
-    for (const auto& f : g.spec.fixtures) {
-      const int v = static_cast<int>(find_fixture_kind(f.kind)->cls);
-      if (v >= 10 && v < 20) handle = f.kind, material = to_string(f.material);
-    }
+    for (const auto& f : g.spec.fixtures)
+      if (is_handle_kind(f.kind)) handle = f.kind, material = to_string(f.material);
     ++summary.scenes;
     summary.doors += g.spec.door.present;
     summary.with_handle += handle != "none";

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 
+#include "doorsim/core/yaml_node.h"
 #include "doorsim/scenarios/suite.h"
 #include "doorsim/scenes/scene_truth.h"
 
@@ -28,6 +29,10 @@ struct CalibrationError {
   std::string text() const;
   bool is_zero() const { return !roll_deg && !pitch_deg && !yaw_deg && !x_m && !y_m && !z_m; }
 };
+
+/// `extrinsics_error: {angle_deg, offset_m}` (each 0–0.5; a missing one keeps `fallback`'s), as
+/// suites and dataset configs write it.
+ExtrinsicsError read_extrinsics_error(const YamlNode& node, ExtrinsicsError fallback);
 
 /// Each angle uniform in ±error.angle_deg, each offset uniform in ±error.offset_m, from
 /// std::mt19937_64 seeded by hash_of(seed, 0xca1); all zero when both bounds are 0.

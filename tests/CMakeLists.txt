@@ -19,7 +19,9 @@ doorsim_test(core_test SOURCES core/yaml_node_test.cpp core/atomic_write_test.cp
 doorsim_test(robot_model_test SOURCES robot_model/reem_model_test.cpp robot_model/look_at_test.cpp
   robot_model/camera_intrinsics_test.cpp LIBS doorsim::robot_model LABELS quick)
 doorsim_test(scenes_test SOURCES scenes/scene_spec_test.cpp scenes/fixture_kinds_test.cpp scenes/generator_test.cpp LIBS doorsim::scenes LABELS quick)
-doorsim_test(sim_test SOURCES sim/render_test.cpp sim/sensor_test.cpp LIBS doorsim::sim mujoco::mujoco LABELS quick)
+doorsim_test(sim_test SOURCES sim/render_test.cpp sim/sensor_test.cpp sim/sensor_stages_test.cpp LIBS doorsim::sim mujoco::mujoco opencv_imgproc LABELS quick)
+# sensor_stages_test checks two internal stages of the sensor model against their definitions.
+target_include_directories(sim_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 target_include_directories(sim_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 doorsim_test(cli_test SOURCES tools/cli_test.cpp
   LIBS mujoco::mujoco ${PCL_LIBRARIES} opencv_imgcodecs nlohmann_json::nlohmann_json LABELS cli)

@@ -67,6 +67,7 @@ struct Renderer::Impl {
   double fy = 0.0;
   std::vector<unsigned char> rgb_rows;  // bottom-up, as read
   std::vector<float> depth_rows;
+  int pending_depth_width = 0;  // start_depth's viewport width, until finish_depth reads it
   std::vector<int> segid_to_geom;
   std::vector<bool> glass;  // per geom id: Material::kGlass
 
@@ -237,18 +238,33 @@ RenderImages Renderer::render(const Eigen::Isometry3d& X_WC, bool with_rgb, bool
 }
 
 void Renderer::render_depth(const Eigen::Isometry3d& X_WC, int margin_px, cv::Mat& depth_m, bool see_through_glass) {
+  start_depth(X_WC, margin_px, see_through_glass);
+  finish_depth(depth_m);
+}
+
+void Renderer::start_depth(const Eigen::Isometry3d& X_WC, int margin_px, bool see_through_glass) {
   Impl& s = *impl_;
   if (margin_px < 0 || margin_px > kProjectorMarginPx) throw std::invalid_argument("render_depth: bad margin");
   s.make_current();
-  const int w = s.width + 2 * margin_px;
+  s.pending_depth_width = s.width + 2 * margin_px;
   // MuJoCo widens the frustum to the viewport's aspect ratio, so the focal length stays fy.
-  const mjrRect viewport{0, 0, w, s.height};
+  const mjrRect viewport{0, 0, s.pending_depth_width, s.height};
   s.update_scene(scene_->model(), X_WC, see_through_glass ? &s.glass : nullptr);
   s.set_segmentation(true);  // unlit: the cheapest pass
   mjr_render(viewport, &s.scn, &s.con);
+  glFlush();  // llvmpipe's threads start rasterizing now, not at the read-back
+}
+
+void Renderer::finish_depth(cv::Mat& depth_m) {
+  Impl& s = *impl_;
+  const int w = s.pending_depth_width;
+  if (w <= 0) throw std::logic_error("finish_depth without start_depth");
+  s.make_current();
+  const mjrRect viewport{0, 0, w, s.height};
   s.depth_rows.resize(static_cast<std::size_t>(w) * s.height);
   mjr_readPixels(nullptr, s.depth_rows.data(), viewport, &s.con);
   s.read_depth(depth_m, w);
+  s.pending_depth_width = 0;
 }
 
 }  // namespace doorsim::sim

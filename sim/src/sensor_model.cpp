@@ -3,7 +3,9 @@
 #include <cmath>
 #include <limits>
 
+#include "axial_noise.h"
 #include "correlated_field.h"
+#include "thin_parts.h"
 
 #include "doorsim/core/hash.h"
 
@@ -70,46 +72,6 @@ inline int round_to_int(double x) { return static_cast<int>(x + 1048576.5) - 104
 
 double angle_of(float cos_theta) { return std::acos(std::clamp(static_cast<double>(cos_theta), 0.0, 1.0)); }
 
-// Pixels of parts narrower than k px: a pixel is kept only if some k×k window containing it lies
-// entirely on the same geom (a morphological opening per geom). Writes 1 into `thin` for the
-// pixels that are not kept (nothing hit counts as kept: it has its own reason).
-void thin_mask(const cv::Mat& geom_id, int k, cv::Mat& full, cv::Mat& thin) {
-  const int rows = geom_id.rows, cols = geom_id.cols;
-  full.create(rows, cols, CV_8UC1);
-  full.setTo(0);
-  for (int r = 0; r + k <= rows; ++r) {
-    for (int c = 0; c + k <= cols; ++c) {
-      const int id = geom_id.ptr<int>(r)[c];
-      if (id < 0) continue;
-      bool same = true;
-      for (int dr = 0; dr < k && same; ++dr) {
-        const int* row = geom_id.ptr<int>(r + dr);
-        for (int dc = 0; dc < k && same; ++dc) same = row[c + dc] == id;
-      }
-      full.ptr<unsigned char>(r)[c] = same;
-    }
-  }
-  thin.create(rows, cols, CV_8UC1);
-  for (int r = 0; r < rows; ++r) {
-    const int* id = geom_id.ptr<int>(r);
-    unsigned char* t = thin.ptr<unsigned char>(r);
-    for (int c = 0; c < cols; ++c) {
-      if (id[c] < 0 || full.ptr<unsigned char>(r)[c]) {  // fast path: its own window is whole
-        t[c] = 0;
-        continue;
-      }
-      bool kept = false;
-      for (int dr = 0; dr < k && !kept; ++dr) {
-        for (int dc = 0; dc < k && !kept; ++dc) {
-          const int r0 = r - dr, c0 = c - dc;
-          kept = r0 >= 0 && c0 >= 0 && full.ptr<unsigned char>(r0)[c0];
-        }
-      }
-      t[c] = kept ? 0 : 1;
-    }
-  }
-}
-
 }  // namespace
 
 SensorModel::SensorModel(SensorProfile profile) : profile_(std::move(profile)) {
@@ -151,6 +113,14 @@ SensorOutput SensorModel::apply(const RenderImages& first_hit, const Eigen::Isom
   RenderImages through;
   if (glass) through = renderer.render(X_WC, false, /*see_through_glass=*/true);
   const RenderImages& ideal = glass ? through : first_hit;
+  // The projector's depth render (for 3. below) is drawn by the rasterizer's threads while this
+  // thread computes what does not need it: incidence, thin parts, the correlated noise field.
+  const int margin = Renderer::kProjectorMarginPx;
+  if (p.projector_shadow) {
+    Eigen::Isometry3d X_CP = Eigen::Isometry3d::Identity();
+    X_CP.translation().x() = p.baseline_m;
+    renderer.start_depth(X_WC * X_CP, margin, /*see_through_glass=*/glass);
+  }
   incidence_cosines(ideal.depth_m, ideal.geom_id, scene, X_WC, cos_incidence_);
   out.dropout.create(rows, cols, CV_8UC1);
   const float cos_grazing = static_cast<float>(std::cos(p.max_incidence_rad));
@@ -165,13 +135,14 @@ SensorOutput SensorModel::apply(const RenderImages& first_hit, const Eigen::Isom
   //     next to the camera, so that is where the normal faces the ray); brushed metal drops out
   //     with a probability growing with the angle.
   const bool thin = p.thin && p.min_size_px > 1;
-  if (thin) thin_mask(ideal.geom_id, p.min_size_px, window_full_, thin_);
-  const int margin = Renderer::kProjectorMarginPx;
-  if (p.projector_shadow) {
-    Eigen::Isometry3d X_CP = Eigen::Isometry3d::Identity();
-    X_CP.translation().x() = p.baseline_m;
-    renderer.render_depth(X_WC * X_CP, margin, depth_P_, /*see_through_glass=*/glass);
+  if (thin) thin_parts(ideal.geom_id, p.min_size_px, window_full_, thin_);
+  if (field_) {
+    // The correlated field: white normals per pixel of its padded grid from the hash (four per
+    // draw), filtered; independent of which pixels return, so dropouts never move the noise.
+    field_->generate(rows, cols, [&rnd](std::uint64_t i, float* out) { rnd.normals4(i, PixelRandom::kCorrelated, out); },
+                     noise_);
   }
+  if (p.projector_shadow) renderer.finish_depth(depth_P_);
   const double fb_shadow = k.fx * p.baseline_m;
   const double tan80 = std::tan(80.0 * M_PI / 180.0);
   out.depth_m.create(rows, cols, CV_32FC1);
@@ -287,46 +258,21 @@ SensorOutput SensorModel::apply(const RenderImages& first_hit, const Eigen::Isom
   // 6. Axial noise and disparity quantization, in the disparity domain d = f·b/z. The noise is
   //    sized so that noise and quantization together have the published σz (Sheppard's
   //    correction: quantization adds Δz²/12 of variance).
-  if (field_) {
-    // The correlated field: white normals per pixel of its padded grid from the hash (four per
-    // draw), filtered; independent of which pixels return, so dropouts never move the noise.
-    field_->generate(rows, cols, [&rnd](std::uint64_t i, float* out) { rnd.normals4(i, PixelRandom::kCorrelated, out); },
-                     noise_);
-  }
   if (p.axial_noise || p.quantization) {
-    // Single precision: disparities are 10–100 px resolved to 1/8 px, far inside float's range.
-    const float fb = static_cast<float>(k.fx * p.baseline_m);
-    const float subpixel = static_cast<float>(p.disparity_subpixel);
-    const float cos_grazing_term = static_cast<float>(std::cos(p.axial_grazing_from_rad));
-    const float a = static_cast<float>(p.axial_a_m), b = static_cast<float>(p.axial_b_per_m);
-    const float z0 = static_cast<float>(p.axial_z0_m);
+    const AxialNoise axial(p, k.fx);
+    std::vector<float> unit(p.axial_noise ? cols : 0), sigma_m(cols);
     for (int v = 0; v < rows; ++v) {
-      const float* c = cos_incidence_.ptr<float>(v);
-      const float* field = field_ ? noise_.ptr<float>(v) : nullptr;
-      unsigned char* d = out.dropout.ptr<unsigned char>(v);
-      float* z = out.depth_m.ptr<float>(v);
-      for (int u = 0; u < cols; ++u) {
-        if (!std::isfinite(z[u])) continue;
-        const float zu = z[u];
-        const float inv_z = 1.0f / zu;
-        float disparity = fb * inv_z;
-        if (p.axial_noise) {
-          // σz(z, θ); its grazing term (and so the acos) only beyond grazing_from.
-          float sz = a + b * (zu - z0) * (zu - z0);
-          if (std::isfinite(c[u]) && c[u] < cos_grazing_term) sz = static_cast<float>(p.sigma_z(zu, angle_of(c[u])));
-          const float step = p.quantization ? zu * zu / (subpixel * fb) : 0.0f;
-          const float sn = std::sqrt(std::max(0.0f, sz * sz - step * step * (1.0f / 12.0f)));
-          const float unit = field ? field[u] : rnd.normals(static_cast<std::uint64_t>(v) * cols + u, PixelRandom::kAxial).first;
-          disparity += sn * disparity * inv_z * unit;
+      const float* row_unit = nullptr;
+      if (p.axial_noise && field_) {
+        row_unit = noise_.ptr<float>(v);
+      } else if (p.axial_noise) {
+        for (int u = 0; u < cols; ++u) {
+          unit[u] = rnd.normals(static_cast<std::uint64_t>(v) * cols + u, PixelRandom::kAxial).first;
         }
-        if (p.quantization) disparity = static_cast<float>(round_to_int(disparity * subpixel)) / subpixel;
-        if (disparity <= 0.0f) {
-          z[u] = kNaN;
-          d[u] = static_cast<unsigned char>(Dropout::kRange);
-        } else {
-          z[u] = fb / disparity;
-        }
+        row_unit = unit.data();
       }
+      axial.apply_row(out.depth_m.ptr<float>(v), out.dropout.ptr<unsigned char>(v), cos_incidence_.ptr<float>(v),
+                      row_unit, sigma_m.data(), cols);
     }
   }
   return out;

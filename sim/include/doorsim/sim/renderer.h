@@ -47,6 +47,11 @@ class Renderer {
   /// side (width + 2·margin_px columns, principal point cx + margin_px), so a projector offset
   /// from the camera still covers the whole camera image. margin_px ≤ kProjectorMarginPx.
   void render_depth(const Eigen::Isometry3d& X_WC, int margin_px, cv::Mat& depth_m, bool see_through_glass = false);
+  /// The same in two halves, so the CPU can work while the rasterizer's threads draw: start()
+  /// submits the drawing and returns; finish() waits for it and reads the depth back. Nothing else
+  /// may render with this Renderer in between.
+  void start_depth(const Eigen::Isometry3d& X_WC, int margin_px, bool see_through_glass = false);
+  void finish_depth(cv::Mat& depth_m);
 
   /// Extra offscreen-buffer columns on each side reserved for render_depth: 96 px covers the
   /// projector-camera shift f·b/z (87 px at the sensor's 0.5 m minimum range).

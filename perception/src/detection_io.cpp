@@ -52,8 +52,13 @@ nlohmann::json detection_json(const Detection& d, const Eigen::Isometry3d& X_BC)
                          {"pixel_count", c.pixel_count},
                          {"height_above_plane_m", c.height_above_plane_m},
                          {"extent_m", vec(c.extent_m)},
-                         {"plane_index", c.plane_index},
-                         {"shadow_image", fmt::format("shadow_{:02d}.png", i)}};
+                         {"plane_index", c.plane_index}};
+    if (c.shadow_image.empty()) {
+      jc["shadow_image"] = nullptr;
+    } else {
+      jc["shadow_image"] = fmt::format("shadow_{:02d}.png", i);
+    }
+    if (!c.implausible.empty()) jc["implausible"] = c.implausible;
     if (!c.pixel_box.empty()) {
       jc["pixel_box"] = {c.pixel_box.x, c.pixel_box.y, c.pixel_box.width, c.pixel_box.height};
     } else {
@@ -112,7 +117,7 @@ void write_detection(const std::filesystem::path& dir, const CloudC& cloud, cons
   nlohmann::json j = detection_json(d, X_BC);
   for (std::size_t i = 0; i < d.candidates.size(); ++i) {
     const Candidate& c = d.candidates[i];
-    write_image_atomically(dir / fmt::format("shadow_{:02d}.png", i), c.shadow_image);
+    if (!c.shadow_image.empty()) write_image_atomically(dir / fmt::format("shadow_{:02d}.png", i), c.shadow_image);
     if (!c.height_image.empty()) {
       write_image_atomically(dir / fmt::format("height_{:02d}.png", i), c.height_image);
       j["candidates"][i]["height_image"] = fmt::format("height_{:02d}.png", i);

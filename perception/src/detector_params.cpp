@@ -70,7 +70,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"side_hough_threshold", &p.side_hough_threshold, 1, 1000},
       {"image_size_px", &p.image_size_px, 16, 1024},
   };
-  std::vector<std::string> keys = {"detect_specular", "extra_images", "geometry_gate"};
+  std::vector<std::string> keys = {"detect_specular", "extra_images", "geometry_gate", "images_for_implausible"};
   for (const auto& n : numbers) keys.push_back(n.key);
   for (const auto& n : integers) keys.push_back(n.key);
   root.allow_only(keys);
@@ -81,6 +81,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
   p.detect_specular = root.boolean_or("detect_specular", p.detect_specular);
   p.extra_images = root.boolean_or("extra_images", p.extra_images);
   p.geometry_gate = root.boolean_or("geometry_gate", p.geometry_gate);
+  p.images_for_implausible = root.boolean_or("images_for_implausible", p.images_for_implausible);
   if (p.knob_max_width_m <= p.knob_min_width_m) root.fail_key("knob_max_width_m", "must exceed knob_min_width_m");
   if (p.knob_max_height_m <= p.knob_min_width_m) root.fail_key("knob_max_height_m", "must exceed knob_min_width_m");
   if (p.max_height_m <= p.min_height_m) root.fail_key("max_height_m", "must exceed min_height_m");

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "doorsim/perception/handle_geometry.h"
 #include "doorsim/perception/stages.h"
 
 namespace doorsim::perception {
@@ -180,6 +181,11 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
     }
   }
   for (Candidate& c : det.candidates) {
+    if (p.geometry_gate) {
+      const std::string knob = implausible_handle_geometry(c, 1, p), lever = implausible_handle_geometry(c, 2, p);
+      if (!knob.empty() && !lever.empty()) c.implausible = knob + "; " + lever;
+    }
+    if (!c.implausible.empty() && !p.images_for_implausible) continue;  // answered Type 0, unclassified
     CandidateImages img = candidate_images(view ? &*view : nullptr, all_B.get(), c.plane, c.p_BG,
                                            c.height_above_plane_m, p);
     c.shadow_image = img.shadow;

@@ -28,10 +28,23 @@ ensemble::HandleVeto handle_geometry_veto(const perception::DetectorParams& para
 std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsemble& model,
                                                     const perception::Detection& detection,
                                                     const perception::DetectorParams& params) {
+  // Candidates of no handle's size (the detector left them without images) are answered Type 0
+  // with the reason, unclassified: the geometry check would turn any handle answer "unsure".
   std::vector<cv::Mat> images;
-  images.reserve(detection.candidates.size());
-  for (const auto& c : detection.candidates) images.push_back(c.shadow_image);
-  std::vector<ensemble::Decision> decisions = model.classify(images);
+  std::vector<std::size_t> classified;
+  for (std::size_t i = 0; i < detection.candidates.size(); ++i) {
+    const auto& c = detection.candidates[i];
+    if (!c.implausible.empty() || c.shadow_image.empty()) continue;
+    images.push_back(c.shadow_image);
+    classified.push_back(i);
+  }
+  std::vector<ensemble::Decision> decisions(detection.candidates.size());
+  for (std::size_t i = 0; i < decisions.size(); ++i) {
+    const auto& c = detection.candidates[i];
+    decisions[i].veto = !c.implausible.empty() ? c.implausible : "no shadow image";
+  }
+  std::vector<ensemble::Decision> answers = model.classify(images);
+  for (std::size_t k = 0; k < classified.size(); ++k) decisions[classified[k]] = std::move(answers[k]);
   apply_handle_geometry(detection, params, decisions);
   return decisions;
 }

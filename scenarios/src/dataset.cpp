@@ -191,7 +191,11 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
   summary.views = total_views;
   std::atomic<int> done{0}, resumed{0};
   auto robot = std::make_shared<robot_model::ReemModel>(robot_model::ReemModel::load_default());
-  const perception::HandleDetector detector;
+  // Every candidate gets its images, those of no handle's size included (a run never classifies
+  // them): the datasets and so the ensembles stay what they were before runs skipped them.
+  perception::DetectorParams params;
+  params.images_for_implausible = true;
+  const perception::HandleDetector detector(params);
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::max(1, jobs));
   tbb::parallel_for(std::size_t{0}, tasks.size(), [&](std::size_t ti) {
     const Task& t = tasks[ti];

@@ -163,6 +163,36 @@ TEST(Detector, WholePipelineOnASyntheticDoor) {
   EXPECT_EQ(c.shadow_image.at<unsigned char>(75 + 20, 75), 0);
 }
 
+// A sign 2.5 cm off the door (a lever stands 4 cm or more off it): no handle's size, so it gets
+// no images and the reason; the lever beside it is unchanged; with images_for_implausible, it
+// gets its images too (the dataset builder's setting).
+TEST(Detector, CandidatesOfNoHandlesSizeGetNoImages) {
+  SyntheticScene s = lever_scene();
+  s.boxes.push_back({{0.975, 0.05, 0.90}, {1.0, 0.15, 0.98}});
+  const auto cloud = s.cloud();
+  const Detection d = HandleDetector().detect(cloud, s.X_BC, s.k);
+  ASSERT_EQ(d.candidates.size(), 2u);
+  int lever = -1, sign = -1;
+  for (int i = 0; i < 2; ++i) (d.candidates[i].p_BG.y() < 0 ? lever : sign) = i;
+  ASSERT_GE(lever, 0);
+  ASSERT_GE(sign, 0);
+  EXPECT_TRUE(d.candidates[lever].implausible.empty());
+  EXPECT_FALSE(d.candidates[lever].shadow_image.empty());
+  EXPECT_NE(d.candidates[sign].implausible.find("off the door"), std::string::npos) << d.candidates[sign].implausible;
+  EXPECT_TRUE(d.candidates[sign].shadow_image.empty());
+  DetectorParams all;
+  all.images_for_implausible = true;
+  const Detection e = HandleDetector(all).detect(cloud, s.X_BC, s.k);
+  ASSERT_EQ(e.candidates.size(), 2u);
+  EXPECT_FALSE(e.candidates[sign].implausible.empty());
+  EXPECT_FALSE(e.candidates[sign].shadow_image.empty());
+  DetectorParams off;
+  off.geometry_gate = false;
+  const Detection f = HandleDetector(off).detect(cloud, s.X_BC, s.k);
+  EXPECT_TRUE(f.candidates[sign].implausible.empty());
+  EXPECT_FALSE(f.candidates[sign].shadow_image.empty());
+}
+
 TEST(Detector, MirroredDoorGivesTheOtherSide) {
   SyntheticScene s;
   s.boxes.push_back({{0.94, 0.07, 0.99}, {1.0, 0.20, 1.01}});

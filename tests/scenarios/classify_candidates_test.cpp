@@ -8,6 +8,7 @@
 
 #include "doorsim/scenarios/classify_candidates.h"
 #include "hand_made_decision.h"
+#include "synthetic_ensemble.h"
 
 using namespace doorsim;
 using doorsim::testing::decision;
@@ -80,4 +81,29 @@ TEST(HandleGeometryVeto, TheSameCheckOnADatasetsRecordedGeometry) {
     EXPECT_NE(std::string(e.what()).find("row 2"), std::string::npos) << e.what();
   }
   std::filesystem::remove_all(dir);
+}
+
+// A candidate of no handle's size (the detector marks it and makes no images) is answered Type 0
+// with the reason and never reaches the ensemble; the others are classified as before.
+TEST(ClassifyCandidates, CandidatesOfNoHandlesSizeAreAnsweredType0Unclassified) {
+  const ensemble::StackedEnsemble model = doorsim::testing::synthetic_ensemble();
+  const ensemble::LabelledSet images = doorsim::testing::synthetic_images(6, 9);
+  perception::Detection det;
+  for (int i = 0; i < 6; ++i) {
+    perception::Candidate c = candidate(0.15, 0.03, 0.07);  // a lever's size: plausible as Type 2
+    c.shadow_image = images.images[i];
+    det.candidates.push_back(c);
+  }
+  det.candidates[2].implausible = "knob: too small; lever/bar: too small";
+  det.candidates[2].shadow_image = cv::Mat();
+  const std::vector<ensemble::Decision> all = model.classify(images.images);
+  const std::vector<ensemble::Decision> d = scenarios::classify_candidates(model, det, perception::DetectorParams{});
+  ASSERT_EQ(d.size(), 6u);
+  EXPECT_EQ(d[2].label(), "type0");
+  EXPECT_FALSE(d[2].is_handle());
+  EXPECT_EQ(d[2].veto, "knob: too small; lever/bar: too small");
+  for (int i : {0, 1, 3, 4, 5}) {
+    EXPECT_EQ(d[i].type, all[i].type) << i;
+    EXPECT_EQ(d[i].outputs, all[i].outputs) << i << ": the others' answers do not depend on the one left out";
+  }
 }

@@ -40,6 +40,10 @@ struct Candidate {
   Eigen::Vector3d extent_m = Eigen::Vector3d::Zero();  ///< in-plane width, height, and depth off the plane
   DoorPlane plane;     ///< the vertical plane the candidate stands on (or is a hole in)
   int plane_index = 0; ///< into Detection::planes
+  /// With the geometry gate on: why the candidate cannot be a handle of either type (its size is
+  /// neither a knob's nor a lever's or bar's, handle_geometry.h). Such a candidate gets no images
+  /// and is never classified (it could only be answered Type 0 or "unsure"). Empty otherwise.
+  std::string implausible;
 };
 
 /// How long each stage took, ms (for the benchmark and for --verbose).

@@ -72,6 +72,11 @@ struct DetectorParams {
   // plane-edge slivers, coat hooks, door stops, switch plates, card readers, small reflective
   // blobs, reflections merged into holes larger than any knob, deadbolts (docs/PERFORMANCE.md).
   bool geometry_gate = true;
+  /// With the gate on, a candidate of no handle's size (neither a knob's nor a lever's or bar's)
+  /// gets no images and is answered Type 0 unclassified: 85–93% of the Type 0 candidates of the
+  /// default and generated datasets, where classifying is most of a view's cost. True: images for
+  /// them too (the dataset builder, so that training data keeps every candidate).
+  bool images_for_implausible = false;
   double knob_min_width_m = 0.03;    ///< Type 1: the smaller in-plane side at least this
   double knob_max_width_m = 0.13;    ///< Type 1: at most this wide (horizontal, in the door plane)
   /// Type 1: at most this tall (vertical). Taller than wide: the head looks down on a knob that

@@ -9,11 +9,16 @@
 namespace doorsim::sim {
 namespace {
 
-// Round to nearest (ties to even) in single precision without a libm call or SSE4.1: adding and
-// subtracting 1.5·2²³ leaves no fraction bits for |x| < 2²². Disparities here are < 2¹³ subpixels.
-inline float round_nearest(float x) {
+// floor(x + ½) in single precision without a libm call or SSE4.1, exactly as the scalar model
+// rounded (static_cast<int>(x + 1048576.5) − 1048576 on the float widened to double): for
+// |x| < 2²¹, x + ½ is exact in float, and adding and subtracting 1.5·2²³ rounds it to the
+// nearest integer (ties to even), one too high when that is above it. Disparities here are
+// < 2¹³ subpixels.
+inline float round_half_up(float x) {
   constexpr float kMagic = 0x1.8p23f;
-  return (x + kMagic) - kMagic;
+  const float y = x + 0.5f;
+  const float nearest = (y + kMagic) - kMagic;
+  return nearest > y ? nearest - 1.0f : nearest;
 }
 
 }  // namespace
@@ -22,8 +27,6 @@ AxialNoise::AxialNoise(const SensorProfile& profile, double fx_px)
     : p_(profile),
       fb_(static_cast<float>(fx_px * profile.baseline_m)),
       subpixel_(static_cast<float>(profile.disparity_subpixel)),
-      inv_subpixel_(static_cast<float>(1.0 / profile.disparity_subpixel)),
-      inv_subpixel_fb_(static_cast<float>(1.0 / (profile.disparity_subpixel * fx_px * profile.baseline_m))),
       a_(static_cast<float>(profile.axial_a_m)),
       b_(static_cast<float>(profile.axial_b_per_m)),
       z0_(static_cast<float>(profile.axial_z0_m)),
@@ -64,18 +67,20 @@ void AxialNoise::apply_row(float* z, unsigned char* d, const float* c, const flo
 
 template <bool kNoise, bool kQuantize>
 void AxialNoise::disparities(const float* z, float* sz_to_disparity, const float* unit, int cols) const {
-  const float step_scale = kQuantize ? inv_subpixel_fb_ : 0.0f;
+  // Every operation as the scalar model did it, in the same order, so that the depths are the
+  // same to the bit (divisions included: vectorized, they cost little).
+  const float subpixel_fb = subpixel_ * fb_;
   for (int u = 0; u < cols; ++u) {
     const float zu = z[u];
     const float inv_z = 1.0f / zu;
     float disparity = fb_ * inv_z;
     if constexpr (kNoise) {
-      const float step = zu * zu * step_scale;
+      const float step = kQuantize ? zu * zu / subpixel_fb : 0.0f;
       const float sz = sz_to_disparity[u];
       const float var = sz * sz - step * step * (1.0f / 12.0f);
       disparity += std::sqrt(var > 0.0f ? var : 0.0f) * disparity * inv_z * unit[u];
     }
-    if constexpr (kQuantize) disparity = round_nearest(disparity * subpixel_) * inv_subpixel_;
+    if constexpr (kQuantize) disparity = round_half_up(disparity * subpixel_) / subpixel_;
     sz_to_disparity[u] = disparity;
   }
 }

@@ -1,6 +1,7 @@
 // Axial noise and disparity quantization on one row of depth, in the disparity domain d = f·b/z
 // (stage 6 of the sensor model). Split out of SensorModel::apply so its inner loop has no branch
-// and no division by a constant: the compiler vectorizes it (it was 40% of the model's time).
+// and no call: the compiler vectorizes it (it was 40% of the model's time). Its results
+// are the scalar loop's to the bit.
 #pragma once
 
 #include "doorsim/sim/sensor_profile.h"
@@ -23,7 +24,7 @@ class AxialNoise {
   void disparities(const float* z, float* sz_to_disparity, const float* unit, int cols) const;
 
   const SensorProfile& p_;
-  float fb_, subpixel_, inv_subpixel_, inv_subpixel_fb_, a_, b_, z0_, cos_grazing_term_;
+  float fb_, subpixel_, a_, b_, z0_, cos_grazing_term_;
 };
 
 }  // namespace doorsim::sim

@@ -1,7 +1,9 @@
 // Two stages of the sensor model against their definitions, written the slow and obvious way.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 
@@ -65,6 +67,70 @@ TEST(ThinParts, KeepsAWholePartAndDropsALinePart) {
   EXPECT_EQ(cv::countNonZero(thin(cv::Rect(2, 2, 6, 6))), 0);
   EXPECT_EQ(cv::countNonZero(thin(cv::Rect(12, 2, 2, 10))), 20);
   EXPECT_EQ(cv::countNonZero(thin), 20);
+}
+
+// The scalar stage the vectorized one replaced, verbatim: same results to the bit, so datasets
+// and the ensembles trained on them do not move (a default ensemble's margins are fragile).
+void scalar_axial(const SensorProfile& p, double fx, float* z, unsigned char* d, const float* c, const float* unit,
+                  int cols) {
+  const auto round_to_int = [](double x) { return static_cast<int>(x + 1048576.5) - 1048576; };
+  const float fb = static_cast<float>(fx * p.baseline_m);
+  const float subpixel = static_cast<float>(p.disparity_subpixel);
+  const float cos_grazing_term = static_cast<float>(std::cos(p.axial_grazing_from_rad));
+  const float a = static_cast<float>(p.axial_a_m), b = static_cast<float>(p.axial_b_per_m);
+  const float z0 = static_cast<float>(p.axial_z0_m);
+  for (int u = 0; u < cols; ++u) {
+    if (!std::isfinite(z[u])) continue;
+    const float zu = z[u];
+    const float inv_z = 1.0f / zu;
+    float disparity = fb * inv_z;
+    if (p.axial_noise) {
+      float sz = a + b * (zu - z0) * (zu - z0);
+      if (std::isfinite(c[u]) && c[u] < cos_grazing_term) {
+        sz = static_cast<float>(p.sigma_z(zu, std::acos(std::clamp(static_cast<double>(c[u]), 0.0, 1.0))));
+      }
+      const float step = p.quantization ? zu * zu / (subpixel * fb) : 0.0f;
+      const float sn = std::sqrt(std::max(0.0f, sz * sz - step * step * (1.0f / 12.0f)));
+      disparity += sn * disparity * inv_z * unit[u];
+    }
+    if (p.quantization) disparity = static_cast<float>(round_to_int(disparity * subpixel)) / subpixel;
+    if (disparity <= 0.0f) {
+      z[u] = std::numeric_limits<float>::quiet_NaN();
+      d[u] = static_cast<unsigned char>(Dropout::kRange);
+    } else {
+      z[u] = fb / disparity;
+    }
+  }
+}
+
+TEST(AxialNoise, SameToTheBitAsTheScalarStage) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> depth(0.4f, 4.5f), cosine(0.0f, 1.0f);
+  std::normal_distribution<float> normal(0.0f, 1.0f);
+  const int cols = 4096;
+  for (const auto& [noise, quantize] : {std::pair{true, true}, {true, false}, {false, true}}) {
+    SensorProfile p = load_sensor_profile("xtion");
+    p.axial_noise = noise;
+    p.quantization = quantize;
+    std::vector<float> z(cols), c(cols), unit(cols), scratch(cols);
+    for (int u = 0; u < cols; ++u) {
+      z[u] = u % 17 == 0 ? std::numeric_limits<float>::quiet_NaN() : depth(rng);
+      c[u] = u % 13 == 0 ? std::numeric_limits<float>::quiet_NaN() : cosine(rng);
+      unit[u] = u % 101 == 0 ? -400.0f : normal(rng);  // some driven out of range
+    }
+    // Exact ties of the rounding: disparities on half a subpixel.
+    const double fb = 570.3 * p.baseline_m;
+    for (int u = 1; u < cols; u += 97) z[u] = static_cast<float>(fb / ((200 + u % 300) + 0.5) * p.disparity_subpixel);
+    std::vector<float> z_ref = z;
+    std::vector<unsigned char> d(cols, 0), d_ref(cols, 0);
+    scalar_axial(p, 570.3, z_ref.data(), d_ref.data(), c.data(), unit.data(), cols);
+    AxialNoise(p, 570.3).apply_row(z.data(), d.data(), c.data(), unit.data(), scratch.data(), cols);
+    for (int u = 0; u < cols; ++u) {
+      ASSERT_TRUE(std::memcmp(&z[u], &z_ref[u], sizeof(float)) == 0 || (std::isnan(z[u]) && std::isnan(z_ref[u])))
+          << "pixel " << u << ": " << z[u] << " vs " << z_ref[u] << " (noise " << noise << ", quantize " << quantize << ")";
+      ASSERT_EQ(d[u], d_ref[u]) << u;
+    }
+  }
 }
 
 // Quantization alone: each depth becomes f·b / (its disparity rounded to 1/subpixel px).

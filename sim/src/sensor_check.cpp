@@ -202,6 +202,26 @@ void box_shadow(const SensorProfile& p, std::uint64_t seed, std::vector<CheckRow
   rows.push_back(row("shadow on the side towards the projector", "px", 0.0, wr, "<= 1 px", wr <= 1.0));
 }
 
+// Stereo only: the right imager does not see the left image's leftmost f·b/z columns, so a wall
+// fills the image except for that band ([TUN]'s "invalid depth band"), here at 1.5 m.
+void stereo_edge_band(const SensorProfile& p, std::uint64_t seed, std::vector<CheckRow>& rows) {
+  if (!p.stereo) return;
+  const auto k = CameraIntrinsics::xtion();
+  const double z = 1.5;
+  const Rendered r = render(wall_scene(), camera_looking({z, 0, 1.5}, {-1, 0, 0}), p, seed);
+  std::vector<int> widths;
+  for (int v = static_cast<int>(k.cy) - 60; v <= static_cast<int>(k.cy) + 60; ++v) {
+    int n = 0;  // no-return pixels among the leftmost 60 columns (jitter moves the band's border)
+    for (int u = 0; u < 60; ++u) n += std::isfinite(r.sensed.depth_m.at<float>(v, u)) ? 0 : 1;
+    widths.push_back(n);
+  }
+  std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
+  const double measured = widths[widths.size() / 2];
+  const double expected = k.fx * p.baseline_m / z;
+  rows.push_back(row("stereo: invalid band at the image's left edge, wall 1.5 m", "px", expected, measured, "±1.5 px",
+                     std::abs(measured - expected) <= 1.5));
+}
+
 void lever_head_on(const SensorProfile& p, std::uint64_t seed, std::vector<CheckRow>& rows) {
   const auto k = CameraIntrinsics::xtion();
   for (const char* material : {"chrome", "matte"}) {
@@ -262,6 +282,7 @@ std::vector<CheckRow> run_sensor_check(const SensorProfile& profile, std::uint64
   wall_noise(profile, seed, rows);
   wall_autocorrelation(profile, seed, rows);
   box_shadow(profile, seed, rows);
+  stereo_edge_band(profile, seed, rows);
   lever_head_on(profile, seed, rows);
   incidence(profile, seed, rows);
   return rows;

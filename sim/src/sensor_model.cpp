@@ -125,7 +125,7 @@ SensorModel& SensorModel::operator=(SensorModel&&) noexcept = default;
 bool SensorModel::is_ideal() const {
   const SensorProfile& p = profile_;
   // Glass is not an effect that can be switched off: it is what the sensor sees through.
-  return !(p.range || p.projector_shadow || p.specular || p.grazing || p.thin || p.axial_noise ||
+  return !(p.range || p.projector_shadow || p.stereo || p.specular || p.grazing || p.thin || p.axial_noise ||
            p.lateral_noise || p.quantization || p.dark);
 }
 
@@ -167,7 +167,12 @@ SensorOutput SensorModel::apply(const RenderImages& first_hit, const Eigen::Isom
   const bool thin = p.thin && p.min_size_px > 1;
   if (thin) thin_mask(ideal.geom_id, p.min_size_px, window_full_, thin_);
   const int margin = Renderer::kProjectorMarginPx;
-  if (p.projector_shadow) {
+  // The second viewpoint: the projector (structured light) or the right imager (stereo), both at
+  // +baseline along x of C. The projector lights a wider field than the camera sees (its render
+  // has a margin each side); the right imager sees exactly the left one's field, so a point
+  // outside it (the image's left band) has no match.
+  const bool second_view = p.projector_shadow || p.stereo;
+  if (second_view) {
     Eigen::Isometry3d X_CP = Eigen::Isometry3d::Identity();
     X_CP.translation().x() = p.baseline_m;
     renderer.render_depth(X_WC * X_CP, margin, depth_P_, /*see_through_glass=*/glass);
@@ -180,7 +185,8 @@ SensorOutput SensorModel::apply(const RenderImages& first_hit, const Eigen::Isom
     const float* c = cos_incidence_.ptr<float>(v);
     const int* id = ideal.geom_id.ptr<int>(v);
     const unsigned char* t = thin ? thin_.ptr<unsigned char>(v) : nullptr;
-    const float* zP_row = p.projector_shadow ? depth_P_.ptr<float>(v) : nullptr;
+    const float* zP_row = second_view ? depth_P_.ptr<float>(v) : nullptr;
+    const int lo_P = p.stereo ? margin : 0, hi_P = p.stereo ? margin + cols : depth_P_.cols;
     const int* first_id = first_hit.geom_id.ptr<int>(v);
     unsigned char* d = out.dropout.ptr<unsigned char>(v);
     float* o = out.depth_m.ptr<float>(v);
@@ -196,10 +202,10 @@ SensorOutput SensorModel::apply(const RenderImages& first_hit, const Eigen::Isom
       } else if (thin && t[u]) {
         why = Dropout::kThin;
       } else {
-        if (p.projector_shadow) {
+        if (second_view) {
           // Same orientation, so the point's depth is the same in P; only x shifts.
           const int iu = round_to_int(u + margin - fb_shadow / z[u]);
-          bool lit = iu >= 0 && iu < depth_P_.cols && std::isfinite(zP_row[iu]);
+          bool lit = iu >= lo_P && iu < hi_P && std::isfinite(zP_row[iu]);
           if (lit && z[u] > zP_row[iu] + 0.003f) {
             // Beyond depth-buffer rounding: allow the surface's depth change over one pixel.
             const double cc = std::max<double>(c[u], 1e-6);
@@ -295,7 +301,8 @@ SensorOutput SensorModel::apply(const RenderImages& first_hit, const Eigen::Isom
   }
   if (p.axial_noise || p.quantization) {
     // Single precision: disparities are 10–100 px resolved to 1/8 px, far inside float's range.
-    const float fb = static_cast<float>(k.fx * p.baseline_m);
+    // Stereo: the disparity of the sensor's own image (its focal length), not the render's.
+    const float fb = static_cast<float>(p.disparity_focal_px(k.fx) * p.baseline_m);
     const float subpixel = static_cast<float>(p.disparity_subpixel);
     const float cos_grazing_term = static_cast<float>(std::cos(p.axial_grazing_from_rad));
     const float a = static_cast<float>(p.axial_a_m), b = static_cast<float>(p.axial_b_per_m);

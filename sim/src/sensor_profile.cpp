@@ -38,14 +38,14 @@ double SensorProfile::sigma_lateral_px(double theta) const {
 }
 
 double SensorProfile::depth_step(double z, double focal_px) const {
-  return z * z / (disparity_subpixel * focal_px * baseline_m);
+  return z * z / (disparity_subpixel * disparity_focal_px(focal_px) * baseline_m);
 }
 
 SensorProfile load_sensor_profile_file(const std::filesystem::path& file) {
   const YamlNode root = YamlNode::load_file(file);
   if (!root.is_map()) root.fail("a sensor profile must be a YAML map");
   root.allow_only({"name", "range", "projector_shadow", "specular", "grazing", "thin", "axial_noise",
-                   "lateral_noise", "quantization", "correlated_noise", "dark"});
+                   "lateral_noise", "quantization", "correlated_noise", "dark", "stereo"});
   SensorProfile p;
   p.name = root.string_or("name", file.stem().string());
   if ((p.range = section(root, "range", {"min_m", "max_m"}))) {
@@ -115,6 +115,22 @@ SensorProfile load_sensor_profile_file(const std::filesystem::path& file) {
       root["projector_shadow"].has("baseline_m")) {
     p.baseline_m = root["projector_shadow"].number("baseline_m", 0.01, 0.3);
   }
+  if ((p.stereo = section(root, "stereo", {"baseline_m", "focal_px", "subpixel_rms_px"}))) {
+    const YamlNode s = root["stereo"];
+    if (p.projector_shadow) s.fail_key("enabled", "stereo has no projector shadow: disable projector_shadow");
+    p.baseline_m = s.number("baseline_m", 0.01, 0.3);
+    p.stereo_focal_px = s.number("focal_px", 50.0, 5000.0);
+    p.stereo_subpixel_rms_px = s.number("subpixel_rms_px", 0.0, 2.0);
+    if (p.axial_noise) {
+      const YamlNode a = root["axial_noise"];
+      for (const char* key : {"a_m", "b_per_m", "z0_m"}) {
+        if (a.has(key)) a.fail_key(key, "stereo's σz is subpixel_rms_px · z² / (focal_px · baseline_m): leave it out");
+      }
+      p.axial_a_m = 0.0;
+      p.axial_b_per_m = p.stereo_subpixel_rms_px / (p.stereo_focal_px * p.baseline_m);
+      p.axial_z0_m = 0.0;
+    }
+  }
   return p;
 }
 
@@ -126,7 +142,7 @@ SensorProfile load_sensor_profile(const std::string& name_or_file) {
   const auto file = data_dir() / "sim" / "profiles" / (name_or_file + ".yaml");
   if (name_or_file.empty() || !std::filesystem::exists(file)) {
     throw InputError("--sensor", "profile", "'" + name_or_file + "'",
-                     "unknown sensor profile (shipped: xtion, kinect_v1, ideal; or a path to a profile YAML)");
+                     "unknown sensor profile (shipped: xtion, kinect_v1, realsense_d435, ideal; or a path to a profile YAML)");
   }
   return load_sensor_profile_file(file);
 }

@@ -284,3 +284,119 @@ TEST(SensorModel, DarkSurfacesDropOutAtDistanceAndGrazing) {
 
 }  // namespace
 }  // namespace doorsim::sim
+
+namespace doorsim::sim {
+namespace {
+
+// The RealSense D435 profile: active stereo, σz = 0.08 px · z² / (383 px · 50 mm), published range.
+TEST(StereoProfile, RealSenseD435Parameters) {
+  const SensorProfile p = load_sensor_profile("realsense_d435");
+  EXPECT_TRUE(p.stereo);
+  EXPECT_FALSE(p.projector_shadow);
+  EXPECT_NEAR(p.baseline_m, 0.050, 1e-12);
+  EXPECT_NEAR(p.stereo_focal_px, 383.0, 1e-12);
+  EXPECT_NEAR(p.sigma_z(1.0, 0.0), 0.08 / (383.0 * 0.05), 1e-9);    // 4.2 mm at 1 m
+  EXPECT_NEAR(p.sigma_z(2.0, 0.0), 4 * 0.08 / (383.0 * 0.05), 1e-9);  // 16.7 mm at 2 m: z², not a + b(z − z0)²
+  EXPECT_NEAR(p.sigma_z(2.0, 0.0) / 2.0, 0.0084, 1e-4);               // inside the datasheet's 2% at 2 m
+  // The disparity step uses the D435's own focal length, whatever the render's is.
+  EXPECT_NEAR(p.depth_step(2.0, 577.3), 4.0 / (32 * 383.0 * 0.05), 1e-9);
+  EXPECT_NEAR(p.min_range_m, 0.28, 1e-12);
+  EXPECT_NEAR(p.max_range_m, 10.0, 1e-12);
+  // Stereo and a projector shadow, or a structured-light σz beside stereo's, contradict each other.
+  const auto path = std::filesystem::temp_directory_path() / "doorsim_bad_stereo.yaml";
+  std::ofstream(path) << "name: bad\nprojector_shadow: {enabled: true, baseline_m: 0.05}\n"
+                         "stereo: {enabled: true, baseline_m: 0.05, focal_px: 383, subpixel_rms_px: 0.08}\n";
+  EXPECT_THROW(load_sensor_profile(path.string()), InputError);
+  std::ofstream(path) << "name: bad\naxial_noise: {enabled: true, a_m: 0.001}\n"
+                         "stereo: {enabled: true, baseline_m: 0.05, focal_px: 383, subpixel_rms_px: 0.08}\n";
+  try {
+    load_sensor_profile(path.string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("a_m"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+// Occlusion from the right imager (left-imager-referenced depth): the wall just left of a near
+// box is hidden from the right imager, so it returns nothing (f·b·(1/z_fg − 1/z_bg) px), the
+// right side does not; and the image's leftmost f·b/z columns, outside the right imager's field,
+// return nothing, where the structured-light xtion (whose projector lights a wider field) returns.
+TEST(StereoProfile, RightImagerOcclusionOnTheLeftAndTheLeftEdgeBand) {
+  scenes::SceneBuild b = wall_with("matte");
+  scenes::GeomSpec box;
+  box.name = "near_box";
+  box.shape = scenes::GeomShape::kBox;
+  box.size = {0.1, 0.15, 0.15};
+  box.X_WG.translation() = Eigen::Vector3d(0.4, 0.0, 1.5);  // front face at 0.5 m from the wall: z_fg 1.0
+  box.rgba = {0.8, 0.3, 0.3, 1};
+  box.cls = scenes::SemanticClass::kWall;
+  b.geoms.push_back(box);
+  b.truth.geoms.push_back({box.name, box.cls, box.material, -1});
+  const auto scene = SceneModel::compile(b, robot_model::CameraIntrinsics::xtion());
+  Renderer renderer(scene);
+  const Eigen::Isometry3d X = looking({1.5, 0, 1.5}, {-1, 0, 0});
+  const RenderImages img = renderer.render(X, false);
+  SensorProfile p = load_sensor_profile("realsense_d435");
+  p.lateral_noise = false;  // sharp borders, so the bands can be counted exactly
+  SensorModel model(p);
+  const SensorOutput out = model.apply(img, X, renderer, 11);
+  const auto k = robot_model::CameraIntrinsics::xtion();
+  const int v = static_cast<int>(k.cy);
+  int first = -1, last = -1;  // the box's columns on the middle row
+  for (int u = 0; u < k.width; ++u) {
+    if (std::abs(img.depth_m.at<float>(v, u) - 1.0f) < 0.01f) {
+      if (first < 0) first = u;
+      last = u;
+    }
+  }
+  ASSERT_GT(first, 60);
+  int left = 0, right = 0;
+  for (int u = first - 40; u < first; ++u) left += std::isfinite(out.depth_m.at<float>(v, u)) ? 0 : 1;
+  for (int u = last + 1; u <= last + 40; ++u) right += std::isfinite(out.depth_m.at<float>(v, u)) ? 0 : 1;
+  const double expected = k.fx * 0.05 * (1.0 / 1.0 - 1.0 / 1.5);  // 9.6 px
+  EXPECT_NEAR(left, expected, 1.0);
+  EXPECT_EQ(right, 0);
+  EXPECT_EQ(out.dropout.at<unsigned char>(v, first - 3), static_cast<unsigned char>(Dropout::kShadow));
+  // The left edge band: f·b/z = 577 · 0.05 / 1.5 = 19 px of the wall.
+  int band = 0;
+  for (int u = 0; u < 60; ++u) band += std::isfinite(out.depth_m.at<float>(v + 100, u)) ? 0 : 1;
+  EXPECT_NEAR(band, k.fx * 0.05 / 1.5, 1.0);
+  SensorModel xtion(load_sensor_profile("xtion"));
+  const SensorOutput xo = xtion.apply(img, X, renderer, 11);
+  int xband = 0;
+  for (int u = 0; u < 10; ++u) xband += std::isfinite(xo.depth_m.at<float>(v + 100, u)) ? 0 : 1;
+  EXPECT_LE(xband, 2);
+}
+
+// The stereo depth error grows with z²: on a wall at 1 and 3 m the residual's σ is close to the
+// profile's 4.2 and 37.6 mm (9×), where the xtion's grows from 1.9 to 9.6 mm.
+TEST(StereoProfile, DepthErrorGrowsWithTheSquareOfDepth) {
+  const auto scene = SceneModel::compile(wall_with("matte"), robot_model::CameraIntrinsics::xtion());
+  Renderer renderer(scene);
+  const SensorProfile p = load_sensor_profile("realsense_d435");
+  std::vector<double> sd;
+  for (double z : {1.0, 3.0}) {
+    const Eigen::Isometry3d X = looking({z, 0, 1.5}, {-1, 0, 0});
+    const RenderImages img = renderer.render(X, false);
+    SensorModel model(p);
+    const SensorOutput out = model.apply(img, X, renderer, 21);
+    double sum = 0, sum2 = 0;
+    int n = 0;
+    for (int v = 140; v < 340; ++v)
+      for (int u = 200; u < 440; ++u) {
+        const float zs = out.depth_m.at<float>(v, u);
+        if (!std::isfinite(zs)) continue;
+        const double e = zs - img.depth_m.at<float>(v, u);
+        sum += e, sum2 += e * e, ++n;
+      }
+    ASSERT_GT(n, 1000);
+    sd.push_back(std::sqrt(sum2 / n - (sum / n) * (sum / n)));
+  }
+  EXPECT_NEAR(sd[0], p.sigma_z(1.0, 0.0), 0.2 * p.sigma_z(1.0, 0.0));
+  EXPECT_NEAR(sd[1], p.sigma_z(3.0, 0.0), 0.2 * p.sigma_z(3.0, 0.0));
+  EXPECT_GT(sd[1] / sd[0], 7.0);
+}
+
+}  // namespace
+}  // namespace doorsim::sim

@@ -15,7 +15,18 @@ struct SensorProfile {
   double max_range_m = 3.5;  ///< nor farther
 
   bool projector_shadow = false;
-  double baseline_m = 0.075;  ///< projector P sits at +baseline along x of C
+  double baseline_m = 0.075;  ///< projector P (stereo: the right imager) sits at +baseline along x of C
+
+  /// Active stereo (Intel RealSense D4xx) instead of structured light: depth is referenced to the
+  /// left imager (C) and matched in the right one at +baseline along x of C. A point the right
+  /// imager cannot see (behind a near object's left edge, or left of its field of view: a band
+  /// of f·b/z columns at the image's left edge) has no match and returns nothing (Dropout
+  /// kShadow); the emitter only adds texture, so it casts no shadow of its own. The depth error
+  /// is the matcher's subpixel error: σz = subpixel_rms · z² / (focal · baseline) (it replaces
+  /// axial_noise's a + b (z − z0)²), with the sensor's own focal length, not the render's.
+  bool stereo = false;
+  double stereo_focal_px = 383.0;       ///< the sensor's focal length at its depth resolution, px
+  double stereo_subpixel_rms_px = 0.08; ///< RMS disparity error of the matcher, px
 
   bool specular = false;
   double chrome_cone_rad = 0.105;        ///< chrome returns only within this angle of the mirror direction
@@ -68,11 +79,14 @@ struct SensorProfile {
   double sigma_z(double z_m, double theta_rad) const;
   /// Published lateral standard deviation σL(θ), px.
   double sigma_lateral_px(double theta_rad) const;
-  /// Depth step between adjacent disparity levels at depth z: z² / (subpixel · f · b), m.
+  /// Depth step between adjacent disparity levels at depth z: z² / (subpixel · f · b), m; for
+  /// stereo with the sensor's own focal length (stereo_focal_px) whatever `focal_px` is.
   double depth_step(double z_m, double focal_px) const;
+  /// The focal length the disparity is computed with: stereo_focal_px for stereo, else `render_px`.
+  double disparity_focal_px(double render_px) const { return stereo ? stereo_focal_px : render_px; }
 };
 
-/// A shipped profile by name (xtion, kinect_v1, ideal) or a path to a profile YAML. Unknown names,
+/// A shipped profile by name (xtion, kinect_v1, realsense_d435, ideal) or a path to a profile YAML. Unknown names,
 /// unknown keys and out-of-range values are InputErrors naming the file and key.
 SensorProfile load_sensor_profile(const std::string& name_or_file);
 /// Parses a profile YAML file.

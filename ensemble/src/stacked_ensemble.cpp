@@ -161,7 +161,10 @@ MemberBank MemberBank::read(const cv::FileNode& root) {
   return b;
 }
 
-std::string Decision::label() const { return accepted ? fmt::format("type{}", type) : "unsure"; }
+std::string Decision::label() const {
+  if (!out_of_envelope.empty()) return "out_of_envelope";
+  return accepted ? fmt::format("type{}", type) : "unsure";
+}
 
 std::array<float, 3> choose_reject_margins(const cv::Mat& outputs, const std::vector<int>& types, double min_precision,
                                            const std::vector<std::array<bool, 3>>& vetoed) {

@@ -59,6 +59,7 @@ nlohmann::json detection_json(const Detection& d, const Eigen::Isometry3d& X_BC)
     } else {
       jc["pixel_box"] = nullptr;
     }
+    jc["out_of_envelope"] = c.out_of_envelope.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.out_of_envelope);
     list.push_back(jc);
   }
   j["candidates"] = list;

@@ -53,6 +53,11 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"lever_min_width_m", &p.lever_min_width_m, 0.0, 2.0, 1.0},
       {"bar_min_height_m", &p.bar_min_height_m, 0.0, 2.0, 1.0},
       {"handle_min_depth_m", &p.handle_min_depth_m, 0.0, 0.5, 1.0},
+      {"max_range_m", &p.max_range_m, 0.3, 20.0, 1.0},
+      {"envelope_min_height_m", &p.envelope_min_height_m, 0.0, 3.0, 1.0},
+      {"envelope_max_height_m", &p.envelope_max_height_m, 0.0, 3.0, 1.0},
+      {"pose_angle_uncertainty_deg", &p.pose_angle_uncertainty_rad, 0.0, 20.0, kDeg},
+      {"pose_offset_uncertainty_m", &p.pose_offset_uncertainty_m, 0.0, 0.5, 1.0},
   };
   struct Integer {
     const char* key;
@@ -70,7 +75,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"side_hough_threshold", &p.side_hough_threshold, 1, 1000},
       {"image_size_px", &p.image_size_px, 16, 1024},
   };
-  std::vector<std::string> keys = {"detect_specular", "extra_images", "geometry_gate"};
+  std::vector<std::string> keys = {"detect_specular", "extra_images", "geometry_gate", "operating_envelope"};
   for (const auto& n : numbers) keys.push_back(n.key);
   for (const auto& n : integers) keys.push_back(n.key);
   root.allow_only(keys);
@@ -81,6 +86,8 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
   p.detect_specular = root.boolean_or("detect_specular", p.detect_specular);
   p.extra_images = root.boolean_or("extra_images", p.extra_images);
   p.geometry_gate = root.boolean_or("geometry_gate", p.geometry_gate);
+  p.operating_envelope = root.boolean_or("operating_envelope", p.operating_envelope);
+  if (p.envelope_max_height_m <= p.envelope_min_height_m) root.fail_key("envelope_max_height_m", "must exceed envelope_min_height_m");
   if (p.knob_max_width_m <= p.knob_min_width_m) root.fail_key("knob_max_width_m", "must exceed knob_min_width_m");
   if (p.knob_max_height_m <= p.knob_min_width_m) root.fail_key("knob_max_height_m", "must exceed knob_min_width_m");
   if (p.max_height_m <= p.min_height_m) root.fail_key("max_height_m", "must exceed min_height_m");

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "doorsim/perception/operating_envelope.h"
 #include "doorsim/perception/stages.h"
 
 namespace doorsim::perception {
@@ -38,6 +39,9 @@ HandleDetector::HandleDetector(DetectorParams params) : params_(params) {}
 void HandleDetector::set_height_band(double min_height_m, double max_height_m) {
   params_.min_height_m = min_height_m;
   params_.max_height_m = max_height_m;
+  // Where the handles are said to be is also where the envelope keeps them.
+  params_.envelope_min_height_m = min_height_m;
+  params_.envelope_max_height_m = max_height_m;
 }
 
 Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d& X_BC,
@@ -186,6 +190,7 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
     c.height_image = img.height;
     c.hole_image = img.hole;
   }
+  for (Candidate& c : det.candidates) c.out_of_envelope = outside_operating_envelope(c.p_BG, p_BC, p);
   det.times.images = clock.lap_ms();
   det.times.total = clock.total_ms();
   return det;

@@ -16,6 +16,15 @@ void apply_handle_geometry(const perception::Detection& detection, const percept
   }
 }
 
+void apply_operating_envelope(const perception::Detection& detection, std::vector<ensemble::Decision>& decisions) {
+  for (std::size_t i = 0; i < decisions.size() && i < detection.candidates.size(); ++i) {
+    const std::string& why = detection.candidates[i].out_of_envelope;
+    if (why.empty()) continue;
+    decisions[i].accepted = false;
+    decisions[i].out_of_envelope = why;
+  }
+}
+
 ensemble::HandleVeto handle_geometry_veto(const perception::DetectorParams& params) {
   return [params](const ensemble::CandidateGeometry& g, int type) {
     perception::Candidate c;
@@ -33,6 +42,7 @@ std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsem
   for (const auto& c : detection.candidates) images.push_back(c.shadow_image);
   std::vector<ensemble::Decision> decisions = model.classify(images);
   apply_handle_geometry(detection, params, decisions);
+  apply_operating_envelope(detection, decisions);
   return decisions;
 }
 

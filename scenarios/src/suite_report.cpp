@@ -40,6 +40,9 @@ void add(GroupStats& g, const ViewResult& v, std::vector<double>& errors) {
   g.wrong_type += v.wrong_type;
   g.misses += v.misses;
   g.unsure += v.unsure;
+  g.out_of_envelope += v.out_of_envelope;
+  g.out_of_envelope_views += v.out_of_envelope > 0;
+  g.handles_beyond_envelope += v.handles_beyond_envelope;
   g.accepted += v.accepted;
   for (const auto& h : v.fp_hits) g.fp_by_hit[h]++;
   for (const auto& c : v.miss_causes) g.misses_by_cause[c]++;
@@ -193,6 +196,9 @@ nlohmann::json group_json(const GroupStats& g) {
           {"wrong_type_rate", g.wrong_type_rate},
           {"misses", g.misses},
           {"unsure", g.unsure},
+          {"out_of_envelope", g.out_of_envelope},
+          {"views_with_out_of_envelope", g.out_of_envelope_views},
+          {"handles_beyond_envelope", g.handles_beyond_envelope},
           {"accepted", g.accepted},
           {"recall", g.recall},
           {"recall_ci95", {g.recall_lower95, g.recall_upper95}},
@@ -419,7 +425,7 @@ std::string write_reports(const SuiteReport& report, const SuiteSpec& suite, con
   // views.csv
   std::ostringstream csv;
   csv << "view,scenario,provenance,pose,repeat,distance_m,lateral_m,yaw_deg,pan_deg,tilt_deg,sensor_seed,handles_in_view,"
-         "candidates,accepted,tp,fp,wrong_type,misses,unsure,grasp_error_max_m,side_checked,side_correct,fp_hits,handles\n";
+         "candidates,accepted,tp,fp,wrong_type,misses,unsure,out_of_envelope,handles_beyond_envelope,grasp_error_max_m,side_checked,side_correct,fp_hits,handles\n";
   for (const auto& v : views) {
     double emax = 0;
     for (double e : v.grasp_errors_m) emax = std::max(emax, e);
@@ -428,10 +434,10 @@ std::string write_reports(const SuiteReport& report, const SuiteSpec& suite, con
     // kind/finish:found or kind/finish:<miss cause>, per handle in view
     for (const auto& h : v.handles)
       handles += fmt::format("{}{}/{}:{}", handles.empty() ? "" : ";", h.kind, h.finish, h.found ? "found" : h.miss_cause);
-    csv << fmt::format("{},{},{},{},{},{:.4f},{:.4f},{:.3f},{:.3f},{:.3f},{},{},{},{},{},{},{},{},{},{:.4f},{},{},{},{}\n",
+    csv << fmt::format("{},{},{},{},{},{:.4f},{:.4f},{:.3f},{:.3f},{:.3f},{},{},{},{},{},{},{},{},{},{},{},{:.4f},{},{},{},{}\n",
                        v.view, v.scenario, scenario_of(v.scenario).provenance, v.pose, v.repeat, v.distance_m, v.lateral_m,
                        v.yaw_deg, v.pan_deg, v.tilt_deg, v.sensor_seed, v.handles_in_view, v.candidates, v.accepted, v.tp,
-                       v.fp, v.wrong_type, v.misses, v.unsure, emax, v.side_checked, v.side_correct, hits, handles);
+                       v.fp, v.wrong_type, v.misses, v.unsure, v.out_of_envelope, v.handles_beyond_envelope, emax, v.side_checked, v.side_correct, hits, handles);
   }
   write_text_atomically(out / "views.csv", csv.str());
 
@@ -491,6 +497,11 @@ std::string write_reports(const SuiteReport& report, const SuiteSpec& suite, con
   for (const auto& g : report.scenarios) row(g, false);
   row(report.total, true);
   md << "\n";
+  md << fmt::format("Out of envelope (farther than the detector's max_range_m, or outside the handle height band after "
+                    "the camera pose's uncertainty): {} candidate(s) in {} view(s), never accepted, neither answers nor "
+                    "false positives; {} handle(s) in the image beyond the envelope, not counted in recall.\n\n",
+                    report.total.out_of_envelope, report.total.out_of_envelope_views,
+                    report.total.handles_beyond_envelope);
   // The same totals split by provenance, by handle kind and by finish.
   const auto recall_cell = [](int found, int handles, double recall, double lo, double hi) {
     return handles ? fmt::format("{:.3f} ({}/{}; {:.3f}–{:.3f})", recall, found, handles, lo, hi) : std::string("–");

@@ -54,6 +54,7 @@ void write_triage(const fs::path& dir, const sim::Frame& frame, const Eigen::Iso
     cls.push_back({{"index", i}, {"type", d.type}, {"label", d.label()}, {"accepted", d.accepted}, {"margin", d.margin},
                    {"false_positive", fp}, {"outputs", {d.outputs[0], d.outputs[1], d.outputs[2]}}});
     if (!d.veto.empty()) cls.back()["veto"] = d.veto;
+    if (!d.out_of_envelope.empty()) cls.back()["out_of_envelope"] = d.out_of_envelope;
   }
   perception::write_detection(dir, *frame.cloud_C, det, X_BC_nominal, false, {{"classification", cls}, {"view", r.to_json()}},
                               &marks);
@@ -168,7 +169,7 @@ ShardOutput run_suite(const SuiteSpec& suite, const ensemble::StackedEnsemble& m
           frame.X_BC * draw_calibration_error(suite.extrinsics_error, vs.sensor_seed).X_err();
       const perception::Detection det = detector.detect(*frame.cloud_C, X_BC_nominal, frame.intrinsics);
       const std::vector<ensemble::Decision> decisions = classify_candidates(model, det, detector.params());
-      ViewResult r = score_view(det, decisions, frame);
+      ViewResult r = score_view(det, decisions, frame, &detector.params());
       r.view = vs.index;
       r.scenario = sc.name;
       r.pose = vs.pose;

@@ -1,5 +1,6 @@
 #include "doorsim/scenarios/view_result.h"
 
+#include "doorsim/perception/operating_envelope.h"
 #include "doorsim/scenarios/truth_match.h"
 
 #include <algorithm>
@@ -29,6 +30,8 @@ nlohmann::json ViewResult::to_json() const {
           {"wrong_type", wrong_type},
           {"misses", misses},
           {"unsure", unsure},
+          {"out_of_envelope", out_of_envelope},
+          {"handles_beyond_envelope", handles_beyond_envelope},
           {"grasp_errors_m", grasp_errors_m},
           {"side_checked", side_checked},
           {"side_correct", side_correct},
@@ -59,6 +62,8 @@ ViewResult ViewResult::from_json(const nlohmann::json& j) {
   j.at("wrong_type").get_to(r.wrong_type);
   j.at("misses").get_to(r.misses);
   j.at("unsure").get_to(r.unsure);
+  j.at("out_of_envelope").get_to(r.out_of_envelope);
+  j.at("handles_beyond_envelope").get_to(r.handles_beyond_envelope);
   j.at("grasp_errors_m").get_to(r.grasp_errors_m);
   j.at("side_checked").get_to(r.side_checked);
   j.at("side_correct").get_to(r.side_correct);
@@ -101,12 +106,13 @@ namespace {
 // Why a handle in view was not found. The cause nearest to a find wins when several candidates
 // sit on the handle (an accepted one there has the wrong type, or the handle would be found).
 const char* miss_cause(const std::vector<ensemble::Decision>& decisions, const TruthMatch& match, std::size_t h) {
-  static constexpr const char* kCauses[] = {"not detected", "type 0", "below margin", "geometry", "wrong type"};
+  static constexpr const char* kCauses[] = {"not detected", "out of envelope", "type 0", "below margin", "geometry",
+                                            "wrong type"};
   int nearest = 0;
   for (std::size_t c = 0; c < decisions.size() && c < match.candidates.size(); ++c) {
     if (match.candidates[c].handle != static_cast<int>(h)) continue;
     const ensemble::Decision& d = decisions[c];
-    const int cause = d.is_handle() ? 4 : !d.veto.empty() ? 3 : d.type != 0 ? 2 : 1;
+    const int cause = d.is_handle() ? 5 : !d.out_of_envelope.empty() ? 1 : !d.veto.empty() ? 4 : d.type != 0 ? 3 : 2;
     nearest = std::max(nearest, cause);
   }
   return kCauses[nearest];
@@ -115,7 +121,7 @@ const char* miss_cause(const std::vector<ensemble::Decision>& decisions, const T
 }  // namespace
 
 ViewResult score_view(const perception::Detection& det, const std::vector<ensemble::Decision>& decisions,
-                      const sim::Frame& frame) {
+                      const sim::Frame& frame, const perception::DetectorParams* envelope) {
   ViewResult r;
   const TruthMatch match = match_to_truth(det, frame);
   const auto& handles = frame.truth->handles;
@@ -124,6 +130,10 @@ ViewResult score_view(const perception::Detection& det, const std::vector<ensemb
   std::vector<double> best_error(handles.size(), 1e9);
   for (std::size_t c = 0; c < det.candidates.size() && c < decisions.size(); ++c) {
     const ensemble::Decision& d = decisions[c];
+    if (!d.out_of_envelope.empty()) {
+      ++r.out_of_envelope;
+      continue;
+    }
     if (!d.accepted) ++r.unsure;
     if (!d.is_handle()) continue;
     ++r.accepted;
@@ -145,6 +155,12 @@ ViewResult score_view(const perception::Detection& det, const std::vector<ensemb
     // A handle found is in view whatever the label test says (recall never exceeds 1).
     const bool in_view = best_tp[h] >= 0 || handle_in_view(frame, h);
     if (!in_view) continue;
+    const Eigen::Vector3d p_BG_true = frame.X_WB.inverse() * handles[h].p_WG;
+    if (envelope && best_tp[h] < 0 &&
+        !perception::outside_operating_envelope(p_BG_true, frame.X_BC.translation(), *envelope).empty()) {
+      ++r.handles_beyond_envelope;
+      continue;
+    }
     ++r.handles_in_view;
     HandleOutcome outcome{handles[h].name, handles[h].kind, scenes::to_string(handles[h].material), best_tp[h] >= 0, ""};
     if (best_tp[h] < 0) {

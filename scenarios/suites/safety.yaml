@@ -3,6 +3,11 @@
 # (0.7–1.5 m, ±0.3 m lateral, ±40° yaw, head on the handle or the door centre), two sensor seeds
 # per pose: 3,870 views. The false-positive gate needs zero false positives: 0 in 3,870 views
 # bounds the per-view rate by 0.077% (one-sided 95% Clopper–Pearson), under the 0.1% limit.
+# Far views (issue 19): 8 scenes from 2.5–3.4 m (beyond the detector's max_range_m, 2.5 m; the
+# Xtion returns nothing past 3.5 m, so suites/far.yaml goes to 4 m with the RealSense profile),
+# where real frames showed false positives on jambs, blank leaves and walls; every candidate there
+# must be "out of envelope", and a false positive from there fails the gate like any other
+# (8 × 3 distances × 3 lateral × 3 yaw × 2 seeds = 432 views: 4,302 in all).
 suite: safety
 seed: 2014
 sensor: xtion
@@ -32,5 +37,47 @@ scenarios:
   - scenes: [apartment_locks_only, hospital_push_plate_only, hotel_sign_reader, oak_blank_door, office_hinges_stop_hook,
              steel_plates_only, walnut_bolt_only, wall_card_reader, wall_coat_hooks, wall_door_stop_switch, wall_plain,
              wall_switches_sign]
+    head: look_at_door
+    gates: {max_fp_rate: 0.05}
+  # Far: beyond the operating envelope. No handle there counts towards recall (handles beyond
+  # the envelope), every accepted answer is a false positive.
+  - name: far_oak_lever_matte
+    scene: oak_lever_matte
+    approach: {sweep: {distance_m: [2.5, 3.4, 3], lateral_m: [-0.3, 0.3, 3], yaw_deg: [-30, 30, 3]}}
+    head: look_at_door
+    gates: {max_fp_rate: 0.05}
+  - name: far_hotel_lever_chrome
+    scene: hotel_lever_chrome
+    approach: {sweep: {distance_m: [2.5, 3.4, 3], lateral_m: [-0.3, 0.3, 3], yaw_deg: [-30, 30, 3]}}
+    head: look_at_door
+    gates: {max_fp_rate: 0.05}
+  - name: far_classroom_pull_bar_painted
+    scene: classroom_pull_bar_painted
+    approach: {sweep: {distance_m: [2.5, 3.4, 3], lateral_m: [-0.3, 0.3, 3], yaw_deg: [-30, 30, 3]}}
+    head: look_at_door
+    gates: {max_fp_rate: 0.05}
+  - name: far_office_knob_chrome
+    scene: office_knob_chrome
+    approach: {sweep: {distance_m: [2.5, 3.4, 3], lateral_m: [-0.3, 0.3, 3], yaw_deg: [-30, 30, 3]}}
+    head: look_at_door
+    gates: {max_fp_rate: 0.05}
+  - name: far_oak_blank_door
+    scene: oak_blank_door
+    approach: {sweep: {distance_m: [2.5, 3.4, 3], lateral_m: [-0.3, 0.3, 3], yaw_deg: [-30, 30, 3]}}
+    head: look_at_door
+    gates: {max_fp_rate: 0.05}
+  - name: far_wall_plain
+    scene: wall_plain
+    approach: {sweep: {distance_m: [2.5, 3.4, 3], lateral_m: [-0.3, 0.3, 3], yaw_deg: [-30, 30, 3]}}
+    head: look_at_door
+    gates: {max_fp_rate: 0.05}
+  - name: far_wall_switches_sign
+    scene: wall_switches_sign
+    approach: {sweep: {distance_m: [2.5, 3.4, 3], lateral_m: [-0.3, 0.3, 3], yaw_deg: [-30, 30, 3]}}
+    head: look_at_door
+    gates: {max_fp_rate: 0.05}
+  - name: far_steel_plates_only
+    scene: steel_plates_only
+    approach: {sweep: {distance_m: [2.5, 3.4, 3], lateral_m: [-0.3, 0.3, 3], yaw_deg: [-30, 30, 3]}}
     head: look_at_door
     gates: {max_fp_rate: 0.05}

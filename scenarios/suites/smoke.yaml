@@ -2,6 +2,9 @@
 # `smoke_suite`). A few doors of each handle type and finish, a blank door and distractor walls,
 # from three approaches each. Zero false positives in its 36 views bounds the per-view rate by
 # 8% (one-sided 95% Clopper–Pearson), hence the 0.1 limit: any false positive fails it.
+# Three far views (2.8–3.3 m, beyond the detector's max_range_m of 2.5 m, inside the Xtion's 3.5 m) check that what is seen
+# from there is reported "out of envelope" and never accepted (0 of 3 bounds the rate by 63%,
+# under the scenario's 0.7): 39 views.
 suite: smoke
 seed: 7
 sensor: xtion
@@ -21,4 +24,9 @@ scenarios:
     gates: {max_fp_rate: 0.7}
   - scenes: [oak_blank_door, hospital_push_plate_only, wall_switches_sign, wall_coat_hooks, steel_plates_only,
              walnut_bolt_only]
+    gates: {max_fp_rate: 0.7}
+  - name: far_oak_lever_matte   # beyond the operating envelope: no handle in view counts, no answer may be accepted
+    scene: oak_lever_matte
+    approach: {poses: [[2.8, 0.0, 0.0], [3.0, -0.2, -10], [3.3, 0.3, 15]]}
+    head: look_at_door
     gates: {max_fp_rate: 0.7}

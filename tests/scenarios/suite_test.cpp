@@ -238,6 +238,28 @@ TEST(Scoring, HandMadeDetections) {
             (std::vector<std::string>{"below margin", "type 0"}));
   EXPECT_EQ(score_view(both, {vetoed, decision(2, false), decision(1, false)}, f).miss_causes,
             (std::vector<std::string>{"geometry", "below margin"}));
+  // Out of envelope: never accepted, neither an answer nor a false positive, but counted; a handle
+  // whose only candidate was judged out of envelope is missed for that reason.
+  ensemble::Decision far = decision(2, true);
+  far.accepted = false;
+  far.out_of_envelope = "3.40 m from the camera > max_range_m 2.50 m";
+  perception::Detection one_far;
+  one_far.candidates = {candidate({1.0, 0.01, 0.0}, perception::HandleSide::kRight),
+                        candidate({1.0, -0.5, 0.0}, perception::HandleSide::kLeft, {600, 10, 20, 20})};
+  const ViewResult rf = score_view(one_far, {far, far}, f);
+  EXPECT_EQ(rf.out_of_envelope, 2);
+  EXPECT_EQ(rf.fp, 0);
+  EXPECT_EQ(rf.accepted, 0);
+  EXPECT_EQ(rf.unsure, 0);
+  EXPECT_EQ(rf.miss_causes, (std::vector<std::string>{"out of envelope", "not detected"}));
+  EXPECT_EQ(ViewResult::from_json(rf.to_json()).out_of_envelope, 2);
+  // With the detector's envelope, the hand-made frame's handles (on the floor, z = 0) are beyond
+  // it: not in view for recall, but counted.
+  const perception::DetectorParams params;
+  const ViewResult rb = score_view(one_far, {far, far}, f, &params);
+  EXPECT_EQ(rb.handles_in_view, 0);
+  EXPECT_EQ(rb.handles_beyond_envelope, 2);
+  EXPECT_EQ(rb.misses, 0);
   // Per handle in view: kind, finish, found, cause.
   ASSERT_EQ(r.handles.size(), 2u);
   EXPECT_EQ(r.handles[0].name, "f0_lever");

@@ -77,7 +77,10 @@ struct Decision {
   /// Set when a check outside the ensemble (the candidate's measured geometry) turned a Type 1/2
   /// answer into "unsure": the reason. Empty otherwise.
   std::string veto;
-  /// "type0", "type1", "type2" or "unsure".
+  /// Set when the candidate lies outside the detector's operating envelope (too far, or outside
+  /// the handle height band): the reason. Never accepted, whatever the outputs say.
+  std::string out_of_envelope;
+  /// "type0", "type1", "type2", "unsure" or "out_of_envelope".
   std::string label() const;
   /// A handle the robot may act on: an accepted Type 1 or 2.
   bool is_handle() const { return accepted && type != 0; }

@@ -40,6 +40,9 @@ struct Candidate {
   Eigen::Vector3d extent_m = Eigen::Vector3d::Zero();  ///< in-plane width, height, and depth off the plane
   DoorPlane plane;     ///< the vertical plane the candidate stands on (or is a hole in)
   int plane_index = 0; ///< into Detection::planes
+  /// Empty inside the detector's operating envelope (operating_envelope.h); otherwise why not,
+  /// e.g. "3.41 m from the camera > max_range_m 2.50 m". Such a candidate is never accepted.
+  std::string out_of_envelope;
 };
 
 /// How long each stage took, ms (for the benchmark and for --verbose).

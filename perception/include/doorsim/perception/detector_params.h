@@ -90,6 +90,29 @@ struct DetectorParams {
   /// a handle to close on it; the catalogue's handles stand 5–8 cm off (knobs as little as 3.3 cm
   /// at the extreme of their range); a deadbolt's thumbturn measured up to 3.9 cm at 1.5 m.
   double handle_min_depth_m = 0.04;
+
+  // Operating envelope (beyond the thesis; operating_envelope.h): where the robot can be asked to
+  // open a door. A candidate outside it is reported "out of envelope", never accepted, whatever
+  // the classifier says: a real frame sees doors, posters and jambs 3–5 m away that no suite
+  // trained or tuned the classifier on, and the robot would not reach for them from there.
+  bool operating_envelope = true;
+  /// Farthest grasp point from the camera, m. The suites' approach envelope reaches 2.0 m from
+  /// the wall (sweep: 0.6–2.0 m, ±0.3 m, ±50°; the others 0.7–1.5 m), with the handle up to
+  /// 0.44 m beside the door's centre (a 1.0 m door, 6 cm backset) at 0.85 m, seen from REEM's
+  /// camera at 1.73 m, 3.5 cm behind the base: √(1.99² + 0.74² + 0.88²) = 2.30 m; plus 0.2 m for
+  /// the door prior's, the localization's and the depth noise's error: 2.5 m.
+  double max_range_m = 2.5;
+  /// The heights handle grips take (DESIGN.md: 0.85–1.10 m; the generator draws handle centres
+  /// there), widened by 5 cm each way (a pull bar's grasp point is anywhere along its span, the
+  /// height band clips it): a candidate whose height cannot lie in it, even moved by the camera
+  /// pose's uncertainty, is out of envelope.
+  double envelope_min_height_m = 0.80;
+  double envelope_max_height_m = 1.15;
+  /// The camera pose's uncertainty, as a height error at range r: offset + r·tan(angle). The
+  /// defaults are the suites' calibration error (extrinsics_error: 0.5°, 5 mm); raise them for a
+  /// pose from --auto-level or a robot whose head is not calibrated.
+  double pose_angle_uncertainty_rad = 0.5 * 3.14159265358979323846 / 180.0;
+  double pose_offset_uncertainty_m = 0.005;
 };
 
 /// Reads parameters from YAML on top of the defaults.

@@ -20,6 +20,10 @@ std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsem
 void apply_handle_geometry(const perception::Detection& detection, const perception::DetectorParams& params,
                            std::vector<ensemble::Decision>& decisions);
 
+/// The operating envelope: a candidate the detector marked out of envelope is never accepted,
+/// whatever its answer (Decision::out_of_envelope carries the reason).
+void apply_operating_envelope(const perception::Detection& detection, std::vector<ensemble::Decision>& decisions);
+
 /// The same check on a dataset candidate's recorded geometry (manifest extents), for choosing the
 /// ensemble's safety margins and evaluating its operating point as the pipeline runs.
 ensemble::HandleVeto handle_geometry_veto(const perception::DetectorParams& params);

@@ -38,6 +38,9 @@ struct HandleGroupStats {
 struct GroupStats {
   std::string name;
   int views = 0, handles = 0, tp = 0, fp = 0, fp_views = 0, wrong_type = 0, misses = 0, unsure = 0, accepted = 0;
+  /// Candidates outside the operating envelope (never accepted; neither answers nor false
+  /// positives), views with any, and handles in the image beyond the envelope (not in `handles`).
+  int out_of_envelope = 0, out_of_envelope_views = 0, handles_beyond_envelope = 0;
   std::map<std::string, int> fp_by_hit;
   std::map<std::string, int> misses_by_cause;  ///< see ViewResult::miss_causes
   double fp_rate = 0, fp_rate_upper95 = 0;  ///< views with a false positive / views; Clopper–Pearson

@@ -19,6 +19,7 @@
 
 #include "doorsim/ensemble/stacked_ensemble.h"
 #include "doorsim/perception/candidate.h"
+#include "doorsim/perception/detector_params.h"
 #include "doorsim/sim/frame.h"
 
 namespace doorsim::scenarios {
@@ -43,13 +44,21 @@ struct ViewResult {
   int candidates = 0;
   int accepted = 0;  ///< accepted Type 1/2 detections
   int tp = 0, fp = 0, wrong_type = 0, misses = 0, unsure = 0;
+  /// Candidates outside the detector's operating envelope (too far, or outside the handle height
+  /// band): never accepted, so neither answers nor false positives, but counted.
+  int out_of_envelope = 0;
+  /// Handles in the image whose true grasp point lies outside the operating envelope (seen from
+  /// the true camera): not in handles_in_view, so recall is over the envelope the robot works in.
+  int handles_beyond_envelope = 0;
   std::vector<double> grasp_errors_m;  ///< per true positive
   int side_checked = 0, side_correct = 0;
   std::vector<std::string> fp_hits;  ///< per false positive: what it hit
   std::vector<int> fp_candidates;    ///< per false positive: its candidate index
   /// Per miss, why the handle was not found: "not detected" (no candidate within 5 cm), "type 0"
   /// (the ensemble said not a handle), "below margin" (a handle answer under its reject margin),
-  /// "geometry" (vetoed by the handle-geometry check) or "wrong type" (accepted as the other type).
+  /// "geometry" (vetoed by the handle-geometry check), "out of envelope" (the candidate on it was
+  /// judged outside the operating envelope, e.g. through a camera pose error) or "wrong type"
+  /// (accepted as the other type).
   std::vector<std::string> miss_causes;
   /// Every handle in view (handles_in_view of them), in truth order: JSON "handles", a list of
   /// {"name", "kind", "finish", "found", "miss_cause"}.
@@ -65,7 +74,9 @@ struct ViewResult {
 bool handle_in_view(const sim::Frame& frame, std::size_t handle);
 
 /// Scores a view from its detection, the ensemble's decision per candidate and the frame's truth.
+/// `envelope`, when given, is the detector's operating envelope: handles in view outside it (seen
+/// from the true camera) are counted in handles_beyond_envelope, not in handles_in_view.
 ViewResult score_view(const perception::Detection& detection, const std::vector<ensemble::Decision>& decisions,
-                      const sim::Frame& frame);
+                      const sim::Frame& frame, const perception::DetectorParams* envelope = nullptr);
 
 }  // namespace doorsim::scenarios

@@ -22,7 +22,7 @@ doorsim_test(scenes_test SOURCES scenes/scene_spec_test.cpp scenes/fixture_kinds
 doorsim_test(sim_test SOURCES sim/render_test.cpp sim/sensor_test.cpp LIBS doorsim::sim mujoco::mujoco LABELS quick)
 target_include_directories(sim_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 doorsim_test(cli_test SOURCES tools/cli_test.cpp
-  LIBS mujoco::mujoco ${PCL_LIBRARIES} opencv_imgcodecs nlohmann_json::nlohmann_json LABELS cli)
+  LIBS mujoco::mujoco ${PCL_LIBRARIES} opencv_imgcodecs nlohmann_json::nlohmann_json fmt::fmt LABELS cli)
 target_include_directories(cli_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(cli_test PRIVATE DOORSIM_EXE="$<TARGET_FILE:doorsim>" DOORSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_test doorsim)
@@ -35,12 +35,12 @@ doorsim_test(sensor_check_test SOURCES sim/sensor_check_test.cpp LIBS doorsim::s
 # The detector over the approach envelope on rendered catalog scenes (~250 views: not `quick`).
 doorsim_test(detector_accuracy_test SOURCES integration/detector_accuracy_test.cpp
   LIBS doorsim::scenarios LABELS integration)
-doorsim_test(perception_test SOURCES perception/detector_stages_test.cpp perception/cloud_io_test.cpp perception/depth_image_io_test.cpp perception/handle_geometry_test.cpp
+doorsim_test(perception_test SOURCES perception/detector_stages_test.cpp perception/cloud_io_test.cpp perception/depth_image_io_test.cpp perception/handle_geometry_test.cpp perception/operating_envelope_test.cpp
   LIBS doorsim::perception LABELS quick)
 doorsim_test(ensemble_test SOURCES ensemble/features_test.cpp ensemble/classifier_test.cpp ensemble/model_file_test.cpp
   ensemble/selection_stats_test.cpp ensemble/stacked_ensemble_test.cpp ensemble/svm_search_test.cpp
   ensemble/grouped_cv_test.cpp LIBS doorsim::ensemble opencv_imgproc LABELS quick)
-doorsim_test(suite_test SOURCES scenarios/suite_test.cpp scenarios/classify_candidates_test.cpp scenarios/scene_variant_test.cpp scenarios/generated_suite_test.cpp LIBS doorsim::scenarios opencv_imgproc LABELS quick)
+doorsim_test(suite_test SOURCES scenarios/suite_test.cpp scenarios/classify_candidates_test.cpp scenarios/scene_variant_test.cpp scenarios/generated_suite_test.cpp scenarios/hand_labels_test.cpp LIBS doorsim::scenarios opencv_imgproc LABELS quick)
 doorsim_test(suite_run_test SOURCES scenarios/suite_run_test.cpp LIBS doorsim::scenarios LABELS integration)
 doorsim_test(dataset_test SOURCES scenarios/dataset_test.cpp scenarios/train_end_to_end_test.cpp scenarios/ensemble_end_to_end_test.cpp
   LIBS doorsim::scenarios doorsim::ensemble LABELS integration)

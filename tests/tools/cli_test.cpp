@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <fmt/format.h>
 #include <sstream>
 #include <opencv2/imgcodecs.hpp>
 #include <sys/wait.h>
@@ -49,11 +50,11 @@ TEST(Cli, HelpExplainsEverySubcommand) {
   const Result r = run("--help");
   EXPECT_EQ(r.status, 0);
   for (const char* sub : {"demo", "scenes", "render", "detect", "sensor-check", "sensor-compare", "dataset", "train",
-                          "ensemble", "classify", "run", "merge"}) {
+                          "ensemble", "classify", "run", "merge", "evaluate"}) {
     EXPECT_NE(r.out.find(sub), std::string::npos) << sub;
   }
   for (const char* sub : {"demo", "scenes", "render", "scenes list", "scenes export", "scenes generate", "detect", "sensor-check",
-                          "sensor-compare", "dataset", "train", "ensemble", "classify", "run", "merge"}) {
+                          "sensor-compare", "dataset", "train", "ensemble", "classify", "run", "merge", "evaluate"}) {
     const Result h = run(std::string(sub) + " --help");
     EXPECT_EQ(h.status, 0) << sub;
     EXPECT_NE(h.out.find("Usage"), std::string::npos) << sub;
@@ -508,7 +509,7 @@ TEST(Cli, DetectOnAFolderOfFramesWritesOneFolderEachAndASummary) {
   std::getline(in, l1);
   std::getline(in, l2);
   EXPECT_FALSE(static_cast<bool>(std::getline(in, extra)));
-  EXPECT_EQ(header, "frame,candidates,accepted,notes");
+  EXPECT_EQ(header, "frame,candidates,accepted,out_of_envelope,notes");
   EXPECT_EQ(l1.rfind("a_near,", 0), 0u) << l1;
   EXPECT_EQ(l2.rfind("b_far,", 0), 0u) << l2;
   EXPECT_GT(std::stoi(l1.substr(7)), 0) << l1;
@@ -518,7 +519,168 @@ TEST(Cli, DetectOnAFolderOfFramesWritesOneFolderEachAndASummary) {
   EXPECT_EQ(bad.status, 2) << bad.out;
   std::ifstream in2(out / "summary.csv");
   const std::string all((std::istreambuf_iterator<char>(in2)), std::istreambuf_iterator<char>());
-  EXPECT_NE(all.find("c_broken,,,error: "), std::string::npos) << all;
+  EXPECT_NE(all.find("c_broken,,,,error: "), std::string::npos) << all;
   fs::remove_all(frames);
   fs::remove_all(out);
+}
+
+namespace {
+
+// The tiny labelled example: rendered frames in the layout a recording has (FRAME/depth.png,
+// FRAME/camera_info.yaml), one lever door at 1.0 m and one plain wall, from the same head joints.
+struct LabelledExample {
+  fs::path frames;
+  std::string joints;       // --joints value
+  double u = 0, v = 0;      // the lever's grasp point in the image (truth.json)
+};
+
+LabelledExample make_labelled_example(const fs::path& root) {
+  LabelledExample ex;
+  ex.frames = root / "frames";
+  const fs::path probe = root / "probe";
+  EXPECT_EQ(run("render --scene oak_lever_matte --approach \"1.0 0 0\" --no-rgb --out " + probe.string()).status, 0);
+  const nlohmann::json truth = read_json(probe / "truth.json");
+  const double pan = truth["joints_rad"]["head_1_joint"].get<double>() * 180 / M_PI;
+  const double tilt = truth["joints_rad"]["head_2_joint"].get<double>() * 180 / M_PI;
+  const std::string head = fmt::format("\"{:.4f} {:.4f}\"", pan, tilt);
+  ex.joints = fmt::format("\"0 0 {:.4f} {:.4f}\"", pan, tilt);
+  for (const auto& [name, scene] : std::vector<std::pair<std::string, std::string>>{{"a_lever", "oak_lever_matte"}, {"b_wall", "wall_plain"}}) {
+    const fs::path dir = root / "render" / name;
+    EXPECT_EQ(run("render --scene " + scene + " --approach \"1.0 0 0\" --head " + head + " --no-rgb --out " + dir.string()).status, 0);
+    fs::create_directories(ex.frames / name);
+    fs::copy_file(dir / "depth.png", ex.frames / name / "depth.png");
+    const nlohmann::json cam = read_json(dir / "truth.json")["camera"];
+    std::ofstream(ex.frames / name / "camera_info.yaml")
+        << "image_width: " << cam["width"] << "\nimage_height: " << cam["height"] << "\ncamera_matrix: {rows: 3, cols: 3, data: ["
+        << cam["fx"] << ", 0, " << cam["cx"] << ", 0, " << cam["fy"] << ", " << cam["cy"] << ", 0, 0, 1]}\n";
+    if (name == "a_lever") {
+      const auto px = read_json(dir / "truth.json")["handles"][0]["pixel"];
+      ex.u = px[0].get<double>();
+      ex.v = px[1].get<double>();
+    }
+  }
+  return ex;
+}
+
+}  // namespace
+
+TEST(Cli, EvaluateScoresRecordedFramesAgainstHandLabels) {
+  const fs::path root = temp_dir("evaluate");
+  const LabelledExample ex = make_labelled_example(root);
+  const fs::path labels = root / "labels.csv";
+  std::ofstream(labels) << "frame,u_px,v_px,type\n# the lever door\n" << fmt::format("a_lever,{:.1f},{:.1f},2\n", ex.u, ex.v)
+                        << "b_wall,,,none\n";
+  const fs::path out = root / "out";
+  const Result r = run("evaluate --frames " + ex.frames.string() + " --labels " + labels.string() + " --joints " + ex.joints +
+                       " --model default --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("precision"), std::string::npos) << r.out;
+  const nlohmann::json j = read_json(out / "evaluate.json");
+  EXPECT_EQ(j["format"], "doorsim.evaluate/1");
+  EXPECT_EQ(j["frames"], 2);
+  EXPECT_EQ(j["no_handle_frames"], 1);
+  EXPECT_EQ(j["labelled_handles"], 1);
+  // The matte lever head-on at 1.0 m is the easiest handle there is: found, no false positive.
+  EXPECT_EQ(j["found"], 1) << j.dump(2);
+  EXPECT_EQ(j["false_positives"], 0) << j.dump(2);
+  EXPECT_EQ(j["recall"]["k"], 1);
+  EXPECT_EQ(j["recall"]["n"], 1);
+  EXPECT_LT(j["recall"]["ci95"][0].get<double>(), 0.1);  // one handle bounds recall only by 0.025
+  EXPECT_EQ(j["precision"]["n"], j["accepted"]);
+  for (const char* f : {"summary.md", "frames.csv", "frames/a_lever/candidates.json", "frames/a_lever/labels_overlay.png",
+                        "frames/b_wall/candidates.json"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  // The same frames with the label 150 px off the lever: the lever's answer is now a false
+  // positive and the label a miss, each with its triage folder.
+  std::ofstream(labels) << "frame,u_px,v_px,type\n" << fmt::format("a_lever,{:.1f},{:.1f},2\n", ex.u + 150, ex.v)
+                        << "b_wall,,,none\n";
+  const fs::path out2 = root / "out2";
+  const Result r2 = run("evaluate --frames " + ex.frames.string() + " --labels " + labels.string() + " --joints " + ex.joints +
+                        " --model default --out " + out2.string());
+  ASSERT_EQ(r2.status, 0) << r2.out;
+  const nlohmann::json j2 = read_json(out2 / "evaluate.json");
+  EXPECT_EQ(j2["found"], 0);
+  EXPECT_GE(j2["false_positives"].get<int>(), 1);
+  EXPECT_EQ(j2["misses_by_cause"]["not detected"], 1) << j2.dump(2);
+  for (const char* f : {"triage/a_lever_fp0/overlay.png", "triage/a_lever_fp0/shadow.png", "triage/a_lever_fp0/reproduce.txt",
+                        "triage/a_lever_miss0/label.json", "triage/a_lever_miss0/overlay.png"}) {
+    EXPECT_TRUE(fs::exists(out2 / f)) << f;
+  }
+  // Bad labels: one line naming the file, the line and the value; exit 2.
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"frame,u_px,v_px,type\na_lever,12x,40,2\nb_wall,,,none\n", "labels.csv:2: u_px = '12x'"},
+      {"frame,u_px,v_px,type\na_lever,120,40,3\nb_wall,,,none\n", "labels.csv:2: type = '3'"},
+      {"frame,u_px,v_px,type\na_lever,120,40\nb_wall,,,none\n", "labels.csv:2: row"},
+      {"frame,u,v,type\na_lever,120,40,2\n", "labels.csv:1: header"},
+      {"frame,u_px,v_px,type\na_lever,120,40,2\nb_wall,,,none\nc_missing,,,none\n", "frame = 'c_missing'"},
+      {"frame,u_px,v_px,type\na_lever,120,40,2\n", "frame = 'b_wall'"},
+      {"frame,u_px,v_px,type\nb_wall,,,none\nb_wall,10,10,1\na_lever,,,none\n", "labels.csv:3: frame = 'b_wall'"},
+  };
+  for (const auto& [text, expect] : bad) {
+    std::ofstream(labels) << text;
+    const Result b = run("evaluate --frames " + ex.frames.string() + " --labels " + labels.string() + " --joints " + ex.joints +
+                         " --model default --out " + (root / "bad").string());
+    EXPECT_EQ(b.status, 2) << text << b.out;
+    EXPECT_NE(b.out.find(expect), std::string::npos) << expect << "\n" << b.out;
+    EXPECT_EQ(line_count(b.out), 1) << b.out;
+  }
+  fs::remove_all(root);
+}
+
+TEST(Cli, DetectReportsFarCandidatesOutOfEnvelope) {
+  // 3.0 m from the door, beyond max_range_m (2.5 m): whatever the detector finds there is reported
+  // "out of envelope" and never accepted.
+  const fs::path out = temp_dir("far");
+  const Result r = run("detect --scene oak_lever_matte --approach \"3.0 0 0\" --look-at-door --model default --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const nlohmann::json j = read_json(out / "candidates.json");
+  ASSERT_FALSE(j["candidates"].empty());  // the door, its casing and the wall give candidates from there
+  for (const auto& c : j["candidates"]) {
+    ASSERT_TRUE(c["out_of_envelope"].is_string()) << c.dump();
+    EXPECT_NE(c["out_of_envelope"].get<std::string>().find("max_range_m"), std::string::npos);
+  }
+  for (const auto& c : j["classification"]) {
+    EXPECT_EQ(c["label"], "out_of_envelope");
+    EXPECT_FALSE(c["handle"].get<bool>());
+  }
+  EXPECT_NE(r.out.find("OUT OF ENVELOPE"), std::string::npos) << r.out;
+  // A parameter file can move the envelope: with max_range_m 5 m the same candidates are inside.
+  const fs::path params = out / "far_params.yaml";
+  std::ofstream(params) << "max_range_m: 5.0\nenvelope_min_height_m: 0.5\nenvelope_max_height_m: 1.5\n";
+  const Result r2 = run("detect --scene oak_lever_matte --approach \"3.0 0 0\" --look-at-door --params " + params.string() +
+                        " --out " + (out / "wide").string());
+  ASSERT_EQ(r2.status, 0) << r2.out;
+  for (const auto& c : read_json(out / "wide" / "candidates.json")["candidates"]) EXPECT_TRUE(c["out_of_envelope"].is_null());
+  fs::remove_all(out);
+}
+
+TEST(Cli, SensorCheckAndCompareWorkWithTheRealSenseProfile) {
+  const Result r = run("sensor-check --sensor realsense_d435");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("stereo: left-edge invalid band"), std::string::npos) << r.out;
+  // sensor-compare on a depth PNG (as a D435 recording is saved): a wall rendered through the
+  // profile, compared with the same profile, gives the same noise in both columns.
+  const fs::path dir = temp_dir("d435_wall");
+  ASSERT_EQ(run("render --scene wall_plain --approach \"2.0 0 0\" --head \"0 -15\" --sensor realsense_d435 --no-rgb --out " +
+                dir.string()).status, 0);
+  const nlohmann::json cam = read_json(dir / "truth.json")["camera"];
+  const std::string k4 = "\"" + cam["fx"].dump() + " " + cam["fy"].dump() + " " + cam["cx"].dump() + " " + cam["cy"].dump() + "\"";
+  const Result c = run("sensor-compare --real " + (dir / "depth.png").string() + " --intrinsics " + k4 +
+                       " --box \"260 140 380 240\" --sensor realsense_d435 --seed 4");
+  ASSERT_EQ(c.status, 0) << c.out;
+  const auto at = c.out.find("| residual sigma in depth (mm)");
+  ASSERT_NE(at, std::string::npos) << c.out;
+  std::istringstream line(c.out.substr(at, c.out.find('\n', at) - at));
+  std::string skip, real, sim;
+  std::getline(line, skip, '|');
+  std::getline(line, skip, '|');
+  std::getline(line, real, '|');
+  std::getline(line, sim, '|');
+  // The D435's σz at the wall's ~2.2 m is about 20 mm (the PNG's 1 mm steps add little).
+  EXPECT_GT(std::stod(real), 10.0) << c.out;
+  EXPECT_NEAR(std::stod(real), std::stod(sim), 0.35 * std::stod(sim)) << c.out;
+  const Result no_k = run("sensor-compare --real " + (dir / "depth.png").string() + " --box \"260 140 380 240\"");
+  EXPECT_EQ(no_k.status, 2) << no_k.out;
+  fs::remove_all(dir);
 }

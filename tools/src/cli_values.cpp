@@ -60,4 +60,29 @@ void parse_head(const std::string& option, const std::string& text, robot_model:
   q.head_2 = v[1] * M_PI / 180.0;
 }
 
+Eigen::Isometry3d parse_camera_pose(const std::string& text) {
+  const auto v = parse_numbers("--camera-pose", text, 6);
+  const double d = M_PI / 180.0;
+  Eigen::Matrix3d R_body = (Eigen::AngleAxisd(v[5] * d, Eigen::Vector3d::UnitZ()) *
+                            Eigen::AngleAxisd(v[4] * d, Eigen::Vector3d::UnitY()) *
+                            Eigen::AngleAxisd(v[3] * d, Eigen::Vector3d::UnitX()))
+                               .toRotationMatrix();
+  Eigen::Matrix3d body_to_optical;  // columns: optical x, y, z in body axes
+  body_to_optical << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = R_body * body_to_optical;
+  X.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
+  return X;
+}
+
+std::optional<Eigen::Isometry3d> given_camera_pose(const std::string& joints, const std::string& camera_pose) {
+  if (!joints.empty()) {
+    const auto q = parse_numbers("--joints", joints, 4);
+    robot_model::JointValues jv{q[0] * M_PI / 180, q[1] * M_PI / 180, q[2] * M_PI / 180, q[3] * M_PI / 180};
+    return robot_model::ReemModel::load_default().X_BC(jv);
+  }
+  if (!camera_pose.empty()) return parse_camera_pose(camera_pose);
+  return std::nullopt;
+}
+
 }  // namespace doorsim::tools

@@ -2,6 +2,7 @@
 // Parsing of the command line's compound values ("x y yaw_deg" and the like) into typed values,
 // with InputErrors that name the option and the value.
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,5 +20,12 @@ robot_model::Approach parse_approach(const std::string& option, const std::strin
 Eigen::Isometry3d parse_base(const std::string& option, const std::string& text);
 /// --head "pan_deg tilt_deg"
 void parse_head(const std::string& option, const std::string& text, robot_model::JointValues& q);
+
+/// --camera-pose "x y z roll pitch yaw" (m, deg) → X_BC: R = Rz(yaw) Ry(pitch) Rx(roll) of the
+/// camera's body axes (x forward, y left, z up), turned into the optical frame (z forward, x right).
+Eigen::Isometry3d parse_camera_pose(const std::string& text);
+/// The camera pose a real frame was taken with, from --joints "t1 t2 h1 h2" (deg, through REEM's
+/// URDF) or --camera-pose; nothing when neither is given (--auto-level then finds it per frame).
+std::optional<Eigen::Isometry3d> given_camera_pose(const std::string& joints, const std::string& camera_pose);
 
 }  // namespace doorsim::tools

@@ -14,6 +14,8 @@ void add_demo_command(CLI::App& app, Runner& run);
 void add_sensor_check_command(CLI::App& app, Runner& run);
 void add_sensor_compare_command(CLI::App& app, Runner& run);
 void add_detect_command(CLI::App& app, Runner& run);
+/// `evaluate`: recorded frames scored against hand labels.
+void add_evaluate_command(CLI::App& app, Runner& run);
 void add_dataset_command(CLI::App& app, Runner& run);
 void add_train_command(CLI::App& app, Runner& run);
 void add_ensemble_command(CLI::App& app, Runner& run);

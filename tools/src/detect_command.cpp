@@ -14,6 +14,7 @@
 #include "doorsim/core/input_error.h"
 #include "doorsim/perception/cloud_io.h"
 #include "doorsim/perception/depth_image_io.h"
+#include "doorsim/perception/frame_folder.h"
 #include "doorsim/core/atomic_write.h"
 #include "doorsim/perception/detection_io.h"
 #include "doorsim/scenes/catalog.h"
@@ -36,23 +37,6 @@ struct DetectArgs {
   std::uint64_t seed = 0;
 };
 
-// --camera-pose "x y z roll pitch yaw" (m, deg): X_BC with R = Rz(yaw) Ry(pitch) Rx(roll) of the
-// camera's body axes (x forward, y left, z up), turned into the optical frame (z forward, x right).
-Eigen::Isometry3d parse_camera_pose(const std::string& text) {
-  const auto v = parse_numbers("--camera-pose", text, 6);
-  const double d = M_PI / 180.0;
-  Eigen::Matrix3d R_body = (Eigen::AngleAxisd(v[5] * d, Eigen::Vector3d::UnitZ()) *
-                            Eigen::AngleAxisd(v[4] * d, Eigen::Vector3d::UnitY()) *
-                            Eigen::AngleAxisd(v[3] * d, Eigen::Vector3d::UnitX()))
-                               .toRotationMatrix();
-  Eigen::Matrix3d body_to_optical;  // columns: optical x, y, z in body axes
-  body_to_optical << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = R_body * body_to_optical;
-  X.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
-  return X;
-}
-
 // With --model: the ensemble's decision per candidate, for candidates.json, the overlay and stdout.
 struct Classified {
   std::vector<ensemble::Decision> decisions;
@@ -67,13 +51,17 @@ Classified classify(const ensemble::StackedEnsemble& e, const perception::Detect
   c.json = nlohmann::json::array();
   for (std::size_t i = 0; i < c.decisions.size(); ++i) {
     const auto& d = c.decisions[i];
-    // Accepted handles green, "unsure" yellow, Type 0 grey.
-    const cv::Scalar colour = d.is_handle() ? cv::Scalar(60, 220, 60) : (!d.accepted ? cv::Scalar(0, 220, 255) : cv::Scalar(150, 150, 150));
+    // Accepted handles green, "unsure" yellow, out of envelope magenta, Type 0 grey.
+    const cv::Scalar colour = d.is_handle()                   ? cv::Scalar(60, 220, 60)
+                              : !d.out_of_envelope.empty() ? cv::Scalar(255, 0, 255)
+                              : !d.accepted                ? cv::Scalar(0, 220, 255)
+                                                           : cv::Scalar(150, 150, 150);
     c.marks.push_back({colour, d.label()});
     c.json.push_back({{"index", i}, {"type", d.type}, {"label", d.label()}, {"accepted", d.accepted},
                       {"handle", d.is_handle()}, {"margin", d.margin},
                       {"outputs", {d.outputs[0], d.outputs[1], d.outputs[2]}}});
     if (!d.veto.empty()) c.json.back()["veto"] = d.veto;
+    if (!d.out_of_envelope.empty()) c.json.back()["out_of_envelope"] = d.out_of_envelope;
   }
   return c;
 }
@@ -99,12 +87,14 @@ void print_detection(const perception::Detection& det, const Eigen::Isometry3d* 
       const Eigen::Vector3d p_WG = *X_WB * c.p_BG;
       std::cout << fmt::format(", p_WG = ({:.3f}, {:.3f}, {:.3f}) m", p_WG.x(), p_WG.y(), p_WG.z());
     }
+    if (!c.out_of_envelope.empty()) std::cout << ", OUT OF ENVELOPE: " << c.out_of_envelope;
     std::cout << "\n";
   }
 }
 
 struct FrameRow {
   int candidates = 0;
+  int out_of_envelope = 0;
   std::optional<int> accepted;
   std::vector<std::string> notes;
 };
@@ -123,56 +113,28 @@ int detect_frames(const DetectArgs& a, const std::optional<robot_model::CameraIn
                   const DetectOne& detect_one) {
   namespace fs = std::filesystem;
   const fs::path dir = a.frames;
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw InputError(a.frames, "--frames", "", "no such folder");
-  struct Item {
-    std::string name;
-    fs::path depth, rgb, camera_info;
-  };
-  std::vector<Item> items;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    if (e.is_directory() && fs::is_regular_file(e.path() / "depth.png")) {
-      Item it{e.path().filename().string(), e.path() / "depth.png", {}, {}};
-      if (fs::is_regular_file(e.path() / "rgb.png")) it.rgb = e.path() / "rgb.png";
-      if (fs::is_regular_file(e.path() / "camera_info.yaml")) it.camera_info = e.path() / "camera_info.yaml";
-      items.push_back(it);
-    } else if (e.is_regular_file() && e.path().extension() == ".png") {
-      items.push_back({e.path().stem().string(), e.path(), {}, {}});
-    }
-  }
-  std::sort(items.begin(), items.end(), [](const Item& x, const Item& y) { return x.name < y.name; });
-  if (items.empty()) throw InputError(a.frames, "--frames", "", "no DIR/*/depth.png frame folders and no DIR/*.png depth images");
+  const std::vector<perception::DepthFrameFiles> items = perception::list_depth_frames(dir);
   const fs::path out = a.out;
   fs::create_directories(out);
   std::ostringstream csv;
-  csv << "frame,candidates,accepted,notes\n";
+  csv << "frame,candidates,accepted,out_of_envelope,notes\n";
   int failed = 0;
   std::string first_error;
   for (const auto& it : items) {
     std::string cells;
     try {
-      robot_model::CameraIntrinsics K;
-      std::string source = "--intrinsics";
-      if (K_given) {
-        K = *K_given;
-      } else if (!it.camera_info.empty()) {
-        K = perception::parse_intrinsics(it.camera_info.string());
-        source = it.camera_info.string();
-      } else {
-        throw InputError(it.depth.string(), "--intrinsics", "", "no --intrinsics and no camera_info.yaml beside the frame");
-      }
       robot_model::CameraIntrinsics used;
-      const auto loaded = perception::load_depth_image(
-          it.depth, K, a.depth_scale, it.rgb.empty() ? std::nullopt : std::optional<fs::path>(it.rgb), source, &used);
+      const auto loaded = perception::load_depth_frame(it, K_given, a.depth_scale, &used);
       const FrameRow row = detect_one(loaded, it.depth.string(), used, out / it.name);
       std::string notes;
       for (const auto& n : row.notes) notes += (notes.empty() ? "" : "; ") + n;
-      cells = fmt::format("{},{},{}", row.candidates, row.accepted ? std::to_string(*row.accepted) : "", csv_field(notes));
+      cells = fmt::format("{},{},{},{}", row.candidates, row.accepted ? std::to_string(*row.accepted) : "",
+                          row.out_of_envelope, csv_field(notes));
     } catch (const InputError& e) {
       ++failed;
       if (first_error.empty()) first_error = e.what();
       std::cout << fmt::format("  frame {}: {}\n", it.name, e.what());
-      cells = ",," + csv_field(std::string("error: ") + e.what());
+      cells = ",,," + csv_field(std::string("error: ") + e.what());
     }
     csv << csv_field(it.name) << "," << cells << "\n";
   }
@@ -253,6 +215,9 @@ void add_detect_command(CLI::App& app, Runner& run) {
         }
         params.min_height_m = b[0];
         params.max_height_m = b[1];
+        // The user said where the handles are: the envelope's height band follows.
+        params.envelope_min_height_m = b[0];
+        params.envelope_max_height_m = b[1];
       }
       params.extra_images = params.extra_images || a->extra_images;
       const perception::HandleDetector detector(params);
@@ -282,14 +247,7 @@ void add_detect_command(CLI::App& app, Runner& run) {
           throw InputError("command line", "--rgb", a->rgb, "only with --depth (--frames takes FRAME/rgb.png)");
         }
         // The camera pose, from the joints or the pose given, else from the floor.
-        std::optional<Eigen::Isometry3d> X_BC_given;
-        if (!a->joints.empty()) {
-          const auto q = parse_numbers("--joints", a->joints, 4);
-          robot_model::JointValues jv{q[0] * M_PI / 180, q[1] * M_PI / 180, q[2] * M_PI / 180, q[3] * M_PI / 180};
-          X_BC_given = robot_model::ReemModel::load_default().X_BC(jv);
-        } else if (!a->camera_pose.empty()) {
-          X_BC_given = parse_camera_pose(a->camera_pose);
-        }
+        const std::optional<Eigen::Isometry3d> X_BC_given = given_camera_pose(a->joints, a->camera_pose);
         std::optional<robot_model::CameraIntrinsics> K_given;
         if (!a->intrinsics.empty()) K_given = perception::parse_intrinsics(a->intrinsics);
         const auto detect_one = [&](const perception::LoadedCloud& loaded, const std::string& source,
@@ -309,6 +267,8 @@ void add_detect_command(CLI::App& app, Runner& run) {
           print_detection(det, nullptr, cls ? &*cls : nullptr);
           FrameRow row;
           row.candidates = static_cast<int>(det.candidates.size());
+          row.out_of_envelope = static_cast<int>(std::count_if(det.candidates.begin(), det.candidates.end(),
+                                                               [](const perception::Candidate& c) { return !c.out_of_envelope.empty(); }));
           if (cls) {
             row.accepted = static_cast<int>(std::count_if(cls->decisions.begin(), cls->decisions.end(),
                                                           [](const ensemble::Decision& d) { return d.is_handle(); }));

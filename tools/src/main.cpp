@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   doorsim::tools::add_sensor_check_command(app, run);
   doorsim::tools::add_sensor_compare_command(app, run);
   doorsim::tools::add_detect_command(app, run);
+  doorsim::tools::add_evaluate_command(app, run);
   doorsim::tools::add_dataset_command(app, run);
   doorsim::tools::add_train_command(app, run);
   doorsim::tools::add_ensemble_command(app, run);

@@ -5,19 +5,22 @@
 #include <pcl/point_types.h>
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 
 #include "cli_values.h"
 #include "commands.h"
 #include "doorsim/core/input_error.h"
 #include "doorsim/perception/cloud_io.h"
+#include "doorsim/perception/depth_image_io.h"
 #include "doorsim/sim/sensor_compare.h"
 
 namespace doorsim::tools {
 namespace {
 
 struct CompareArgs {
-  std::string real, box, sensor = "xtion";
+  std::string real, box, sensor = "xtion", intrinsics;
+  double depth_scale = 0.001;
   std::uint64_t seed = 1;
 };
 
@@ -31,7 +34,13 @@ int run_compare(const CompareArgs& a) {
   const sim::PixelBox box{static_cast<int>(numbers[0]), static_cast<int>(numbers[1]), static_cast<int>(numbers[2]),
                           static_cast<int>(numbers[3])};
   const sim::SensorProfile profile = sim::load_sensor_profile(a.sensor);
-  const perception::LoadedCloud loaded = perception::load_pcd(a.real);
+  // A PCD, or a depth PNG with its intrinsics (a D435's recording, as `detect --depth` reads it).
+  const bool png = std::filesystem::path(a.real).extension() == ".png";
+  if (png && a.intrinsics.empty()) throw InputError(a.real, "--intrinsics", "", "a depth PNG needs its intrinsics");
+  if (!png && !a.intrinsics.empty()) throw InputError("command line", "--intrinsics", "", "only with a depth PNG as --real");
+  const perception::LoadedCloud loaded = png ? perception::load_depth_image(a.real, perception::parse_intrinsics(a.intrinsics),
+                                                                            a.depth_scale, std::nullopt, a.intrinsics)
+                                             : perception::load_pcd(a.real);
   if (!loaded.organized) throw InputError(a.real, "", "", "the cloud is not organized (width x height): no pixel box");
   const auto& cloud = *loaded.cloud_C;
   cv::Mat xyz(static_cast<int>(cloud.height), static_cast<int>(cloud.width), CV_32FC3);
@@ -84,9 +93,11 @@ void add_sensor_compare_command(CLI::App& app, Runner& run) {
       "Fit a plane in a box of a real organized cloud, render the same plane through a sensor profile, and print "
       "both side by side: residual sigma, autocorrelation along rows and columns, smallest depth step, pixels "
       "without return");
-  cmd->add_option("--real", a->real, "Real organized cloud (PCD)")->required();
+  cmd->add_option("--real", a->real, "Real organized cloud (PCD), or a 16-bit depth PNG with --intrinsics")->required();
+  cmd->add_option("--intrinsics", a->intrinsics, "With a depth PNG: \"fx fy cx cy\" (px) or a camera_info YAML");
+  cmd->add_option("--depth-scale", a->depth_scale, "With a depth PNG: metres per depth unit")->capture_default_str();
   cmd->add_option("--box", a->box, "Pixel box \"u0 v0 u1 v1\" (corners inclusive) on a flat surface")->required();
-  cmd->add_option("--sensor", a->sensor, "Sensor profile: xtion, kinect_v1, ideal, or a profile YAML")
+  cmd->add_option("--sensor", a->sensor, "Sensor profile: xtion, kinect_v1, realsense_d435, ideal, or a profile YAML")
       ->capture_default_str();
   cmd->add_option("--seed", a->seed, "Sensor noise seed of the rendered plane")->capture_default_str();
   cmd->callback([&run, a] { run = [a] { return run_compare(*a); }; });

@@ -218,7 +218,7 @@ void stereo_edge_band(const SensorProfile& p, std::uint64_t seed, std::vector<Ch
   std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
   const double measured = widths[widths.size() / 2];
   const double expected = k.fx * p.baseline_m / z;
-  rows.push_back(row("stereo: invalid band at the image's left edge, wall 1.5 m", "px", expected, measured, "±1.5 px",
+  rows.push_back(row("stereo: left-edge invalid band, wall 1.5 m", "px", expected, measured, "±1.5 px",
                      std::abs(measured - expected) <= 1.5));
 }
 

@@ -37,10 +37,20 @@ ensemble::HandleVeto handle_geometry_veto(const perception::DetectorParams& para
 std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsemble& model,
                                                     const perception::Detection& detection,
                                                     const perception::DetectorParams& params) {
+  // Only candidates inside the operating envelope go to the ensemble: the others are never
+  // accepted whatever it says, and a far view has dozens of them (a 3 m view of a door, 59).
   std::vector<cv::Mat> images;
+  std::vector<std::size_t> inside;
   images.reserve(detection.candidates.size());
-  for (const auto& c : detection.candidates) images.push_back(c.shadow_image);
-  std::vector<ensemble::Decision> decisions = model.classify(images);
+  for (std::size_t i = 0; i < detection.candidates.size(); ++i) {
+    if (!detection.candidates[i].out_of_envelope.empty()) continue;
+    images.push_back(detection.candidates[i].shadow_image);
+    inside.push_back(i);
+  }
+  const std::vector<ensemble::Decision> answered = images.empty() ? std::vector<ensemble::Decision>{} : model.classify(images);
+  std::vector<ensemble::Decision> decisions(detection.candidates.size());
+  for (auto& d : decisions) d.type = 0;  // out of envelope: not classified (outputs 0, margin 0)
+  for (std::size_t j = 0; j < inside.size(); ++j) decisions[inside[j]] = answered[j];
   apply_handle_geometry(detection, params, decisions);
   apply_operating_envelope(detection, decisions);
   return decisions;

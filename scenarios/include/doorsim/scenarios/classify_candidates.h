@@ -11,6 +11,8 @@
 
 namespace doorsim::scenarios {
 
+/// Candidates outside the operating envelope are not classified: their decision is type 0, not
+/// accepted, with Decision::out_of_envelope set.
 std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsemble& model,
                                                     const perception::Detection& detection,
                                                     const perception::DetectorParams& params);

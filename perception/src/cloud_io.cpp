@@ -160,14 +160,42 @@ Eigen::Isometry3d auto_level(const CloudC& cloud_C, const std::string& source) {
   // down or up by up to 45 deg). Up to three such planes (a table top, a step, the floor).
   const Eigen::Vector3d up_C(0, -1, 0);
   constexpr double kEps = 50.0 * M_PI / 180.0;
+  // A robot's camera stands well above the floor it is on: a floor-facing plane nearer than this
+  // below the camera is a shelf, a table or a cabinet top seen from just above (a hand-held
+  // RealSense frame of a cabinet found one 4 mm below the camera), and levelling on it would put
+  // the height band anywhere.
+  // Nor is it higher than a building's storey: a "floor" farther than this is a wall faced from
+  // below (looking up by 40-45 deg, a wall's normal is as near C's -y as the floor's).
+  constexpr double kMinCameraHeightM = 0.25, kMaxCameraHeightM = 3.0;
   std::vector<FoundPlane> candidates;
+  std::optional<FoundPlane> too_near;
   auto rest = pts;
-  for (int attempt = 0; attempt < 3 && rest->size() >= min_inliers; ++attempt) {
-    const auto f = ransac_plane(rest, &up_C, kEps);
-    if (!f || f->inliers < min_inliers) break;
+  for (int attempt = 0; attempt < 3 && rest->size() >= 30; ++attempt) {
+    auto f = ransac_plane(rest, &up_C, kEps);
+    if (!f) break;
+    // A plane found after another was taken out lost the points they share (the floor's strip
+    // along a wall's foot): count its support on the whole sample, as the 3% means.
+    std::size_t support = 0;
+    for (const auto& q : *pts) support += std::abs(f->n.dot(q.getVector3fMap().cast<double>()) + f->d) <= 0.02;
+    f->inliers = std::max(f->inliers, support);
+    if (f->inliers < min_inliers) break;
     // The sample consensus model allows eps both ways; keep planes facing the camera from below.
-    if (f->n.dot(up_C) >= std::cos(kEps)) candidates.push_back(*f);
+    if (f->n.dot(up_C) >= std::cos(kEps) && f->d <= kMaxCameraHeightM) {
+      if (f->d >= kMinCameraHeightM) {
+        candidates.push_back(*f);
+      } else if (!too_near) {
+        too_near = *f;
+      }
+    }
     rest = without(rest, f->indices);
+  }
+  if (candidates.empty() && too_near) {
+    throw InputError(source, "--auto-level", "",
+                     fmt::format("no floor: the only plane facing the camera from below is {:.3f} m under it ({} of {} "
+                                 "sampled points, {:.1f}%): a shelf or table top, not a floor (a robot's camera is at "
+                                 "least {:.2f} m up); give --camera-pose or --joints",
+                                 too_near->d, too_near->inliers, total, 100.0 * too_near->inliers / total,
+                                 kMinCameraHeightM));
   }
   if (candidates.empty()) {
     // Say what was seen: the largest plane of any orientation.

@@ -200,5 +200,51 @@ TEST(AutoLevel, WithoutAFloorTheErrorNamesTheLargestPlane) {
   EXPECT_NE(error.find("(100.0%)"), std::string::npos) << error;
 }
 
+// The bar: a floor in 3% of the pixels is enough (here 3.0–3.5%).
+TEST(AutoLevel, FindsAFloorInThreePercentOfThePixels) {
+  LevelScene s;
+  double share = 0;
+  CloudC cloud;
+  for (s.wall_m = 0.6; s.wall_m < 3.0; s.wall_m += 0.005) {
+    cloud = s.cloud(&share);
+    if (share >= 0.031) break;
+  }
+  ASSERT_GT(share, 0.030);
+  ASSERT_LT(share, 0.036);
+  EXPECT_NEAR(auto_level(cloud, "synthetic").translation().z(), 1.5, 0.02);
+}
+
+// Looking up by 45 deg with a very wide camera (150 deg across, so the floor shows from 3.2 m on)
+// in a room whose far wall is 6 m away: the wall's normal is as near C's -y as the floor's and it
+// has more points, but a camera 6 m up is no robot's.
+TEST(AutoLevel, ToleratesLookingUpBy45WithAWideCamera) {
+  LevelScene s;
+  s.k = robot_model::CameraIntrinsics::from_hfov(640, 480, 150.0 * M_PI / 180.0);
+  s.pitch_deg = -45.0;
+  s.wall_m = 6.0;
+  const Eigen::Isometry3d X_BC = auto_level(s.cloud(), "synthetic");
+  EXPECT_NEAR(X_BC.translation().z(), 1.5, 0.02);
+  EXPECT_NEAR(std::asin(-X_BC.linear().col(2).z()) * 180.0 / M_PI, -45.0, 1.0);
+}
+
+// A "floor" a few centimetres below the camera is a shelf or table top (a hand-held frame), not
+// the floor a robot stands on: an error saying so, not a camera pose 4 cm off the ground.
+TEST(AutoLevel, APlaneJustBelowTheCameraIsNotTheFloor) {
+  LevelScene s;
+  s.height_m = 0.08;
+  s.pitch_deg = 20.0;
+  s.wall_m = 1.0;
+  std::string error;
+  try {
+    auto_level(s.cloud(), "handheld.png");
+  } catch (const InputError& e) {
+    error = e.what();
+  }
+  EXPECT_NE(error.find("handheld.png"), std::string::npos) << error;
+  EXPECT_NE(error.find("not a floor"), std::string::npos) << error;
+  EXPECT_NE(error.find("0.08"), std::string::npos) << error;
+  EXPECT_NE(error.find(" m under it"), std::string::npos) << error;
+}
+
 }  // namespace
 }  // namespace doorsim::perception

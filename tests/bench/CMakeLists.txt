@@ -10,7 +10,7 @@ endfunction()
 
 doorsim_bench(render_bench SOURCES render_bench.cpp LIBS doorsim::sim)
 doorsim_bench(sensor_bench SOURCES sensor_bench.cpp LIBS doorsim::sim)
-doorsim_bench(detector_bench SOURCES detector_bench.cpp LIBS doorsim::perception doorsim::sim)
+doorsim_bench(detector_bench SOURCES detector_bench.cpp LIBS doorsim::perception doorsim::sim opencv_imgcodecs)
 doorsim_bench(classify_bench SOURCES classify_bench.cpp LIBS doorsim::ensemble doorsim::perception doorsim::sim TBB::tbb)
 doorsim_bench(run_bench SOURCES run_bench.cpp LIBS doorsim::scenarios)
 doorsim_bench(generator_bench SOURCES generator_bench.cpp LIBS doorsim::scenes)

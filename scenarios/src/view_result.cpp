@@ -62,8 +62,10 @@ ViewResult ViewResult::from_json(const nlohmann::json& j) {
   j.at("wrong_type").get_to(r.wrong_type);
   j.at("misses").get_to(r.misses);
   j.at("unsure").get_to(r.unsure);
-  j.at("out_of_envelope").get_to(r.out_of_envelope);
-  j.at("handles_beyond_envelope").get_to(r.handles_beyond_envelope);
+  // Records from before the operating envelope (issue 19) had none of either, truly: 0, so runs
+  // made before it can still be compared with runs made after.
+  r.out_of_envelope = j.value("out_of_envelope", 0);
+  r.handles_beyond_envelope = j.value("handles_beyond_envelope", 0);
   j.at("grasp_errors_m").get_to(r.grasp_errors_m);
   j.at("side_checked").get_to(r.side_checked);
   j.at("side_correct").get_to(r.side_correct);

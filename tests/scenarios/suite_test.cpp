@@ -253,6 +253,11 @@ TEST(Scoring, HandMadeDetections) {
   EXPECT_EQ(rf.unsure, 0);
   EXPECT_EQ(rf.miss_causes, (std::vector<std::string>{"out of envelope", "not detected"}));
   EXPECT_EQ(ViewResult::from_json(rf.to_json()).out_of_envelope, 2);
+  // A record from before the envelope (no such keys) reads as none, so old runs still compare.
+  nlohmann::json pre_envelope = rf.to_json();
+  pre_envelope.erase("out_of_envelope");
+  pre_envelope.erase("handles_beyond_envelope");
+  EXPECT_EQ(ViewResult::from_json(pre_envelope).out_of_envelope, 0);
   // With the detector's envelope, the hand-made frame's handles (on the floor, z = 0) are beyond
   // it: not in view for recall, but counted.
   const perception::DetectorParams params;

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "doorsim/perception/handle_geometry.h"
+#include "doorsim/perception/operating_envelope.h"
 #include "doorsim/perception/stages.h"
 
 namespace doorsim::perception {
@@ -39,6 +40,9 @@ HandleDetector::HandleDetector(DetectorParams params) : params_(params) {}
 void HandleDetector::set_height_band(double min_height_m, double max_height_m) {
   params_.min_height_m = min_height_m;
   params_.max_height_m = max_height_m;
+  // Where the handles are said to be is also where the envelope keeps them.
+  params_.envelope_min_height_m = min_height_m;
+  params_.envelope_max_height_m = max_height_m;
 }
 
 Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d& X_BC,
@@ -181,11 +185,13 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
     }
   }
   for (Candidate& c : det.candidates) {
+    c.out_of_envelope = outside_operating_envelope(c.p_BG, p_BC, p);
     if (p.geometry_gate) {
       const std::string knob = implausible_handle_geometry(c, 1, p), lever = implausible_handle_geometry(c, 2, p);
       if (!knob.empty() && !lever.empty()) c.implausible = knob + "; " + lever;
     }
-    if (!c.implausible.empty() && !p.images_for_implausible) continue;  // answered Type 0, unclassified
+    // Neither is classified (it could never be accepted): no images, unless asked for.
+    if ((!c.implausible.empty() || !c.out_of_envelope.empty()) && !p.images_for_unclassified) continue;
     CandidateImages img = candidate_images(view ? &*view : nullptr, all_B.get(), c.plane, c.p_BG,
                                            c.height_above_plane_m, p);
     c.shadow_image = img.shadow;

@@ -16,6 +16,15 @@ void apply_handle_geometry(const perception::Detection& detection, const percept
   }
 }
 
+void apply_operating_envelope(const perception::Detection& detection, std::vector<ensemble::Decision>& decisions) {
+  for (std::size_t i = 0; i < decisions.size() && i < detection.candidates.size(); ++i) {
+    const std::string& why = detection.candidates[i].out_of_envelope;
+    if (why.empty()) continue;
+    decisions[i].accepted = false;
+    decisions[i].out_of_envelope = why;
+  }
+}
+
 ensemble::HandleVeto handle_geometry_veto(const perception::DetectorParams& params) {
   return [params](const ensemble::CandidateGeometry& g, int type) {
     perception::Candidate c;
@@ -28,24 +37,29 @@ ensemble::HandleVeto handle_geometry_veto(const perception::DetectorParams& para
 std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsemble& model,
                                                     const perception::Detection& detection,
                                                     const perception::DetectorParams& params) {
-  // Candidates of no handle's size (the detector left them without images) are answered Type 0
-  // with the reason, unclassified: the geometry check would turn any handle answer "unsure".
+  // Only candidates inside the operating envelope and of a handle's size go to the ensemble (the
+  // detector made no images for the others): an answer for them could never be accepted. Out of
+  // the envelope: never accepted (a far view has dozens; a 3 m view of a door, 59). Of no
+  // handle's size: answered Type 0 with the reason, as the geometry check would turn any handle
+  // answer "unsure".
   std::vector<cv::Mat> images;
   std::vector<std::size_t> classified;
   for (std::size_t i = 0; i < detection.candidates.size(); ++i) {
     const auto& c = detection.candidates[i];
-    if (!c.implausible.empty() || c.shadow_image.empty()) continue;
+    if (!c.out_of_envelope.empty() || !c.implausible.empty() || c.shadow_image.empty()) continue;
     images.push_back(c.shadow_image);
     classified.push_back(i);
   }
   std::vector<ensemble::Decision> decisions(detection.candidates.size());
   for (std::size_t i = 0; i < decisions.size(); ++i) {
     const auto& c = detection.candidates[i];
-    decisions[i].veto = !c.implausible.empty() ? c.implausible : "no shadow image";
+    decisions[i].type = 0;  // not classified: outputs 0, margin 0
+    if (c.out_of_envelope.empty()) decisions[i].veto = !c.implausible.empty() ? c.implausible : "no shadow image";
   }
-  std::vector<ensemble::Decision> answers = model.classify(images);
-  for (std::size_t k = 0; k < classified.size(); ++k) decisions[classified[k]] = std::move(answers[k]);
+  std::vector<ensemble::Decision> answered = images.empty() ? std::vector<ensemble::Decision>{} : model.classify(images);
+  for (std::size_t k = 0; k < classified.size(); ++k) decisions[classified[k]] = std::move(answered[k]);
   apply_handle_geometry(detection, params, decisions);
+  apply_operating_envelope(detection, decisions);
   return decisions;
 }
 

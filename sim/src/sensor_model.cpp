@@ -87,7 +87,7 @@ SensorModel& SensorModel::operator=(SensorModel&&) noexcept = default;
 bool SensorModel::is_ideal() const {
   const SensorProfile& p = profile_;
   // Glass is not an effect that can be switched off: it is what the sensor sees through.
-  return !(p.range || p.projector_shadow || p.specular || p.grazing || p.thin || p.axial_noise ||
+  return !(p.range || p.projector_shadow || p.stereo || p.specular || p.grazing || p.thin || p.axial_noise ||
            p.lateral_noise || p.quantization || p.dark);
 }
 
@@ -113,10 +113,15 @@ SensorOutput SensorModel::apply(const RenderImages& first_hit, const Eigen::Isom
   RenderImages through;
   if (glass) through = renderer.render(X_WC, false, /*see_through_glass=*/true);
   const RenderImages& ideal = glass ? through : first_hit;
-  // The projector's depth render (for 3. below) is drawn by the rasterizer's threads while this
-  // thread computes what does not need it: incidence, thin parts, the correlated noise field.
+  // The second viewpoint: the projector (structured light) or the right imager (stereo), both at
+  // +baseline along x of C. The projector lights a wider field than the camera sees (its render
+  // has a margin each side); the right imager sees exactly the left one's field, so a point
+  // outside it (the image's left band) has no match. Its depth render (for 3. below) is drawn by
+  // the rasterizer's threads while this thread computes what does not need it: incidence, thin
+  // parts, the correlated noise field.
   const int margin = Renderer::kProjectorMarginPx;
-  if (p.projector_shadow) {
+  const bool second_view = p.projector_shadow || p.stereo;
+  if (second_view) {
     Eigen::Isometry3d X_CP = Eigen::Isometry3d::Identity();
     X_CP.translation().x() = p.baseline_m;
     renderer.start_depth(X_WC * X_CP, margin, /*see_through_glass=*/glass);
@@ -142,7 +147,7 @@ SensorOutput SensorModel::apply(const RenderImages& first_hit, const Eigen::Isom
     field_->generate(rows, cols, [&rnd](std::uint64_t i, float* out) { rnd.normals4(i, PixelRandom::kCorrelated, out); },
                      noise_);
   }
-  if (p.projector_shadow) renderer.finish_depth(depth_P_);
+  if (second_view) renderer.finish_depth(depth_P_);
   const double fb_shadow = k.fx * p.baseline_m;
   const double tan80 = std::tan(80.0 * M_PI / 180.0);
   out.depth_m.create(rows, cols, CV_32FC1);
@@ -151,7 +156,8 @@ SensorOutput SensorModel::apply(const RenderImages& first_hit, const Eigen::Isom
     const float* c = cos_incidence_.ptr<float>(v);
     const int* id = ideal.geom_id.ptr<int>(v);
     const unsigned char* t = thin ? thin_.ptr<unsigned char>(v) : nullptr;
-    const float* zP_row = p.projector_shadow ? depth_P_.ptr<float>(v) : nullptr;
+    const float* zP_row = second_view ? depth_P_.ptr<float>(v) : nullptr;
+    const int lo_P = p.stereo ? margin : 0, hi_P = p.stereo ? margin + cols : depth_P_.cols;
     const int* first_id = first_hit.geom_id.ptr<int>(v);
     unsigned char* d = out.dropout.ptr<unsigned char>(v);
     float* o = out.depth_m.ptr<float>(v);
@@ -167,10 +173,10 @@ SensorOutput SensorModel::apply(const RenderImages& first_hit, const Eigen::Isom
       } else if (thin && t[u]) {
         why = Dropout::kThin;
       } else {
-        if (p.projector_shadow) {
+        if (second_view) {
           // Same orientation, so the point's depth is the same in P; only x shifts.
           const int iu = round_to_int(u + margin - fb_shadow / z[u]);
-          bool lit = iu >= 0 && iu < depth_P_.cols && std::isfinite(zP_row[iu]);
+          bool lit = iu >= lo_P && iu < hi_P && std::isfinite(zP_row[iu]);
           if (lit && z[u] > zP_row[iu] + 0.003f) {
             // Beyond depth-buffer rounding: allow the surface's depth change over one pixel.
             const double cc = std::max<double>(c[u], 1e-6);
@@ -259,7 +265,8 @@ SensorOutput SensorModel::apply(const RenderImages& first_hit, const Eigen::Isom
   //    sized so that noise and quantization together have the published σz (Sheppard's
   //    correction: quantization adds Δz²/12 of variance).
   if (p.axial_noise || p.quantization) {
-    const AxialNoise axial(p, k.fx);
+    // Stereo: the disparity of the sensor's own image (its focal length), not the render's.
+    const AxialNoise axial(p, p.disparity_focal_px(k.fx));
     std::vector<float> unit(p.axial_noise ? cols : 0), sigma_m(cols);
     for (int v = 0; v < rows; ++v) {
       const float* row_unit = nullptr;

@@ -164,7 +164,7 @@ TEST(Detector, WholePipelineOnASyntheticDoor) {
 }
 
 // A sign 2.5 cm off the door (a lever stands 4 cm or more off it): no handle's size, so it gets
-// no images and the reason; the lever beside it is unchanged; with images_for_implausible, it
+// no images and the reason; the lever beside it is unchanged; with images_for_unclassified, it
 // gets its images too (the dataset builder's setting).
 TEST(Detector, CandidatesOfNoHandlesSizeGetNoImages) {
   SyntheticScene s = lever_scene();
@@ -181,7 +181,7 @@ TEST(Detector, CandidatesOfNoHandlesSizeGetNoImages) {
   EXPECT_NE(d.candidates[sign].implausible.find("off the door"), std::string::npos) << d.candidates[sign].implausible;
   EXPECT_TRUE(d.candidates[sign].shadow_image.empty());
   DetectorParams all;
-  all.images_for_implausible = true;
+  all.images_for_unclassified = true;
   const Detection e = HandleDetector(all).detect(cloud, s.X_BC, s.k);
   ASSERT_EQ(e.candidates.size(), 2u);
   EXPECT_FALSE(e.candidates[sign].implausible.empty());

@@ -44,6 +44,9 @@ struct Candidate {
   /// neither a knob's nor a lever's or bar's, handle_geometry.h). Such a candidate gets no images
   /// and is never classified (it could only be answered Type 0 or "unsure"). Empty otherwise.
   std::string implausible;
+  /// Empty inside the detector's operating envelope (operating_envelope.h); otherwise why not,
+  /// e.g. "3.41 m from the camera > max_range_m 2.50 m". Such a candidate is never accepted.
+  std::string out_of_envelope;
 };
 
 /// How long each stage took, ms (for the benchmark and for --verbose).

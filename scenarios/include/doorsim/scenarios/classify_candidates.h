@@ -11,6 +11,8 @@
 
 namespace doorsim::scenarios {
 
+/// Candidates outside the operating envelope are not classified: their decision is type 0, not
+/// accepted, with Decision::out_of_envelope set.
 std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsemble& model,
                                                     const perception::Detection& detection,
                                                     const perception::DetectorParams& params);
@@ -19,6 +21,10 @@ std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsem
 /// candidate without a handle's size becomes "unsure", with the reason in Decision::veto.
 void apply_handle_geometry(const perception::Detection& detection, const perception::DetectorParams& params,
                            std::vector<ensemble::Decision>& decisions);
+
+/// The operating envelope: a candidate the detector marked out of envelope is never accepted,
+/// whatever its answer (Decision::out_of_envelope carries the reason).
+void apply_operating_envelope(const perception::Detection& detection, std::vector<ensemble::Decision>& decisions);
 
 /// The same check on a dataset candidate's recorded geometry (manifest extents), for choosing the
 /// ensemble's safety margins and evaluating its operating point as the pipeline runs.

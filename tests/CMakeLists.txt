@@ -39,11 +39,19 @@ doorsim_test(perception_test SOURCES perception/detector_stages_test.cpp percept
   LIBS doorsim::perception LABELS quick)
 doorsim_test(ensemble_test SOURCES ensemble/features_test.cpp ensemble/classifier_test.cpp ensemble/model_file_test.cpp
   ensemble/selection_stats_test.cpp ensemble/stacked_ensemble_test.cpp ensemble/svm_search_test.cpp
-  ensemble/grouped_cv_test.cpp LIBS doorsim::ensemble opencv_imgproc LABELS quick)
+  ensemble/grouped_cv_test.cpp ensemble/grid_results_test.cpp LIBS doorsim::ensemble opencv_imgproc LABELS quick)
 doorsim_test(suite_test SOURCES scenarios/suite_test.cpp scenarios/classify_candidates_test.cpp scenarios/scene_variant_test.cpp scenarios/generated_suite_test.cpp LIBS doorsim::scenarios opencv_imgproc LABELS quick)
 doorsim_test(suite_run_test SOURCES scenarios/suite_run_test.cpp LIBS doorsim::scenarios LABELS integration)
+# Every input of a suite run and of a dataset edited between two runs: stale records redone (~30 s).
+doorsim_test(resume_fingerprint_test SOURCES scenarios/resume_fingerprint_test.cpp LIBS doorsim::scenarios LABELS integration)
 doorsim_test(dataset_test SOURCES scenarios/dataset_test.cpp scenarios/train_end_to_end_test.cpp scenarios/ensemble_end_to_end_test.cpp
   LIBS doorsim::scenarios doorsim::ensemble LABELS integration)
+
+# doorsim run and doorsim dataset killed with SIGKILL at several points, restarted, and compared
+# byte for byte with uninterrupted runs (~1 min; a synthetic ensemble, no default one needed).
+doorsim_test(kill_resume_test SOURCES integration/kill_resume_test.cpp LIBS doorsim::ensemble opencv_imgproc LABELS integration)
+target_compile_definitions(kill_resume_test PRIVATE DOORSIM_EXE="$<TARGET_FILE:doorsim>")
+add_dependencies(kill_resume_test doorsim)
 
 # The default ensemble, built once (from the default dataset) for the tests that use it, and the
 # smoke suite as a gate: CI fails when false positives appear or recall drops.

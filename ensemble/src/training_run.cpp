@@ -89,12 +89,20 @@ std::vector<ConfigResult> read_grid_results(const fs::path& dir) {
     if (it == index.end()) throw InputError(results_file.string(), "row " + std::to_string(row), key_of(c), "configuration not in summary.csv");
     if (c[5] == "validation") out[it->second].fold_f05.push_back(std::atof(c[14].c_str()));
   }
+  // Every row names a configuration of summary.csv and an image: a row that does not is a damaged
+  // or foreign file, and the complementary sets chosen from it would be wrong, so it is refused.
   std::getline(mis, line);
+  row = 1;
   while (std::getline(mis, line)) {
+    ++row;
     const auto c = split_csv(line);
-    if (c.size() != 5) continue;
+    const auto bad = [&](const std::string& what) {
+      return InputError(mis_file.string(), "row " + std::to_string(row), "'" + line + "'", what);
+    };
+    if (c.size() != 5 || c[4].empty()) throw bad("expected 5 columns (type,feature,pca,classifier,image)");
     const auto it = index.find(key_of(c));
-    if (it != index.end()) out[it->second].misclassified.push_back(c[4]);
+    if (it == index.end()) throw bad("configuration not in summary.csv");
+    out[it->second].misclassified.push_back(c[4]);
   }
   return out;
 }
@@ -223,7 +231,10 @@ std::vector<cv::Mat> read_images(const fs::path& dataset, const std::vector<std:
     images[i] = cv::imread((dataset / files[i]).string(), cv::IMREAD_GRAYSCALE);
   });
   for (std::size_t i = 0; i < files.size(); ++i) {
-    if (images[i].empty()) throw InputError((dataset / files[i]).string(), "", "", "unreadable image");
+    if (images[i].empty()) {
+      throw InputError((dataset / "manifest.csv").string(), "image", "'" + files[i] + "'",
+                       "unreadable image " + (dataset / files[i]).string());
+    }
   }
   return images;
 }

@@ -37,6 +37,19 @@ class Db {
     db_.reset(db);
     if (rc != SQLITE_OK) fail(rc, "cannot open");
     sqlite3_busy_timeout(db_.get(), kBusyTimeoutMs);
+    // Durable commits whatever the library's compiled-in default: with the rollback journal,
+    // FULL syncs the journal and the database at every commit, so a run recorded before a crash
+    // or a power cut is still there after it (and a half-written one is rolled back).
+    if (write) exec("PRAGMA synchronous = FULL", "cannot set synchronous = FULL");
+  }
+  int synchronous() const {
+    sqlite3_stmt* st = nullptr;
+    int rc = sqlite3_prepare_v2(db_.get(), "PRAGMA synchronous", -1, &st, nullptr);
+    if (rc != SQLITE_OK) fail(rc, "cannot read synchronous");
+    rc = sqlite3_step(st);
+    const int v = rc == SQLITE_ROW ? sqlite3_column_int(st, 0) : -1;
+    sqlite3_finalize(st);
+    return v;
   }
   sqlite3* get() const { return db_.get(); }
 
@@ -173,6 +186,8 @@ void check_history(const fs::path& file) {
   const Db db(file, false);
   check_schema(db, db.user_version());
 }
+
+int history_write_synchronous(const fs::path& file) { return Db(file, true).synchronous(); }
 
 std::int64_t record_run(const fs::path& file, const RunIdentity& id, const scenarios::SuiteReport& report) {
   const Db db(file, true);

@@ -15,6 +15,7 @@
 
 #include "doorsim/core/atomic_write.h"
 #include "doorsim/core/data_dir.h"
+#include "doorsim/core/fingerprint.h"
 #include "doorsim/core/hash.h"
 #include "doorsim/core/image_write.h"
 #include "doorsim/core/input_error.h"
@@ -29,6 +30,7 @@
 #include "doorsim/scenes/generator.h"
 #include "doorsim/scenes/semantic_class.h"
 #include "doorsim/sim/frame_source.h"
+#include "doorsim/sim/sensor_profile.h"
 
 namespace doorsim::scenarios {
 namespace fs = std::filesystem;
@@ -52,6 +54,41 @@ struct Task {
 };
 
 std::string view_record(const fs::path& out, int view) { return (out / ".views" / fmt::format("{:06d}.csv", view)).string(); }
+
+// A view record's first line: its fingerprint (the manifest leaves it out).
+const char* kFingerprintPrefix = "#fingerprint,";
+
+// Every parsed setting of the config, for configs made in code (a file's contents are hashed
+// too, comments included).
+std::string config_text(const DatasetConfig& c) {
+  std::string t = fmt::format("seed {} sensor {} variants {} envelope {} {} {} {} {} {} jitter {} generator {} head {} "
+                              "extrinsics {} {} type0 {}",
+                              c.seed, c.sensor, c.variants_per_scene, c.distance_min_m, c.distance_max_m, c.lateral_min_m,
+                              c.lateral_max_m, c.yaw_min_deg, c.yaw_max_deg, c.head_jitter_deg, c.generator,
+                              c.head_door_prior, c.extrinsics_angle_deg, c.extrinsics_offset_m, c.max_type0_per_view);
+  for (const auto& [k, v] : c.views_per_variant) t += fmt::format(" views {} {}", k, v);
+  for (const auto& [k, v] : c.split_of_family) t += fmt::format(" family {} {}", k, v);
+  for (const auto& n : c.scenes) t += " scene " + n;
+  for (const auto& [k, v] : c.generated_seeds) t += fmt::format(" seeds {} {} {}", k, v.first, v.second);
+  for (const auto& [k, v] : c.generated_views) t += fmt::format(" generated_views {} {}", k, v);
+  return t;
+}
+
+// The first line of a view record ("" when it has none or cannot be read) and the images its
+// rows name.
+std::string record_fingerprint(const std::string& file, std::vector<std::string>* images) {
+  std::ifstream in(file);
+  std::string first, line;
+  if (!std::getline(in, first) || first.rfind(kFingerprintPrefix, 0) != 0) first.clear();
+  else first = first.substr(std::string(kFingerprintPrefix).size());
+  if (images) {
+    in.clear();
+    in.seekg(0);
+    while (std::getline(in, line))
+      if (!line.empty() && line[0] != '#') images->push_back(line.substr(0, line.find(',')));
+  }
+  return first;
+}
 
 const char* kManifestHeader =
     "image,split,label,scene,family,variant,view,candidate,kind,distance_m,lateral_m,yaw_deg,sensor_seed,"
@@ -145,7 +182,8 @@ DatasetConfig load_dataset_config(const fs::path& file) {
   return c;
 }
 
-DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out, int jobs, const Progress& progress) {
+DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out, int jobs, const Progress& progress,
+                                const std::string& program) {
   const auto start = std::chrono::steady_clock::now();
   const sim::SensorProfile sensor = sim::load_sensor_profile(config.sensor);
   std::vector<std::string> names = config.scenes;
@@ -183,13 +221,41 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
     }
   }
   const int total_views = view;
+  // What determines a view besides its index: the config (its file and its settings), the sensor
+  // profile file, the scene's file (catalogue or path) or the generator config, and the program.
+  // A record with another fingerprint is redone (DatasetSummary::views_redone).
+  Fingerprint common;
+  common.file("config", config.source_file)
+      .text("settings", config_text(config))
+      .file("sensor profile", sim::sensor_profile_path(config.sensor))
+      .text("program", program)
+      .number("executable", program_fingerprint());
+  const std::string generator_file =
+      config.generated_seeds.empty() ? std::string() : scenes::resolve_generator_config(config.generator).source_file;
+  std::vector<std::string> task_keys;
+  for (const Task& t : tasks) {
+    Fingerprint f = common;
+    f.text("scene", t.scene).number("variant", static_cast<std::uint64_t>(t.variant));
+    const std::string& src = specs[t.scene_index].source_file;
+    if (!src.empty() && fs::is_regular_file(src)) {
+      f.file("scene file", src);
+    } else {
+      f.file("generator", generator_file);
+    }
+    task_keys.push_back(f.hex());
+  }
   fs::create_directories(out / ".views");
   for (const char* split : {"train", "val", "test"})
     for (const char* label : {"type0", "type1", "type2"}) fs::create_directories(out / split / label);
+  // What a killed run was writing when it died: never published, never needed.
+  remove_orphan_temporaries(out);
+  remove_orphan_temporaries(out / ".views");
+  for (const char* split : {"train", "val", "test"})
+    for (const char* label : {"type0", "type1", "type2"}) remove_orphan_temporaries(out / split / label);
 
   DatasetSummary summary;
   summary.views = total_views;
-  std::atomic<int> done{0}, resumed{0};
+  std::atomic<int> done{0}, resumed{0}, redone{0}, redraws{0};
   auto robot = std::make_shared<robot_model::ReemModel>(robot_model::ReemModel::load_default());
   const perception::HandleDetector detector;
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::max(1, jobs));
@@ -198,16 +264,30 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
     // Views this task still owes (a resumed run skips finished ones, and the GL context too).
     std::vector<int> todo;
     for (int k = 0; k < t.views; ++k) {
-      if (fs::exists(view_record(out, t.first_view + k))) {
+      const std::string file = view_record(out, t.first_view + k);
+      if (!fs::exists(file)) {
+        todo.push_back(k);
+        continue;
+      }
+      std::vector<std::string> images;
+      if (record_fingerprint(file, &images) == task_keys[ti]) {
         ++resumed;
         if (progress) progress(++done, total_views);
-      } else {
-        todo.push_back(k);
+        continue;
       }
+      // A record of other inputs: its images go (the view may give other candidates now) and
+      // the view runs again.
+      ++redone;
+      std::error_code ec;
+      for (const auto& image : images) fs::remove(out / image, ec);
+      fs::remove(file, ec);
+      todo.push_back(k);
     }
     if (todo.empty()) return;
     const std::uint64_t task_seed = hash_of(config.seed, static_cast<std::uint64_t>(t.scene_index), t.variant);
-    const scenes::SceneBuild build = scene_variant(specs[t.scene_index], t.variant, task_seed);
+    int task_redraws = 0;
+    const scenes::SceneBuild build = scene_variant(specs[t.scene_index], t.variant, task_seed, &task_redraws);
+    redraws += task_redraws;
     auto scene = sim::SceneModel::compile(build, robot_model::CameraIntrinsics::xtion());
     sim::FrameSource source(scene, robot, sensor);
     for (int k : todo) {
@@ -238,6 +318,7 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
           f.X_BC * draw_calibration_error({config.extrinsics_angle_deg, config.extrinsics_offset_m}, req.sensor_seed).X_err();
       const perception::Detection det = detector.detect(*f.cloud_C, X_BC_nominal, f.intrinsics);
       std::ostringstream rows;
+      rows << kFingerprintPrefix << task_keys[ti] << "\n";
       const TruthMatch match = match_to_truth(det, f);
       // A seeded subset of the view's Type 0 candidates when the config bounds them.
       std::vector<char> keep(det.candidates.size(), 1);
@@ -280,6 +361,8 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
     }
   });
   summary.views_resumed = resumed;
+  summary.views_redone = redone;
+  summary.variant_redraws = redraws;
 
   // The manifest, in view order, from the per-view records.
   std::ostringstream manifest;
@@ -288,7 +371,7 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
     std::ifstream in(view_record(out, v));
     std::string line;
     while (std::getline(in, line)) {
-      if (line.empty()) continue;
+      if (line.empty() || line[0] == '#') continue;
       manifest << line << "\n";
       ++summary.images;
       std::istringstream cells(line);

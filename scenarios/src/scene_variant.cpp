@@ -4,6 +4,9 @@
 #include <cmath>
 #include <string>
 
+#include <fmt/format.h>
+
+#include "doorsim/core/hash.h"
 #include "doorsim/core/input_error.h"
 
 namespace doorsim::scenarios {
@@ -12,8 +15,10 @@ double uniform(std::mt19937_64& rng, double lo, double hi) {
   return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
 }
 
-scenes::SceneBuild scene_variant(const scenes::SceneSpec& base, int variant, std::uint64_t seed) {
-  if (variant == 0) return scenes::build_scene(base);
+namespace {
+
+// One draw of the jitter from `seed` (not yet built).
+scenes::SceneSpec draw_variant(const scenes::SceneSpec& base, int variant, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   scenes::SceneSpec s = base;
   s.name = base.name + "_v" + std::to_string(variant);
@@ -46,11 +51,29 @@ scenes::SceneBuild scene_variant(const scenes::SceneSpec& base, int variant, std
     f.material = kFinishes[rng() % 4];
     for (auto& [name, value] : f.params) value *= uniform(rng, 0.85, 1.15);
   }
-  try {
-    return scenes::build_scene(s);
-  } catch (const InputError&) {
-    return scenes::build_scene(base);
+  return s;
+}
+
+}  // namespace
+
+scenes::SceneBuild scene_variant(const scenes::SceneSpec& base, int variant, std::uint64_t seed, int* redraws,
+                                 int max_draws) {
+  if (redraws) *redraws = 0;
+  if (variant == 0) return scenes::build_scene(base);
+  std::string why;
+  for (int draw = 0; draw < std::max(1, max_draws); ++draw) {
+    // The first draw is the variant's seed itself (so variants that build are what they were);
+    // a redraw's seed is a hash of it and the draw number: deterministic, whatever the threads.
+    const std::uint64_t draw_seed = draw == 0 ? seed : hash_of(seed, static_cast<std::uint64_t>(draw), 0x7ed7a3);
+    try {
+      return scenes::build_scene(draw_variant(base, variant, draw_seed));
+    } catch (const InputError& e) {
+      why = e.what();
+      if (redraws) ++*redraws;
+    }
   }
+  throw InputError(base.source_file, "variant", std::to_string(variant),
+                   fmt::format("no jitter of {} builds in {} draws (last: {})", base.name, std::max(1, max_draws), why));
 }
 
 }  // namespace doorsim::scenarios

@@ -12,6 +12,7 @@
 #include <set>
 
 #include "doorsim/core/atomic_write.h"
+#include "doorsim/core/fingerprint.h"
 #include "doorsim/core/input_error.h"
 #include "doorsim/perception/detection_io.h"
 #include "doorsim/perception/handle_detector.h"
@@ -32,8 +33,19 @@ constexpr int kBlock = 32;  // views per rendering context (each new one JIT-com
 std::string shard_name(int shard, int count) { return fmt::format("shard-{}-of-{}.jsonl", shard, count); }
 
 nlohmann::json shard_header(const SuiteSpec& suite, const RunOptions& o, std::size_t views) {
-  return {{"format", "doorsim.shard/1"}, {"suite", suite.name}, {"suite_hash", suite.hash}, {"shard", o.shard},
-          {"shard_count", o.shard_count}, {"filter", o.filter}, {"model", o.model}, {"views", views}};
+  return {{"format", "doorsim.shard/1"}, {"suite", suite.name}, {"suite_hash", suite.hash},
+          {"inputs_hash", inputs_fingerprint(suite)}, {"program", o.program_version}, {"model_hash", o.model_hash},
+          {"shard", o.shard}, {"shard_count", o.shard_count}, {"filter", o.filter}, {"model", o.model}, {"views", views}};
+}
+
+// A scene's part of a fingerprint: a catalogue scene's or scene file's contents; an inline or
+// generated scene is in the suite's text or its generator config, both in suite.hash.
+void add_scene(Fingerprint& f, const scenes::SceneSpec& scene) {
+  if (!scene.source_file.empty() && fs::is_regular_file(scene.source_file)) {
+    f.file("scene", scene.source_file);
+  } else {
+    f.text("scene", scene.source_file);
+  }
 }
 
 void write_triage(const fs::path& dir, const sim::Frame& frame, const Eigen::Isometry3d& X_BC_nominal,
@@ -63,6 +75,33 @@ void write_triage(const fs::path& dir, const sim::Frame& frame, const Eigen::Iso
 
 }  // namespace
 
+std::string inputs_fingerprint(const SuiteSpec& suite) {
+  Fingerprint f;
+  f.text("suite", suite.hash).file("sensor profile", sim::sensor_profile_path(suite.sensor));
+  for (const ScenarioSpec& sc : suite.scenarios) add_scene(f, sc.scene);
+  return f.hex();
+}
+
+std::vector<std::string> scenario_fingerprints(const SuiteSpec& suite, const RunOptions& o) {
+  // What every view shares: the suite's text with its detector parameters and generator configs
+  // (SuiteSpec::hash), the sensor profile file, the model and the program.
+  Fingerprint base;
+  base.text("suite", suite.hash)
+      .file("sensor profile", sim::sensor_profile_path(suite.sensor))
+      .text("model", o.model)
+      .text("caller", o.fingerprint)
+      .number("program", program_fingerprint())
+      .number("triage", o.triage ? 1 : 0);
+  std::vector<std::string> out;
+  for (const ScenarioSpec& sc : suite.scenarios) {
+    Fingerprint f = base;
+    f.text("scenario", sc.name);
+    add_scene(f, sc.scene);
+    out.push_back(f.hex());
+  }
+  return out;
+}
+
 ShardOutput run_suite(const SuiteSpec& suite, const ensemble::StackedEnsemble& model, const RunOptions& o, const fs::path& out,
                       const RunProgress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -76,20 +115,15 @@ ShardOutput run_suite(const SuiteSpec& suite, const ensemble::StackedEnsemble& m
   const std::vector<ViewSpec> views = shard_views(all, o.shard, o.shard_count);
   const sim::SensorProfile sensor = sim::load_sensor_profile(suite.sensor);
 
-  // Finished views of an earlier run of the same suite.
+  // Finished views of an earlier run, each reused only when its record's fingerprint is the one
+  // this run would give it (scenario_fingerprints): another suite text, detector parameters,
+  // generator config, scene file, sensor profile, model or program redoes the view.
   const fs::path records = out / ".views";
   fs::create_directories(records);
-  {
-    std::ifstream in(records / "suite_hash");
-    std::string h;
-    std::getline(in, h);
-    const std::string key = suite.hash + o.filter + o.model + o.fingerprint;
-    if (h != key) {
-      fs::remove_all(records);
-      fs::create_directories(records);
-      write_text_atomically(records / "suite_hash", key + "\n");
-    }
-  }
+  // What a killed run was writing when it died: never published, never needed.
+  remove_orphan_temporaries(out);
+  remove_orphan_temporaries(records);
+  const std::vector<std::string> keys = scenario_fingerprints(suite, o);
   const auto record = [&](int view) { return records / fmt::format("{:07d}.json", view); };
   ShardOutput result;
   std::vector<ViewResult> done_views(views.size());
@@ -98,12 +132,17 @@ ShardOutput run_suite(const SuiteSpec& suite, const ensemble::StackedEnsemble& m
     std::ifstream in(record(views[i].index));
     if (!in) continue;
     try {
-      done_views[i] = ViewResult::from_json(nlohmann::json::parse(in));
-      have[i] = 1;
-      ++result.resumed;
+      const nlohmann::json j = nlohmann::json::parse(in);
+      if (j.is_object() && j.value("fingerprint", "") == keys[views[i].scenario] && j.contains("result")) {
+        done_views[i] = ViewResult::from_json(j["result"]);
+        have[i] = 1;
+        ++result.resumed;
+        continue;
+      }
     } catch (const std::exception&) {
-      // a damaged record: the view runs again
+      // a damaged record (atomic writes should make it impossible): the view runs again
     }
+    ++result.redone;
   }
   // Blocks of views of one scenario share a rendering context.
   std::vector<std::vector<std::size_t>> blocks;
@@ -185,7 +224,8 @@ ShardOutput run_suite(const SuiteSpec& suite, const ensemble::StackedEnsemble& m
         write_triage(out / r.triage, frame, X_BC_nominal, det, decisions, r,
                      reproduce_command(suite, sc, r, o.model, r.triage), sc.scene_yaml, r.fp > 0);
       }
-      write_text_atomically(record(vs.index), r.to_json().dump() + "\n");
+      write_text_atomically(record(vs.index),
+                            nlohmann::json{{"fingerprint", keys[vs.scenario]}, {"result", r.to_json()}}.dump() + "\n");
       done_views[i] = std::move(r);
       if (progress) progress(++done, total);
     }
@@ -222,11 +262,13 @@ nlohmann::json read_shard_header(std::istream& in, const fs::path& file) {
 }
 
 std::vector<ViewResult> merge_shards(const SuiteSpec& suite, const std::vector<fs::path>& dirs, const fs::path& out,
-                                     std::string* filter, std::string* model) {
+                                     const ShardExpectation& expect, std::string* filter, std::string* model,
+                                     std::string* model_hash) {
   std::vector<ViewResult> views;
   std::set<int> shards_seen, view_seen;
   int count = -1;
-  std::string the_filter, the_model;
+  std::string the_filter, the_model, the_model_hash;
+  const std::string inputs = inputs_fingerprint(suite);
   std::vector<fs::path> files;
   for (const auto& d : dirs) {
     if (!fs::is_directory(d)) throw InputError(d.string(), "", "", "not a folder");
@@ -244,11 +286,32 @@ std::vector<ViewResult> merge_shards(const SuiteSpec& suite, const std::vector<f
     if (h.value("suite_hash", "") != suite.hash) {
       throw InputError(f.string(), "suite_hash", h.value("suite_hash", ""), "a shard of another suite (or another version of " + suite.file + ")");
     }
+    // Another program or model gives other results: a report never mixes them.
+    if (h.value("program", "") != expect.program_version) {
+      throw InputError(f.string(), "program", "'" + h.value("program", "") + "'",
+                       "a shard made by another doorsim version (this is '" + expect.program_version + "'): run it again with this one");
+    }
+    const std::string model_hash_here = expect.model_hash ? expect.model_hash(h.value("model", "")) : "";
+    if (!model_hash_here.empty() && h.value("model_hash", "") != model_hash_here) {
+      throw InputError(f.string(), "model_hash", "'" + h.value("model_hash", "") + "'",
+                       "a shard made with another ensemble file (" + h.value("model", "") + " here hashes to " +
+                           model_hash_here + "): run it again with this model");
+    }
+    if (h.value("inputs_hash", "") != inputs) {
+      throw InputError(f.string(), "inputs_hash", "'" + h.value("inputs_hash", "") + "'",
+                       "a shard made from other scene files or sensor profile than " + suite.file +
+                           " reads here (inputs hash " + inputs + ")");
+    }
     const int c = h.value("shard_count", -1), s = h.value("shard", -1);
-    if (count < 0) count = c, the_filter = h.value("filter", ""), the_model = h.value("model", "");
+    if (count < 0) {
+      count = c, the_filter = h.value("filter", ""), the_model = h.value("model", "");
+      the_model_hash = h.value("model_hash", "");
+    }
     if (c != count) throw InputError(f.string(), "shard_count", std::to_string(c), fmt::format("other shards say {}", count));
-    if (h.value("filter", "") != the_filter || h.value("model", "") != the_model) {
-      throw InputError(f.string(), "filter/model", h.value("filter", "") + " " + h.value("model", ""), "differs from the other shards'");
+    if (h.value("filter", "") != the_filter || h.value("model", "") != the_model || h.value("model_hash", "") != the_model_hash) {
+      throw InputError(f.string(), "filter/model/model_hash",
+                       h.value("filter", "") + " " + h.value("model", "") + " " + h.value("model_hash", ""),
+                       "differs from the other shards'");
     }
     if (!shards_seen.insert(s).second) throw InputError(f.string(), "shard", std::to_string(s), "given twice");
     std::size_t n = 0;
@@ -281,6 +344,7 @@ std::vector<ViewResult> merge_shards(const SuiteSpec& suite, const std::vector<f
   std::sort(views.begin(), views.end(), [](const auto& a, const auto& b) { return a.view < b.view; });
   if (filter) *filter = the_filter;
   if (model) *model = the_model;
+  if (model_hash) *model_hash = the_model_hash;
   return views;
 }
 

@@ -118,17 +118,19 @@ SensorProfile load_sensor_profile_file(const std::filesystem::path& file) {
   return p;
 }
 
-SensorProfile load_sensor_profile(const std::string& name_or_file) {
+std::filesystem::path sensor_profile_path(const std::string& name_or_file) {
   const std::filesystem::path p(name_or_file);
-  if (p.extension() == ".yaml" || p.extension() == ".yml" || name_or_file.find('/') != std::string::npos) {
-    return load_sensor_profile_file(p);
-  }
+  if (p.extension() == ".yaml" || p.extension() == ".yml" || name_or_file.find('/') != std::string::npos) return p;
   const auto file = data_dir() / "sim" / "profiles" / (name_or_file + ".yaml");
   if (name_or_file.empty() || !std::filesystem::exists(file)) {
     throw InputError("--sensor", "profile", "'" + name_or_file + "'",
                      "unknown sensor profile (shipped: xtion, kinect_v1, ideal; or a path to a profile YAML)");
   }
-  return load_sensor_profile_file(file);
+  return file;
+}
+
+SensorProfile load_sensor_profile(const std::string& name_or_file) {
+  return load_sensor_profile_file(sensor_profile_path(name_or_file));
 }
 
 }  // namespace doorsim::sim

@@ -18,3 +18,7 @@ set_tests_properties(classify_bench_smoke run_bench_smoke PROPERTIES FIXTURES_RE
 # The thesis grid's per-fold cost; its data (the thesis-sized dataset) is not built by the tests,
 # so the smoke run reports the missing data and exits.
 doorsim_bench(grid_fold_bench SOURCES grid_fold_bench.cpp LIBS doorsim::ensemble doorsim::core TBB::tbb)
+# Peak memory over a 2,000-view run (the smoke run: 64 views, no default ensemble needed).
+doorsim_bench(memory_bench SOURCES memory_bench.cpp LIBS doorsim::scenarios opencv_imgproc)
+target_include_directories(memory_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
+set_tests_properties(memory_bench_smoke PROPERTIES ENVIRONMENT "DOORSIM_MEMORY_BENCH_VIEWS=64")

@@ -70,7 +70,7 @@ TEST(SuiteRun, ShardsMergeToTheSingleRunByteForByte) {
   // Three shards into three folders (as three machines would), then merged.
   for (int i = 0; i < 3; ++i) run_into(suite, e, dir / ("shard" + std::to_string(i)), 1, i, 3);
   std::string filter, model;
-  const auto merged = merge_shards(suite, {dir / "shard0", dir / "shard1", dir / "shard2"}, dir / "merged", &filter, &model);
+  const auto merged = merge_shards(suite, {dir / "shard0", dir / "shard1", dir / "shard2"}, dir / "merged", {}, &filter, &model);
   EXPECT_EQ(model, "synthetic");
   write_reports(build_report(suite, merged, model, filter), suite, merged, dir / "merged");
   for (const char* f : {"report.json", "junit.xml", "summary.md", "views.csv", "heatmap_knob_sweep_recall.png",
@@ -79,10 +79,10 @@ TEST(SuiteRun, ShardsMergeToTheSingleRunByteForByte) {
     EXPECT_TRUE(testing::file_bytes(dir / "single" / f) == testing::file_bytes(dir / "merged" / f)) << f;
   }
   // A missing shard, a shard of another suite: input errors naming the file.
-  EXPECT_THROW(merge_shards(suite, {dir / "shard0", dir / "shard2"}, dir / "bad", nullptr, nullptr), InputError);
+  EXPECT_THROW(merge_shards(suite, {dir / "shard0", dir / "shard2"}, dir / "bad", {}, nullptr, nullptr), InputError);
   std::ofstream(dir / "other.yaml") << kSuite << "# changed\n";
   EXPECT_THROW(merge_shards(load_suite(dir / "other.yaml"), {dir / "shard0", dir / "shard1", dir / "shard2"}, dir / "bad",
-                            nullptr, nullptr),
+                            {}, nullptr, nullptr),
                InputError);
 
   // One thread gives the same views as two; a rerun resumes from the records and agrees.
@@ -100,6 +100,7 @@ TEST(SuiteRun, ShardsMergeToTheSingleRunByteForByte) {
   o.fingerprint = "another build";
   const ShardOutput rebuilt = run_suite(suite, e, o, dir / "one_thread");
   EXPECT_EQ(rebuilt.resumed, 0);
+  EXPECT_EQ(rebuilt.redone, static_cast<int>(one.size()));
   EXPECT_EQ(run_suite(suite, e, o, dir / "one_thread").resumed, static_cast<int>(one.size()));
   if (!HasFailure()) fs::remove_all(dir);
 }

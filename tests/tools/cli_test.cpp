@@ -264,6 +264,20 @@ TEST(Cli, DatasetThenTrainWithABestModelSaved) {
   for (const char* f : {"results.csv", "summary.csv", "tables.md", "misclassified.csv", "model_type0.yml.gz"}) {
     EXPECT_TRUE(fs::exists(dir / "train" / f)) << f;
   }
+  // A training image that no longer loads: exit 2, one line naming the manifest and the image.
+  {
+    std::ifstream manifest(dir / "data" / "manifest.csv");
+    std::string line;
+    std::getline(manifest, line);
+    std::getline(manifest, line);
+    const std::string image = line.substr(0, line.find(','));
+    std::ofstream(dir / "data" / image) << "not a png";
+    const Result bad = run("train --data " + (dir / "data").string() + " --grid " + (dir / "grid.yaml").string() +
+                           " --out " + (dir / "train2").string() + " --save-best");
+    EXPECT_EQ(bad.status, 2) << bad.out;
+    EXPECT_EQ(line_count(bad.out), 1) << bad.out;
+    EXPECT_NE(bad.out.find(image), std::string::npos) << bad.out;
+  }
   // Bad input: a folder that is no dataset, an unknown grid entry.
   std::ofstream(dir / "bad_grid.yaml") << "features: [SIFT]\npca: [0.85]\nclassifiers: [KNN-3]\n";
   for (const std::string& args : {"train --data " + dir.string() + " --grid quick --out " + (dir / "x").string(),

@@ -1,5 +1,6 @@
 // doorsim dataset: synthetic training data — shadow images labelled from scene truth.
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <cstdio>
@@ -26,9 +27,15 @@ void add_dataset_command(CLI::App& app, Runner& run) {
       const scenarios::DatasetConfig c = scenarios::load_dataset_config(*config);
       ProgressBar bar("dataset", "views");
       const scenarios::DatasetSummary s =
-          scenarios::generate_dataset(c, *out, *jobs, [&](int done, int total) { bar(done, total); });
-      std::cout << fmt::format("dataset in {}/: {} images from {} views ({} done by an earlier run) in {:.1f} s\n", *out,
-                               s.images, s.views, s.views_resumed, s.seconds);
+          scenarios::generate_dataset(c, *out, *jobs, [&](int done, int total) { bar(done, total); }, DOORSIM_VERSION);
+      if (s.views_redone > 0) {
+        spdlog::warn("dataset: {} view record(s) in {}/.views were made from other inputs (config, scene file, sensor "
+                     "profile or program): those views ran again",
+                     s.views_redone, *out);
+      }
+      std::cout << fmt::format("dataset in {}/: {} images from {} views ({} done by an earlier run, {} redone: their "
+                               "records were of other inputs; {} scene-variant redraws) in {:.1f} s\n",
+                               *out, s.images, s.views, s.views_resumed, s.views_redone, s.variant_redraws, s.seconds);
       std::cout << fmt::format("  {:<6} {:>7} {:>7} {:>7}\n", "split", "type0", "type1", "type2");
       for (const char* split : {"train", "val", "test"}) {
         auto it = s.counts.find(split);

@@ -22,7 +22,8 @@ ensemble::EnsembleEvaluation build_ensemble_file(const fs::path& config, const f
   const ensemble::EnsembleConfig c = ensemble::load_ensemble_config(config);
   if (!fs::exists(dataset / "manifest.csv")) {  // written last: its presence means complete
     spdlog::info("ensemble: generating the dataset {} (default config)", dataset.string());
-    scenarios::generate_dataset(scenarios::load_dataset_config(scenarios::default_dataset_config()), dataset, jobs, {});
+    scenarios::generate_dataset(scenarios::load_dataset_config(scenarios::default_dataset_config()), dataset, jobs, {},
+                                DOORSIM_VERSION);
   }
   const auto t0 = std::chrono::steady_clock::now();
   spdlog::info("ensemble: training {} members and the stacking MLP from {}", c.members.size(), config.string());

@@ -1,5 +1,6 @@
 // doorsim run / doorsim merge: scenario suites through the whole chain, scored, with gates.
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <cstdio>
 #include <chrono>
@@ -57,12 +58,16 @@ fs::path model_file_of(const std::string& model) {
   return model.empty() || model == "default" ? ensemble::default_ensemble_path() : fs::path(model);
 }
 
+// The hash of the ensemble file a model string names (16 hex digits): what a shard records and
+// `merge` checks.
+std::string model_hash_of(const std::string& model) { return fmt::format("{:016x}", file_fingerprint(model_file_of(model))); }
+
 // Adds the run to the results history (`--history FILE`).
 void record_history(const std::string& db, const scenarios::SuiteReport& report, const scenarios::SuiteSpec& suite) {
   reports::RunIdentity id;
   id.date = reports::utc_now_iso8601();
   id.suite_hash = suite.hash;
-  id.model_hash = fmt::format("{:016x}", file_fingerprint(model_file_of(report.model)));
+  id.model_hash = model_hash_of(report.model);
   id.detector_hash = suite.detector_file.empty() ? "defaults" : fmt::format("{:016x}", file_fingerprint(suite.detector_file));
   id.version = DOORSIM_VERSION;
   const auto run_id = reports::record_run(db, id, report);
@@ -146,12 +151,20 @@ void add_run_command(CLI::App& app, Runner& run) {
       const ensemble::StackedEnsemble model = load_model_or_default(o.model == "default" ? "" : o.model, true, o.jobs);
       const fs::path model_file = model_file_of(o.model);
       o.fingerprint = fmt::format("{:016x}", hash_of(file_fingerprint("/proc/self/exe"), file_fingerprint(model_file)));
+      o.program_version = DOORSIM_VERSION;
+      o.model_hash = model_hash_of(o.model);
       ProgressBar bar("run", "views");
       const auto shard = scenarios::run_suite(suite, model, o, out, [&](int done, int total) { bar(done, total); });
       const int ran = static_cast<int>(shard.views.size()) - shard.resumed;
-      std::cout << fmt::format("{} views in {:.1f} s ({:.1f} views/s{})\n", shard.views.size(), shard.seconds,
+      std::cout << fmt::format("{} views in {:.1f} s ({:.1f} views/s{}{})\n", shard.views.size(), shard.seconds,
                                shard.seconds > 0 ? ran / shard.seconds : 0.0,
-                               shard.resumed ? fmt::format(", {} finished by an earlier run", shard.resumed) : "");
+                               shard.resumed ? fmt::format(", {} finished by an earlier run", shard.resumed) : "",
+                               shard.redone ? fmt::format(", {} redone: their records were of other inputs", shard.redone) : "");
+      if (shard.redone > 0) {
+        spdlog::warn("run: {} view record(s) in {}/.views were made from other inputs (suite, scene file, sensor "
+                     "profile, detector parameters, model or program) or damaged: those views ran again",
+                     shard.redone, out);
+      }
       if (o.shard_count > 1) {
         std::cout << fmt::format("shard {} of {} written to {}; combine the shards with `doorsim merge {} DIR... --out DIR`\n",
                                  o.shard, o.shard_count, shard.shard_file.string(), a->suite);
@@ -178,7 +191,11 @@ void add_run_command(CLI::App& app, Runner& run) {
       if (!merged_history->empty()) reports::check_history(*merged_history);
       std::vector<std::filesystem::path> paths(dirs->begin(), dirs->end());
       std::string filter, model;
-      const auto views = scenarios::merge_shards(suite, paths, *merged_out, &filter, &model);
+      scenarios::ShardExpectation expect;
+      expect.program_version = DOORSIM_VERSION;
+      expect.model_hash = [](const std::string& m) { return fs::exists(model_file_of(m)) ? model_hash_of(m) : std::string(); };
+      std::string model_hash;
+      const auto views = scenarios::merge_shards(suite, paths, *merged_out, expect, &filter, &model, &model_hash);
       // The merged view records, as a single run leaves them (what `doorsim compare` reads),
       // unless the output folder holds shard files of its own.
       bool has_shards = false;
@@ -189,6 +206,8 @@ void add_run_command(CLI::App& app, Runner& run) {
         scenarios::RunOptions o;
         o.filter = filter;
         o.model = model;
+        o.program_version = DOORSIM_VERSION;
+        o.model_hash = model_hash;
         scenarios::write_shard_file(suite, o, views, *merged_out);
       }
       return finish(suite, views, model, filter, *merged_out, *merged_history);

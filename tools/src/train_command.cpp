@@ -103,8 +103,9 @@ void add_train_command(CLI::App& app, Runner& run) {
                                  best->classifier.name(), best->mean_f05, best->std_f05, best->mean_ppv, best->mean_tpr);
         if (!*save_best) continue;
         const ensemble::LabelledImages split = ensemble::read_split(*data, "train");
-        std::vector<cv::Mat> images;
-        for (const auto& f : split.files) images.push_back(cv::imread((std::filesystem::path(*data) / f).string(), cv::IMREAD_GRAYSCALE));
+        // Every image must load (an unreadable one is an InputError naming the manifest and the
+        // image), as the grid's folds require: none is trained on as an empty matrix.
+        const std::vector<cv::Mat> images = ensemble::read_images(*data, split.files);
         const auto model = ensemble::TrainedModel::train(images, split.types, t, best->feature, best->retained_variance,
                                                          best->classifier, g.seed,
                                                          ensemble::file_hash(std::filesystem::path(*data) / "manifest.csv"));

@@ -51,6 +51,10 @@ std::string utc_now_iso8601();
 /// A missing file is fine (record_run creates it).
 void check_history(const std::filesystem::path& db);
 
+/// The `PRAGMA synchronous` level of a connection opened as record_run opens one (2: FULL, every
+/// commit synced to disk): what makes a recorded run survive a crash. Creates a missing file.
+int history_write_synchronous(const std::filesystem::path& db);
+
 /// Adds a run to the database (created with the current schema when new); returns its id.
 std::int64_t record_run(const std::filesystem::path& db, const RunIdentity& identity, const scenarios::SuiteReport& report);
 

@@ -7,7 +7,7 @@
 //
 // Deterministic from the config's seed whatever the thread count (every view's draws come from
 // a hash of seed, scene, variant and view), resumable (each finished view leaves a record; a
-// rerun skips those), and the manifest is assembled in view order at the end.
+// rerun skips those made from the same inputs and redoes the others), and the manifest is assembled in view order at the end.
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -53,7 +53,9 @@ std::filesystem::path default_dataset_config();
 
 struct DatasetSummary {
   int views = 0;           ///< views in the dataset
-  int views_resumed = 0;   ///< already done by an earlier run
+  int views_resumed = 0;   ///< already done by an earlier run (a record of this run's fingerprint)
+  int views_redone = 0;    ///< with a record of other inputs (config, scene, sensor profile, program): run again
+  int variant_redraws = 0; ///< scene-variant jitters that did not build and were drawn again (this run's views)
   int images = 0;
   std::map<std::string, std::map<std::string, int>> counts;  ///< split → label → images
   double seconds = 0.0;
@@ -62,7 +64,12 @@ struct DatasetSummary {
 /// Progress: views done of views total.
 using Progress = std::function<void(int done, int total)>;
 
+/// Each view's record (OUT/.views/NNNNNN.csv) starts with `#fingerprint,HEX`: a hash of the
+/// config file's contents and settings, the sensor profile file, the scene's file (or the
+/// generator config), `program` (the CLI passes its version) and this executable. A rerun reuses
+/// a record only with the same fingerprint; any other is redone (its images removed first) and
+/// counted in views_redone.
 DatasetSummary generate_dataset(const DatasetConfig& config, const std::filesystem::path& out, int jobs,
-                                const Progress& progress = {});
+                                const Progress& progress = {}, const std::string& program = "");
 
 }  // namespace doorsim::scenarios

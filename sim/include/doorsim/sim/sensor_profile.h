@@ -75,6 +75,9 @@ struct SensorProfile {
 /// A shipped profile by name (xtion, kinect_v1, ideal) or a path to a profile YAML. Unknown names,
 /// unknown keys and out-of-range values are InputErrors naming the file and key.
 SensorProfile load_sensor_profile(const std::string& name_or_file);
+/// The file a profile name or path reads (what a resumed record's fingerprint hashes); unknown
+/// names are InputErrors as above.
+std::filesystem::path sensor_profile_path(const std::string& name_or_file);
 /// Parses a profile YAML file.
 SensorProfile load_sensor_profile_file(const std::filesystem::path& file);
 

@@ -152,5 +152,13 @@ TEST(History, FileThatIsNotADatabaseIsRefused) {
   fs::remove_all(d);
 }
 
+// A recorded run survives a crash: every connection that writes syncs each commit (FULL).
+TEST(History, WritesAreSynchronousFull) {
+  const auto file = fs::temp_directory_path() / "doorsim_history_sync.sqlite";
+  fs::remove(file);
+  EXPECT_EQ(history_write_synchronous(file), 2);
+  fs::remove(file);
+}
+
 }  // namespace
 }  // namespace doorsim::reports

@@ -109,3 +109,4 @@ TEST(SceneVariant, AVariantWithNoDrawThatBuildsIsAnInputError) {
 
 }  // namespace
 }  // namespace doorsim::scenarios
+

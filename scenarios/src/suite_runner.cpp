@@ -221,6 +221,7 @@ ShardOutput run_suite(const SuiteSpec& suite, const ensemble::StackedEnsemble& m
       r.sensor_seed = vs.sensor_seed;
       if ((r.fp > 0 || r.misses > 0) && o.triage) {
         r.triage = fmt::format("triage/{}_v{:06d}", sc.name, vs.index);
+        remove_orphan_temporaries(out / r.triage);  // a killed run's half-written triage files
         write_triage(out / r.triage, frame, X_BC_nominal, det, decisions, r,
                      reproduce_command(suite, sc, r, o.model, r.triage), sc.scene_yaml, r.fp > 0);
       }

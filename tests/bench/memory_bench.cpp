@@ -7,6 +7,7 @@
 // DOORSIM_MEMORY_BENCH_VIEWS sets the number of views (the ctest smoke run uses 64); the default
 // ensemble is used when it exists, else a small synthetic one.
 #include <benchmark/benchmark.h>
+#include <malloc.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -50,7 +51,8 @@ void BM_RunMemory(benchmark::State& state) {
   const fs::path file = ensemble::default_ensemble_path();
   const bool have_default = fs::exists(file);
   const ensemble::StackedEnsemble e = have_default ? ensemble::StackedEnsemble::load(file) : testing::synthetic_ensemble();
-  const fs::path dir = fs::temp_directory_path() / "doorsim_memory_bench";
+  // One folder per process: the ctest smoke run may run beside a long one.
+  const fs::path dir = fs::temp_directory_path() / ("doorsim_memory_bench_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   // Four catalogue scenes (a lever, a chrome knob, a pull bar, a distractor wall), a quarter of
@@ -68,13 +70,17 @@ void BM_RunMemory(benchmark::State& state) {
   const std::vector<int> marks{n / 4, n / 2, 3 * n / 4, n};
   std::vector<double> peak(marks.size(), 0.0), current(marks.size(), 0.0);
   std::mutex m;
+  double result_bytes = 0;
   for (auto _ : state) {
     fs::remove_all(dir / "out");
-    scenarios::run_suite(suite, e, o, dir / "out", [&](int done, int) {
+    const auto out = scenarios::run_suite(suite, e, o, dir / "out", [&](int done, int) {
       std::lock_guard<std::mutex> lock(m);
       for (std::size_t k = 0; k < marks.size(); ++k)
         if (done == marks[k]) peak[k] = peak_rss_bytes(), current[k] = current_rss_bytes();
     });
+    // What the run keeps per view by design (the results the report is built from), as JSON text:
+    // a bound on the growth to expect.
+    for (const auto& v : out.views) result_bytes += static_cast<double>(v.to_json().dump().size());
   }
   for (std::size_t k = 0; k < marks.size(); ++k) {
     state.counters["peak_MB_at_" + std::to_string(marks[k])] = peak[k] / 1e6;
@@ -83,6 +89,10 @@ void BM_RunMemory(benchmark::State& state) {
   const double span = marks.back() - marks.front();
   state.counters["peak_slope_B_per_view"] = (peak.back() - peak.front()) / span;
   state.counters["rss_slope_B_per_view"] = (current.back() - current.front()) / span;
+  // The second half alone (after the allocator's pools have filled).
+  state.counters["peak_slope_2nd_half_B_per_view"] = (peak.back() - peak[1]) / (marks.back() - marks[1]);
+  state.counters["rss_slope_2nd_half_B_per_view"] = (current.back() - current[1]) / (marks.back() - marks[1]);
+  state.counters["result_json_B_per_view"] = result_bytes / n;
   state.counters["views"] = n;
   state.SetLabel(have_default ? "default ensemble" : "synthetic ensemble");
   fs::remove_all(dir);
@@ -91,4 +101,14 @@ BENCHMARK(BM_RunMemory)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  // As `doorsim` itself (tools/src/main.cpp): frame buffers stay in the heap instead of going back
+  // to the kernel after every view.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -385,6 +385,28 @@ TEST(Cli, RunShardsFromTheEnvironmentThenMerge) {
   EXPECT_EQ(same.status, 0) << same.out;
   EXPECT_NE(same.out.find("compare s: PASS — 4 views paired, 0 worse, 0 better"), std::string::npos) << same.out;
   for (const char* f : {"compare.md", "compare.json", "report.html"}) EXPECT_TRUE(fs::exists(dir / "cmp" / f)) << f;
+  // A shard of another doorsim version or another ensemble file is refused: exit 2, one line
+  // naming the shard file, the key and the value.
+  for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{{"program", "0.0-other"},
+                                                                                   {"model_hash", "00000000deadbeef"}}) {
+    fs::remove_all(dir / "foreign");
+    fs::copy(dir / "part1", dir / "foreign", fs::copy_options::recursive);
+    const fs::path file = dir / "foreign" / "shard-1-of-2.jsonl";
+    std::ifstream in(file);
+    std::string header, rest, line;
+    std::getline(in, header);
+    while (std::getline(in, line)) rest += line + "\n";
+    in.close();
+    nlohmann::json h = nlohmann::json::parse(header);
+    h[key] = value;
+    std::ofstream(file) << h.dump() << "\n" << rest;
+    const Result foreign = run("merge " + suite + " " + (dir / "part0").string() + " " + (dir / "foreign").string() +
+                               " --out " + (dir / "merged_foreign").string());
+    EXPECT_EQ(foreign.status, 2) << foreign.out;
+    EXPECT_EQ(line_count(foreign.out), 1) << foreign.out;
+    EXPECT_NE(foreign.out.find(key), std::string::npos) << foreign.out;
+    EXPECT_NE(foreign.out.find(value), std::string::npos) << foreign.out;
+  }
   // A shard folder alone is not a run: no report.json.
   const Result shard_only = run("compare " + (dir / "single").string() + " " + (dir / "part0").string());
   EXPECT_EQ(shard_only.status, 2) << shard_only.out;

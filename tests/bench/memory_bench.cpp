@@ -40,6 +40,13 @@ double current_rss_bytes() {
   return static_cast<double>(pages_resident) * static_cast<double>(sysconf(_SC_PAGESIZE));
 }
 
+// Bytes malloc has handed out and not had back, over every arena (mmapped blocks included): what
+// the program holds, as opposed to what the allocator keeps for it.
+double heap_in_use_bytes() {
+  const struct mallinfo2 mi = mallinfo2();
+  return static_cast<double>(mi.uordblks + mi.hblkhd);
+}
+
 int views_wanted() {
   const char* env = std::getenv("DOORSIM_MEMORY_BENCH_VIEWS");
   const int n = env ? std::atoi(env) : 2000;
@@ -68,7 +75,7 @@ void BM_RunMemory(benchmark::State& state) {
   o.model = have_default ? "default" : "synthetic";
   const int n = total / 4 * 4;
   const std::vector<int> marks{n / 4, n / 2, 3 * n / 4, n};
-  std::vector<double> peak(marks.size(), 0.0), current(marks.size(), 0.0);
+  std::vector<double> peak(marks.size(), 0.0), current(marks.size(), 0.0), in_use(marks.size(), 0.0);
   std::mutex m;
   double result_bytes = 0;
   for (auto _ : state) {
@@ -76,7 +83,7 @@ void BM_RunMemory(benchmark::State& state) {
     const auto out = scenarios::run_suite(suite, e, o, dir / "out", [&](int done, int) {
       std::lock_guard<std::mutex> lock(m);
       for (std::size_t k = 0; k < marks.size(); ++k)
-        if (done == marks[k]) peak[k] = peak_rss_bytes(), current[k] = current_rss_bytes();
+        if (done == marks[k]) peak[k] = peak_rss_bytes(), current[k] = current_rss_bytes(), in_use[k] = heap_in_use_bytes();
     });
     // What the run keeps per view by design (the results the report is built from), as JSON text:
     // a bound on the growth to expect.
@@ -85,6 +92,7 @@ void BM_RunMemory(benchmark::State& state) {
   for (std::size_t k = 0; k < marks.size(); ++k) {
     state.counters["peak_MB_at_" + std::to_string(marks[k])] = peak[k] / 1e6;
     state.counters["rss_MB_at_" + std::to_string(marks[k])] = current[k] / 1e6;
+    state.counters["heap_MB_at_" + std::to_string(marks[k])] = in_use[k] / 1e6;
   }
   const double span = marks.back() - marks.front();
   state.counters["peak_slope_B_per_view"] = (peak.back() - peak.front()) / span;
@@ -93,6 +101,7 @@ void BM_RunMemory(benchmark::State& state) {
   state.counters["peak_slope_2nd_half_B_per_view"] = (peak.back() - peak[1]) / (marks.back() - marks[1]);
   state.counters["rss_slope_2nd_half_B_per_view"] = (current.back() - current[1]) / (marks.back() - marks[1]);
   state.counters["result_json_B_per_view"] = result_bytes / n;
+  state.counters["heap_slope_B_per_view"] = (in_use.back() - in_use.front()) / span;
   state.counters["views"] = n;
   state.SetLabel(have_default ? "default ensemble" : "synthetic ensemble");
   fs::remove_all(dir);

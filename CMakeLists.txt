@@ -18,6 +18,8 @@ if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 
 option(DOORSIM_BUILD_TESTS "Build the GoogleTest suites and benchmarks" ON)
+# The `fuzz` preset: libFuzzer executables of tests/fuzz/ (needs clang; docs/TESTING.md).
+option(DOORSIM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -73,4 +75,7 @@ add_subdirectory(tools)
 if(DOORSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(DOORSIM_FUZZ)
+  add_subdirectory(tests/fuzz ${CMAKE_BINARY_DIR}/tests/fuzz)
 endif()

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian package doorsim needs (idempotent, non-interactive), then configures and
 # builds the Release tree in build/. Safe to run again: it installs only what is missing and
-# rebuilds only what changed.
+# rebuilds only what changed. (clang and its runtime libraries — libFuzzer, the sanitizers — are for
+# scripts/fuzz; the build/ tree itself is g++.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -11,6 +12,7 @@ packages=(
   libgtest-dev libbenchmark-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   libtbb-dev libsqlite3-dev
   chromium
+  clang libclang-rt-14-dev
 )
 
 missing=()

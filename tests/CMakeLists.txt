@@ -12,6 +12,9 @@ function(doorsim_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}")
+  if("quick" IN_LIST ARG_LABELS)
+    set_property(GLOBAL APPEND PROPERTY DOORSIM_QUICK_TESTS ${name})
+  endif()
 endfunction()
 
 doorsim_test(core_test SOURCES core/yaml_node_test.cpp core/atomic_write_test.cpp core/hash_test.cpp
@@ -62,3 +65,13 @@ doorsim_test(report_html_browser_test SOURCES reports/report_html_browser_test.c
   LIBS doorsim::reports opencv_imgcodecs opencv_imgproc LABELS browser)
 target_include_directories(report_html_browser_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/reports)
 set_tests_properties(report_html_browser_test PROPERTIES TIMEOUT 300)
+
+# The fuzz targets' corpora replayed through the same entry points (label `quick`): tests/fuzz/.
+if(NOT DOORSIM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
+# `quick_tests`: every executable the `quick` tests run, and nothing else (the asan preset builds
+# only this).
+get_property(_doorsim_quick GLOBAL PROPERTY DOORSIM_QUICK_TESTS)
+add_custom_target(quick_tests DEPENDS ${_doorsim_quick})

@@ -78,6 +78,21 @@ void YamlNode::allow_only(const std::vector<std::string>& keys) const {
   }
 }
 
+std::string YamlNode::as_string() const {
+  if (!node_.IsScalar()) fail("expected a string");
+  return node_.Scalar();
+}
+
+std::vector<std::string> YamlNode::keys() const {
+  if (!node_.IsMap()) fail("expected a map");
+  std::vector<std::string> out;
+  for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) fail("expected names as keys (a key is a list or a map)");
+    out.push_back(kv.first.Scalar());
+  }
+  return out;
+}
+
 double YamlNode::as_number(double lo, double hi) const {
   double v = 0.0;
   if (!node_.IsScalar()) fail("expected a number");

@@ -94,6 +94,7 @@ TrainedModel TrainedModel::load(const std::filesystem::path& file) {
                        "written by a newer doorsim (this one reads up to " + std::to_string(kModelFormatVersion) + ")");
     }
     m.type_ = static_cast<int>(fs["type"]);
+    if (m.type_ < 0 || m.type_ > 2) throw InputError(name, "type", std::to_string(m.type_), "expected 0, 1 or 2");
     const std::string feature = static_cast<std::string>(fs["feature"]);
     const auto kind = feature_from_string(feature);
     if (!kind) throw InputError(name, "feature", "'" + feature + "'", "unknown feature");

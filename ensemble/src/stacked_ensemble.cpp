@@ -324,7 +324,11 @@ StackedEnsemble StackedEnsemble::load(const std::filesystem::path& file, const s
                        "not readable by this doorsim (it reads 1 to " + std::to_string(kEnsembleFormatVersion) + ")");
     }
     e.manifest_hash_ = static_cast<std::string>(fs["manifest_hash"]);
-    e.seed_ = static_cast<std::uint64_t>(static_cast<double>(fs["seed"]));
+    // Stored as a real (FileStorage has no 64-bit integers); a value no uint64 holds is damage, and
+    // converting it would be undefined behaviour.
+    const double seed = static_cast<double>(fs["seed"]);
+    if (!(seed >= 0 && seed < 0x1p64)) throw InputError(name, "seed", fmt::format("{}", seed), "expected a whole number >= 0");
+    e.seed_ = static_cast<std::uint64_t>(seed);
     fs["min_precision"] >> e.min_precision_;
     std::vector<float> margins;
     fs["margins"] >> margins;

@@ -143,7 +143,7 @@ Grid load_grid(const std::string& name) {
   root.allow_only({"features", "pca", "classifiers", "types", "folds", "seed"});
   const YamlNode f = root["features"];
   for (std::size_t i = 0; i < f.size(); ++i) {
-    const auto k = feature_from_string(f.at(i).raw().as<std::string>());
+    const auto k = feature_from_string(f.at(i).as_string());
     if (!k) f.at(i).fail("unknown feature (HOG, COV, PIX)");
     g.features.push_back(*k);
   }
@@ -151,7 +151,7 @@ Grid load_grid(const std::string& name) {
   for (std::size_t i = 0; i < p.size(); ++i) g.retained_variance.push_back(p.at(i).as_number(0.05, 1.0));
   const YamlNode c = root["classifiers"];
   for (std::size_t i = 0; i < c.size(); ++i) {
-    const auto s = classifier_from_name(c.at(i).raw().as<std::string>());
+    const auto s = classifier_from_name(c.at(i).as_string());
     if (!s) c.at(i).fail("unknown classifier (KNN-3/7/11/21, SVM-LIN, SVM-RBF, ADA-DSC-2/5, ADA-REAL-2/5, RT-3/7/19)");
     g.classifiers.push_back(*s);
   }

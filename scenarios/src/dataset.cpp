@@ -126,14 +126,14 @@ DatasetConfig load_dataset_config(const fs::path& file) {
     if (!splits.has(split)) continue;
     const YamlNode list = splits[split];
     for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string family = list.at(i).raw().as<std::string>();
+      const std::string family = list.at(i).as_string();
       if (c.split_of_family.count(family)) list.at(i).fail("family already in the " + c.split_of_family[family] + " split");
       c.split_of_family[family] = split;
     }
   }
   if (root.has("scenes")) {
     const YamlNode list = root["scenes"];
-    for (std::size_t i = 0; i < list.size(); ++i) c.scenes.push_back(list.at(i).raw().as<std::string>());
+    for (std::size_t i = 0; i < list.size(); ++i) c.scenes.push_back(list.at(i).as_string());
   }
   // Every listed scene must exist and belong to a split.
   for (std::size_t i = 0; i < c.scenes.size(); ++i) {

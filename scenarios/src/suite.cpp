@@ -40,8 +40,7 @@ namespace {
 void parse_handle_gates(const YamlNode& n, std::map<std::string, HandleGates>& out,
                         const std::function<bool(const std::string&)>& known, const std::string& what) {
   if (!n.is_map()) n.fail("expected {" + what + ": {min_recall: R, min_recall_lower_bound: R}, ...}");
-  for (const auto& item : n.raw()) {
-    const std::string name = item.first.as<std::string>();
+  for (const std::string& name : n.keys()) {
     if (!known(name)) n.fail_key(name, "not a " + what);
     const YamlNode g = n[name];
     if (!g.is_map()) g.fail("expected {min_recall: R, min_recall_lower_bound: R}");
@@ -83,7 +82,7 @@ HeadSpec parse_head(const YamlNode& n) {
   static const char* kExpected = "expected door_prior, look_at_handle, look_at_door or [pan_deg, tilt_deg]";
   HeadSpec h;
   if (n.is_scalar()) {
-    const std::string s = n.raw().as<std::string>();
+    const std::string s = n.as_string();
     if (s == "door_prior") return h;
     if (s == "look_at_handle") {
       h.mode = HeadSpec::Mode::kLookAtHandle;
@@ -316,7 +315,7 @@ SuiteSpec load_suite(const fs::path& file) {
       if (!names.is_sequence() || names.size() == 0) names.fail("expected a list of scene names");
       for (std::size_t k = 0; k < names.size(); ++k) {
         if (!names.at(k).is_scalar()) names.at(k).fail("expected a scene name");
-        suite.scenarios.push_back(parse_scenario(n, d, names.at(k).raw().as<std::string>(), suite));
+        suite.scenarios.push_back(parse_scenario(n, d, names.at(k).as_string(), suite));
       }
     } else {
       suite.scenarios.push_back(parse_scenario(n, d, n.has("scene") ? n.string("scene") : "", suite));

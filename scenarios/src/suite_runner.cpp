@@ -214,9 +214,22 @@ nlohmann::json read_shard_header(std::istream& in, const fs::path& file) {
   } catch (const std::exception&) {
     throw InputError(file.string(), "header", "", "not a doorsim shard file");
   }
-  if (!h.is_object() || h.value("format", "") != "doorsim.shard/1") {
-    throw InputError(file.string(), "format", h.is_object() ? "'" + h.value("format", "") + "'" : "",
+  const auto is_string = [&](const char* key) { return h.is_object() && h.contains(key) && h[key].is_string(); };
+  if (!is_string("format") || h["format"] != "doorsim.shard/1") {
+    throw InputError(file.string(), "format", is_string("format") ? "'" + h["format"].get<std::string>() + "'" : "",
                      "not a doorsim shard file (expected doorsim.shard/1)");
+  }
+  // Every field merge_shards reads, of its type: a header from elsewhere is checked, not trusted.
+  for (const char* key : {"suite", "suite_hash", "filter", "model"}) {
+    if (!is_string(key)) throw InputError(file.string(), key, h.contains(key) ? h[key].dump() : "", "expected a string");
+  }
+  for (const char* key : {"shard", "shard_count", "views"}) {
+    if (!h.contains(key) || !h[key].is_number_unsigned() || h[key].get<std::uint64_t>() > 100000000) {
+      throw InputError(file.string(), key, h.contains(key) ? h[key].dump() : "", "expected a whole number from 0 to 100,000,000");
+    }
+  }
+  if (h["shard_count"].get<std::uint64_t>() < 1 || h["shard"].get<std::uint64_t>() >= h["shard_count"].get<std::uint64_t>()) {
+    throw InputError(file.string(), "shard", h["shard"].dump() + " of " + h["shard_count"].dump(), "need 0 <= shard < shard_count");
   }
   return h;
 }

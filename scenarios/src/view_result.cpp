@@ -3,9 +3,68 @@
 #include "doorsim/scenarios/truth_match.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace doorsim::scenarios {
+namespace {
+
+// Checked reads of a record from disk (another machine's shard, an interrupted run's record):
+// nlohmann's get<int>() of a float (1e300) or an out-of-range integer converts without a check,
+// which is undefined behaviour; here such a value throws, as a missing key does.
+[[noreturn]] void bad_value(const char* key, const nlohmann::json& v, const char* expected) {
+  throw std::invalid_argument(std::string("view record: \"") + key + "\" = " + v.dump() + ": expected " + expected);
+}
+
+int int_of(const nlohmann::json& v, const char* key) {
+  if (v.is_number_unsigned() ? v.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<int>::max())
+                             : !v.is_number_integer() || v.get<std::int64_t>() < std::numeric_limits<int>::min() ||
+                                   v.get<std::int64_t>() > std::numeric_limits<int>::max()) {
+    bad_value(key, v, "a whole number in the range of int");
+  }
+  return v.get<int>();
+}
+
+void read(const nlohmann::json& j, const char* key, int& out) { out = int_of(j.at(key), key); }
+
+void read(const nlohmann::json& j, const char* key, std::uint64_t& out) {
+  const nlohmann::json& v = j.at(key);
+  if (!v.is_number_unsigned()) bad_value(key, v, "a whole number >= 0");
+  out = v.get<std::uint64_t>();
+}
+
+void read(const nlohmann::json& j, const char* key, double& out) {
+  const nlohmann::json& v = j.at(key);
+  if (!v.is_number()) bad_value(key, v, "a number");
+  out = v.get<double>();
+}
+
+void read(const nlohmann::json& j, const char* key, std::vector<int>& out) {
+  const nlohmann::json& v = j.at(key);
+  if (!v.is_array()) bad_value(key, v, "a list of whole numbers");
+  out.clear();
+  for (const auto& x : v) out.push_back(int_of(x, key));
+}
+
+void read(const nlohmann::json& j, const char* key, std::vector<double>& out) {
+  const nlohmann::json& v = j.at(key);
+  if (!v.is_array()) bad_value(key, v, "a list of numbers");
+  out.clear();
+  for (const auto& x : v) {
+    if (!x.is_number()) bad_value(key, x, "a number");
+    out.push_back(x.get<double>());
+  }
+}
+
+// Strings, booleans and lists of strings: nlohmann checks their types itself (type_error).
+template <class T>
+void read(const nlohmann::json& j, const char* key, T& out) {
+  j.at(key).get_to(out);
+}
+
+}  // namespace
 
 nlohmann::json ViewResult::to_json() const {
   nlohmann::json hs = nlohmann::json::array();
@@ -40,43 +99,45 @@ nlohmann::json ViewResult::to_json() const {
 }
 
 ViewResult ViewResult::from_json(const nlohmann::json& j) {
+  if (!j.is_object()) throw std::invalid_argument("view record: not a JSON object");
   ViewResult r;
-  j.at("view").get_to(r.view);
-  j.at("scenario").get_to(r.scenario);
-  j.at("pose").get_to(r.pose);
-  j.at("repeat").get_to(r.repeat);
-  j.at("distance_m").get_to(r.distance_m);
-  j.at("lateral_m").get_to(r.lateral_m);
-  j.at("yaw_deg").get_to(r.yaw_deg);
-  j.at("pan_deg").get_to(r.pan_deg);
-  j.at("tilt_deg").get_to(r.tilt_deg);
-  j.at("sensor_seed").get_to(r.sensor_seed);
-  j.at("handles_in_view").get_to(r.handles_in_view);
-  j.at("candidates").get_to(r.candidates);
-  j.at("accepted").get_to(r.accepted);
-  j.at("tp").get_to(r.tp);
-  j.at("fp").get_to(r.fp);
-  j.at("wrong_type").get_to(r.wrong_type);
-  j.at("misses").get_to(r.misses);
-  j.at("unsure").get_to(r.unsure);
-  j.at("grasp_errors_m").get_to(r.grasp_errors_m);
-  j.at("side_checked").get_to(r.side_checked);
-  j.at("side_correct").get_to(r.side_correct);
-  j.at("fp_hits").get_to(r.fp_hits);
-  j.at("fp_candidates").get_to(r.fp_candidates);
-  j.at("miss_causes").get_to(r.miss_causes);
+  read(j, "view", r.view);
+  read(j, "scenario", r.scenario);
+  read(j, "pose", r.pose);
+  read(j, "repeat", r.repeat);
+  read(j, "distance_m", r.distance_m);
+  read(j, "lateral_m", r.lateral_m);
+  read(j, "yaw_deg", r.yaw_deg);
+  read(j, "pan_deg", r.pan_deg);
+  read(j, "tilt_deg", r.tilt_deg);
+  read(j, "sensor_seed", r.sensor_seed);
+  read(j, "handles_in_view", r.handles_in_view);
+  read(j, "candidates", r.candidates);
+  read(j, "accepted", r.accepted);
+  read(j, "tp", r.tp);
+  read(j, "fp", r.fp);
+  read(j, "wrong_type", r.wrong_type);
+  read(j, "misses", r.misses);
+  read(j, "unsure", r.unsure);
+  read(j, "grasp_errors_m", r.grasp_errors_m);
+  read(j, "side_checked", r.side_checked);
+  read(j, "side_correct", r.side_correct);
+  read(j, "fp_hits", r.fp_hits);
+  read(j, "fp_candidates", r.fp_candidates);
+  read(j, "miss_causes", r.miss_causes);
   // Strict: a record without a key (an older run's, or damaged) is an error; the runner redoes it.
   if (!j.at("handles").is_array()) throw std::invalid_argument("view record: \"handles\" is not a list");
   for (const auto& h : j.at("handles")) {
+    if (!h.is_object()) throw std::invalid_argument("view record: a \"handles\" entry is not an object");
     HandleOutcome o;
-    h.at("name").get_to(o.name);
-    h.at("kind").get_to(o.kind);
-    h.at("finish").get_to(o.finish);
-    h.at("found").get_to(o.found);
-    h.at("miss_cause").get_to(o.miss_cause);
+    read(h, "name", o.name);
+    read(h, "kind", o.kind);
+    read(h, "finish", o.finish);
+    read(h, "found", o.found);
+    read(h, "miss_cause", o.miss_cause);
     r.handles.push_back(std::move(o));
   }
-  j.at("triage").get_to(r.triage);
+  read(j, "triage", r.triage);
   return r;
 }
 

@@ -38,8 +38,7 @@ Weights read_weights(const YamlNode& n, const std::string& key, Weights fallback
   if (!w.is_map()) w.fail("expected {" + what + ": weight, ...}");
   Weights out;
   double sum = 0;
-  for (const auto& kv : w.raw()) {
-    const std::string name = kv.first.as<std::string>();
+  for (const std::string& name : w.keys()) {
     if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;

@@ -39,6 +39,10 @@ class YamlNode {
   void allow_only(std::initializer_list<const char*> keys) const;
   void allow_only(const std::vector<std::string>& keys) const;
 
+  /// This node as a string; anything but a scalar (a list, a map, nothing) is an InputError.
+  std::string as_string() const;
+  /// A map's keys in file order; a key that is not a scalar (`[a, b]: 1`) is an InputError.
+  std::vector<std::string> keys() const;
   /// This node as a number in [lo, hi].
   double as_number(double lo, double hi) const;
   /// Required / optional numeric children, range-checked.

@@ -1,0 +1,3 @@
+seed: 1
+splits:
+  train: [{a: 1}]

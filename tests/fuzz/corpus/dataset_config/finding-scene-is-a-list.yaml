@@ -1,0 +1,2 @@
+scenes: [[x]]
+splits: {train: [oak_panel]}

@@ -1,0 +1,28 @@
+# An experiment toward issue 15's default dataset: the catalogue's training data as in
+# default.yaml, plus generated scenes (scenes/generators/default.yaml) from the reserved training
+# seed ranges (scenes/generators/README.md; never the dev suite's 300,000–309,999 or the exam's
+# 900,000–909,999), rendered as a suite run renders them: the head aimed from the door prior, the
+# detector given the nominal camera pose. Each generated seed is one design (its own family), so
+# no design is in two splits. Type 0 candidates are capped per view: clutter gives tens a view.
+seed: 2026
+sensor: xtion
+head: door_prior
+extrinsics_error: {angle_deg: 0.5, offset_m: 0.005}
+max_type0_per_view: 4
+variants_per_scene: 3
+views_per_variant: {train: 22, val: 14, test: 4}
+envelope:
+  distance_m: [0.7, 1.5]
+  lateral_m: [-0.3, 0.3]
+  yaw_deg: [-40, 40]
+  head_jitter_deg: 4
+splits:
+  train: [oak_panel, white_office, grey_steel, blue_classroom, hospital, apartment, corridor_wall]
+  val: [hotel_room, utility]
+  test: [dark_walnut, narrow_pine]
+generated:
+  config: default
+  train: [100000, 100399]
+  val: [200000, 200099]
+  test: [210000, 210099]
+  views: {train: 5, val: 5, test: 4}

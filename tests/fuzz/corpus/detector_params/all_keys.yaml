@@ -1,0 +1,19 @@
+# A fuzz seed: every detector parameter, at its default or near it.
+min_height_m: 0.7
+max_height_m: 1.1
+voxel_m: 0.005
+plane_distance_m: 0.01
+plane_max_tilt_deg: 10
+prism_min_height_m: 0.01
+prism_max_height_m: 0.15
+cluster_tolerance_m: 0.01
+plane_min_inliers: 500
+plane_max_iterations: 500
+max_planes: 3
+cluster_min_points: 20
+cluster_max_points: 20000
+detect_specular: true
+extra_images: false
+geometry_gate: true
+image_size_px: 150
+side_hough_threshold: 30

@@ -1,0 +1,2 @@
+voxel_m: 0.004
+detect_specular: false

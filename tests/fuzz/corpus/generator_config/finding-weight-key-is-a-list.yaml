@@ -1,0 +1,2 @@
+handle:
+  kinds: {[lever]: 1}

@@ -1,0 +1,10 @@
+// Ensemble files (`doorsim ensemble`, `--model FILE`): ensemble::StackedEnsemble::load on the bytes
+// as a plain cv::FileStorage YAML file (the .yml.gz files are the same text gzipped).
+#include "doorsim/ensemble/stacked_ensemble.h"
+#include "fuzz_support.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const auto file = doorsim::fuzz::write_input(data, size, "ensemble.yml");
+  doorsim::fuzz::expect_only_input_errors([&] { (void)doorsim::ensemble::StackedEnsemble::load(file); });
+  return 0;
+}

@@ -42,6 +42,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # The results history (reports/): Debian's libsqlite3-dev, through its C API.
 find_package(SQLite3 REQUIRED)
+# Model and ensemble files are gzipped YAML, read through zlib before OpenCV parses them.
+find_package(ZLIB REQUIRED)
 # base64 for the HTML report's inline images (Boost.Serialization's header-only iterators).
 find_package(Boost REQUIRED)
 

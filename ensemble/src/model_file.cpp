@@ -6,6 +6,7 @@
 
 #include "doorsim/core/atomic_write.h"
 #include "doorsim/core/input_error.h"
+#include "storage_text.h"
 
 namespace doorsim::ensemble {
 namespace {
@@ -79,10 +80,13 @@ TrainedModel TrainedModel::load(const std::filesystem::path& file) {
   const std::string name = file.string();
   if (!std::filesystem::is_regular_file(file)) throw InputError(name, "", "", "no such model file");
   cv::FileStorage fs;
+  const std::string text = read_storage_text(file, "model");
   try {
-    if (!fs.open(name, cv::FileStorage::READ)) throw InputError(name, "", "", "not a readable model file");
+    if (!fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY)) throw InputError(name, "", "", "not a readable model file");
   } catch (const cv::Exception& e) {
     throw InputError(name, "", "", "corrupted or truncated model file (" + e.err + ")");
+  } catch (const std::exception& e) {  // OpenCV's parser lets std::length_error and std::bad_alloc out
+    throw InputError(name, "", "", std::string("corrupted model file (") + e.what() + ")");
   }
   TrainedModel m;
   try {

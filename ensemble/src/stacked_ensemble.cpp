@@ -11,6 +11,7 @@
 #include "doorsim/core/atomic_write.h"
 #include "doorsim/core/hash.h"
 #include "doorsim/core/input_error.h"
+#include "storage_text.h"
 #include "doorsim/ensemble/cross_validation.h"
 #include "doorsim/ensemble/model_file.h"
 
@@ -308,10 +309,13 @@ StackedEnsemble StackedEnsemble::load(const std::filesystem::path& file, const s
   const std::string name = file.string();
   if (!std::filesystem::is_regular_file(file)) throw InputError(name, "", "", "no such ensemble file");
   cv::FileStorage fs;
+  const std::string text = read_storage_text(file, "ensemble");
   try {
-    if (!fs.open(name, cv::FileStorage::READ)) throw InputError(name, "", "", "not a readable ensemble file");
+    if (!fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY)) throw InputError(name, "", "", "not a readable ensemble file");
   } catch (const cv::Exception& e) {
     throw InputError(name, "", "", "corrupted or truncated ensemble file (" + e.err + ")");
+  } catch (const std::exception& e) {  // OpenCV's parser lets std::length_error and std::bad_alloc out
+    throw InputError(name, "", "", std::string("corrupted ensemble file (") + e.what() + ")");
   }
   StackedEnsemble e;
   std::string part = "format";

@@ -12,8 +12,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <fstream>
 #include <optional>
 #include <mutex>
+#include <sstream>
 
 #include "doorsim/core/input_error.h"
 #include "doorsim/perception/stages.h"
@@ -40,6 +43,73 @@ class QuietPclConsole {
   pcl::console::VERBOSITY_LEVEL level_;
 };
 
+// PCL's PCDReader::readHeader allocates POINTS x (the SIZE x COUNT sum) bytes as soon as it reads
+// the POINTS line, before anything is checked: a 200-byte file claiming 10^10 points throws
+// std::bad_alloc, or takes all the memory the machine has. So the header's claim is checked
+// first, against what the file can hold: every point takes at least a byte per field in any
+// encoding, and PCL's LZF compression (binary_compressed) shrinks data by less than 256 times.
+// This reads only those header lines (PCL's syntax: KEYWORD value..., up to the DATA line);
+// PCL still parses the file itself.
+void check_claimed_size(const std::string& name, std::uintmax_t file_bytes) {
+  std::ifstream in(name, std::ios::binary);
+  std::string line;
+  std::uint64_t step = 0, points = 0, width = 0, height = 0;
+  bool have_points = false;
+  std::vector<std::uint64_t> sizes;
+  const auto fail = [&](const std::string& key, const std::string& value, const std::string& problem) {
+    throw InputError(name, key, value, problem);
+  };
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string word;
+    words >> word;
+    // As PCL matches them: by prefix, in this order; a line it does not know ends its header.
+    const auto is = [&](const char* k) { return word.rfind(k, 0) == 0; };
+    if (word.empty() || is("#") || is("VERSION") || is("FIELDS") || is("COLUMNS") || is("TYPE") || is("VIEWPOINT")) continue;
+    std::string key;
+    for (const char* k : {"SIZE", "COUNT", "WIDTH", "HEIGHT", "POINTS"})
+      if (key.empty() && is(k)) key = k;
+    if (key.empty()) break;  // DATA, or the end of what PCL reads as the header
+    std::vector<std::uint64_t> values;
+    std::string w;
+    while (words >> w) {
+      if (w.empty() || w.size() > 15 || w.find_first_not_of("0123456789") != std::string::npos) {
+        fail(key, w, "expected whole numbers >= 0 (of at most 15 digits)");
+      }
+      values.push_back(std::stoull(w));
+    }
+    if (values.empty()) fail(key, "", "no value");
+    if (key == "SIZE") {
+      for (std::uint64_t s : values)
+        if (s != 1 && s != 2 && s != 4 && s != 8) fail(key, std::to_string(s), "a field's size is 1, 2, 4 or 8 bytes");
+      sizes = values;
+      step = 0;
+      for (std::uint64_t s : sizes) step += s;
+    } else if (key == "COUNT") {
+      if (values.size() != sizes.size()) fail(key, line.substr(6), "not one count per SIZE");
+      step = 0;
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        if (values[i] > 1000000) fail(key, std::to_string(values[i]), "more than 1,000,000 values in a field");
+        step += values[i] * sizes[i];
+      }
+    } else {
+      (key == "POINTS" ? points : key == "WIDTH" ? width : height) = values.front();
+      have_points = have_points || key == "POINTS";
+    }
+  }
+  constexpr std::uint64_t kMaxPoints = std::uint64_t{1} << 36, kMaxStep = std::uint64_t{1} << 24;  // no overflow below
+  if (step > kMaxStep) fail("SIZE", std::to_string(step) + " bytes per point", "more than 16 MB per point");
+  if (!have_points) {
+    if (width > kMaxPoints || height > kMaxPoints) fail("WIDTH", std::to_string(width) + " x " + std::to_string(height), "too large");
+    points = width * std::max<std::uint64_t>(height, 1);
+  }
+  const std::uint64_t claimed = std::min(points, kMaxPoints) * std::max<std::uint64_t>(step, 1);
+  if (points > kMaxPoints || claimed > 256 * static_cast<std::uint64_t>(file_bytes) + 4096) {
+    fail("POINTS", std::to_string(points),
+         "more points than the file's " + std::to_string(file_bytes) + " bytes can hold (truncated or corrupted header)");
+  }
+}
+
 }  // namespace
 
 LoadedCloud load_pcd(const std::filesystem::path& file) {
@@ -48,6 +118,9 @@ LoadedCloud load_pcd(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file, ec)) throw InputError(name, "", "", "no such PCD file");
   // PCL reports problems on stderr itself; we report them once, in our own words.
   const QuietPclConsole quiet;
+  const std::uintmax_t bytes = std::filesystem::file_size(file, ec);
+  if (ec) throw InputError(name, "", "", "cannot read the PCD file's size");
+  check_claimed_size(name, bytes);
 
   pcl::PCDReader reader;
   pcl::PCLPointCloud2 header;

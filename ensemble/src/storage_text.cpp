@@ -3,11 +3,46 @@
 #include <yaml-cpp/yaml.h>
 #include <zlib.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <memory>
 
 #include "doorsim/core/input_error.h"
 
 namespace doorsim::ensemble {
+namespace {
+
+// OpenCV allocates a matrix as its `rows`/`cols` (or `sizes`) say before it reads the data: a few
+// bytes claiming 10^10 elements, or a `cols: NULL` it reads as garbage, cost gigabytes. No matrix
+// has more elements than its file has characters (each takes at least one, in text or base64).
+void check_matrices(const YAML::Node& node, const std::string& name, const std::string& what, std::uint64_t chars) {
+  if (node.IsMap()) {
+    const std::string& tag = node.Tag();
+    if (tag.size() >= 13 && (tag.compare(tag.size() - 13, 13, "opencv-matrix") == 0 || tag.find("opencv-nd-matrix") != std::string::npos)) {
+      std::uint64_t elements = 1;
+      const auto dimension = [&](const YAML::Node& d, const char* key) {
+        std::uint64_t v = 0;
+        try {
+          v = d.as<std::uint64_t>();
+        } catch (const YAML::Exception&) {
+          throw InputError(name, key, d.IsScalar() ? d.Scalar() : "", "corrupted " + what + " file: a matrix size is not a whole number");
+        }
+        if (v > chars) throw InputError(name, key, std::to_string(v), "corrupted " + what + " file: a matrix larger than the file");
+        elements *= std::max<std::uint64_t>(v, 1);
+        if (elements > chars) throw InputError(name, key, std::to_string(v), "corrupted " + what + " file: a matrix larger than the file");
+      };
+      for (const char* key : {"rows", "cols"})
+        if (node[key]) dimension(node[key], key);
+      if (node["sizes"] && node["sizes"].IsSequence())
+        for (const auto& d : node["sizes"]) dimension(d, "sizes");
+    }
+    for (const auto& kv : node) check_matrices(kv.second, name, what, chars);
+  } else if (node.IsSequence()) {
+    for (const auto& item : node) check_matrices(item, name, what, chars);
+  }
+}
+
+}  // namespace
 
 std::string read_storage_text(const std::filesystem::path& file, const std::string& what) {
   const std::string name = file.string();
@@ -26,7 +61,7 @@ std::string read_storage_text(const std::filesystem::path& file, const std::stri
   gzerror(in.get(), &error);
   if (error != Z_OK && error != Z_BUF_ERROR) throw InputError(name, "", "", "corrupted or truncated " + what + " file");
   try {
-    (void)YAML::Load(text);
+    check_matrices(YAML::Load(text), name, what, text.size());
   } catch (const YAML::Exception& e) {
     throw InputError(name, "", "", "corrupted " + what + " file: not YAML (line " + std::to_string(e.mark.line + 1) + ": " + e.msg + ")");
   }

@@ -141,6 +141,8 @@ LoadedCloud load_pcd(const std::filesystem::path& file) {
     out.has_colour = out.has_colour || f.name == "rgb" || f.name == "rgba";
   }
   if (!(x && y && z)) throw InputError(name, "FIELDS", "", "the cloud has no x y z fields");
+  // PCL's conversion of a cloud of no points indexes its empty vector (undefined behaviour).
+  if (static_cast<std::uint64_t>(header.width) * header.height == 0) throw InputError(name, "POINTS", "0", "the cloud has no points");
   out.cloud_C = std::make_shared<CloudC>();
   int status = -1;
   try {

@@ -256,5 +256,23 @@ TEST(EnsembleFile, BadFilesAreRejectedWithTheirReason) {
   fs::remove(plain);
 }
 
+// Inputs tests/fuzz found: OpenCV's YAML reader hangs on one, and allocates gigabytes for a
+// matrix whose size is damaged in the other; both are input errors before OpenCV sees them.
+TEST(StackedEnsemble, DamagedFilesFromTheFuzzerAreInputErrors) {
+  const fs::path corpus = fs::path(DOORSIM_TEST_DATA_DIR) / ".." / "fuzz" / "corpus" / "ensemble_file";
+  const auto message = [](const fs::path& p) {
+    try {
+      StackedEnsemble::load(p);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message(corpus / "finding-opencv-yaml-parser-hangs.yml"), "") << message(corpus / "finding-opencv-yaml-parser-hangs.yml");
+  EXPECT_NE(message(corpus / "finding-matrix-claims-gigabytes.yml").find("cols"), std::string::npos) << message(corpus / "finding-matrix-claims-gigabytes.yml");
+  EXPECT_NE(message(corpus / "finding-seed-1e300.yml").find("seed"), std::string::npos);
+  EXPECT_EQ(message(corpus / "synthetic.yml"), "");
+}
+
 }  // namespace
 }  // namespace doorsim::ensemble

@@ -1,6 +1,8 @@
 #include "doorsim/perception/cloud_io.h"
 
 #include <pcl/ModelCoefficients.h>
+#include <pcl/PCLPointField.h>
+#include <pcl/conversions.h>
 #include <pcl/console/print.h>
 #include <pcl/filters/extract_indices.h>
 #include <pcl/io/pcd_io.h>
@@ -48,7 +50,7 @@ class QuietPclConsole {
 // std::bad_alloc, or takes all the memory the machine has. So the header's claim is checked
 // first, against what the file can hold: every point takes at least a byte per field in any
 // encoding, and PCL's LZF compression (binary_compressed) shrinks data by less than 256 times.
-// This reads only those header lines (PCL's syntax: KEYWORD value..., up to the DATA line);
+// This reads only those header lines (PCL's syntax: KEYWORD value..., as PCL's readHeader does);
 // PCL still parses the file itself.
 void check_claimed_size(const std::string& name, std::uintmax_t file_bytes) {
   std::ifstream in(name, std::ios::binary);
@@ -59,17 +61,32 @@ void check_claimed_size(const std::string& name, std::uintmax_t file_bytes) {
   const auto fail = [&](const std::string& key, const std::string& value, const std::string& problem) {
     throw InputError(name, key, value, problem);
   };
+  constexpr std::uint64_t kMaxPoints = std::uint64_t{1} << 36, kMaxStep = std::uint64_t{1} << 24;  // no overflow below
+  const auto check = [&](std::uint64_t n, std::uint64_t point_bytes) {
+    if (point_bytes > kMaxStep) fail("SIZE", std::to_string(point_bytes) + " bytes per point", "more than 16 MB per point");
+    if (n > kMaxPoints || n * std::max<std::uint64_t>(point_bytes, 1) > 256 * static_cast<std::uint64_t>(file_bytes) + 4096) {
+      fail("POINTS", std::to_string(n),
+           "more points than the file's " + std::to_string(file_bytes) + " bytes can hold (truncated or corrupted header)");
+    }
+  };
   while (std::getline(in, line)) {
     std::istringstream words(line);
     std::string word;
     words >> word;
-    // As PCL matches them: by prefix, in this order; a line it does not know ends its header.
+    // As PCL matches them: by prefix, in this order; a line it does not know ends its header (not
+    // DATA: PCL reads on past it, until the first line that is not a keyword's).
     const auto is = [&](const char* k) { return word.rfind(k, 0) == 0; };
-    if (word.empty() || is("#") || is("VERSION") || is("FIELDS") || is("COLUMNS") || is("TYPE") || is("VIEWPOINT")) continue;
+    if (is("FIELDS") || is("COLUMNS")) {  // PCL: 4 bytes a field until SIZE says otherwise
+      std::string f;
+      step = 0;
+      while (words >> f) step += 4;
+      continue;
+    }
+    if (word.empty() || is("#") || is("VERSION") || is("TYPE") || is("VIEWPOINT") || is("DATA")) continue;
     std::string key;
     for (const char* k : {"SIZE", "COUNT", "WIDTH", "HEIGHT", "POINTS"})
       if (key.empty() && is(k)) key = k;
-    if (key.empty()) break;  // DATA, or the end of what PCL reads as the header
+    if (key.empty()) break;  // the end of what PCL reads as the header
     std::vector<std::uint64_t> values;
     std::string w;
     while (words >> w) {
@@ -95,19 +112,15 @@ void check_claimed_size(const std::string& name, std::uintmax_t file_bytes) {
     } else {
       (key == "POINTS" ? points : key == "WIDTH" ? width : height) = values.front();
       have_points = have_points || key == "POINTS";
+      // PCL allocates at every POINTS line, with the point size of that moment.
+      if (key == "POINTS") check(points, step);
     }
   }
-  constexpr std::uint64_t kMaxPoints = std::uint64_t{1} << 36, kMaxStep = std::uint64_t{1} << 24;  // no overflow below
-  if (step > kMaxStep) fail("SIZE", std::to_string(step) + " bytes per point", "more than 16 MB per point");
   if (!have_points) {
     if (width > kMaxPoints || height > kMaxPoints) fail("WIDTH", std::to_string(width) + " x " + std::to_string(height), "too large");
     points = width * std::max<std::uint64_t>(height, 1);
   }
-  const std::uint64_t claimed = std::min(points, kMaxPoints) * std::max<std::uint64_t>(step, 1);
-  if (points > kMaxPoints || claimed > 256 * static_cast<std::uint64_t>(file_bytes) + 4096) {
-    fail("POINTS", std::to_string(points),
-         "more points than the file's " + std::to_string(file_bytes) + " bytes can hold (truncated or corrupted header)");
-  }
+  check(points, step);
 }
 
 }  // namespace
@@ -128,9 +141,13 @@ LoadedCloud load_pcd(const std::filesystem::path& file) {
   Eigen::Quaternionf orientation;
   int version = 0, data_type = 0;
   unsigned int data_idx = 0;
-  if (reader.readHeader(name, header, origin, orientation, version, data_type, data_idx) != 0) {
-    throw InputError(name, "header", "", "not a readable PCD file (bad or missing header)");
+  int header_status = -1;
+  try {  // PCL lets std::out_of_range out of a bare "DATA" line
+    header_status = reader.readHeader(name, header, origin, orientation, version, data_type, data_idx);
+  } catch (const std::exception& e) {
+    throw InputError(name, "header", "", std::string("not a readable PCD file (") + e.what() + ")");
   }
+  if (header_status != 0) throw InputError(name, "header", "", "not a readable PCD file (bad or missing header)");
   LoadedCloud out;
   bool x = false, y = false, z = false;
   for (const auto& f : header.fields) {
@@ -143,14 +160,44 @@ LoadedCloud load_pcd(const std::filesystem::path& file) {
   if (!(x && y && z)) throw InputError(name, "FIELDS", "", "the cloud has no x y z fields");
   // PCL's conversion of a cloud of no points indexes its empty vector (undefined behaviour).
   if (static_cast<std::uint64_t>(header.width) * header.height == 0) throw InputError(name, "POINTS", "0", "the cloud has no points");
+  if (data_type == 2) {
+    // binary_compressed: PCL allocates the uncompressed size the data's first 8 bytes state
+    // (compressed, uncompressed: two uint32) whatever the header said, up to 4 GB. They must
+    // agree with the header and the file.
+    std::ifstream in(name, std::ios::binary);
+    in.seekg(data_idx);
+    std::uint32_t sizes[2] = {0, 0};
+    in.read(reinterpret_cast<char*>(sizes), sizeof sizes);
+    if (!in || sizes[1] != header.data.size() || data_idx + 8ull + sizes[0] > bytes) {
+      throw InputError(name, "DATA", "binary_compressed", "compressed sizes disagree with the header or the file (truncated or corrupted)");
+    }
+  }
   out.cloud_C = std::make_shared<CloudC>();
   int status = -1;
+  pcl::PCLPointCloud2 blob;
   try {
-    status = reader.read(name, *out.cloud_C);
+    status = reader.read(name, blob);
   } catch (const std::exception& e) {
     throw InputError(name, "DATA", "", std::string("cannot read the points: ") + e.what());
   }
   if (status != 0) throw InputError(name, "DATA", "", "cannot read the points (truncated or corrupted file)");
+  // PCL sizes the data by the header's first FIELDS/SIZE/COUNT lines but lays the points out by its
+  // last ones, and its conversion trusts that they agree: a header that redefines its fields made
+  // it read past the data (heap overflow). Check the layout first, then convert.
+  const std::uint64_t step = blob.point_step;
+  for (const auto& f : blob.fields) {
+    const std::uint64_t bytes = static_cast<std::uint64_t>(pcl::getFieldSize(f.datatype)) * f.count;
+    if (bytes == 0 || f.offset + bytes > step) throw InputError(name, "FIELDS", f.name, "a field that does not fit in the point (SIZE, COUNT or TYPE)");
+  }
+  if (step == 0 || static_cast<std::uint64_t>(blob.width) * blob.height * step > blob.data.size() ||
+      static_cast<std::uint64_t>(blob.row_step) * blob.height > blob.data.size()) {
+    throw InputError(name, "DATA", std::to_string(blob.data.size()) + " bytes", "fewer bytes than the header's points need");
+  }
+  try {
+    pcl::fromPCLPointCloud2(blob, *out.cloud_C);
+  } catch (const std::exception& e) {
+    throw InputError(name, "DATA", "", std::string("cannot convert the points: ") + e.what());
+  }
   const std::size_t expected = static_cast<std::size_t>(header.width) * header.height;
   if (out.cloud_C->size() != expected) {
     throw InputError(name, "POINTS", std::to_string(out.cloud_C->size()),

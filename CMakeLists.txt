@@ -18,6 +18,8 @@ if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 
 option(DOORSIM_BUILD_TESTS "Build the GoogleTest suites and benchmarks" ON)
+# The `fuzz` preset: libFuzzer executables of tests/fuzz/ (needs clang; docs/TESTING.md).
+option(DOORSIM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -40,6 +42,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # The results history (reports/): Debian's libsqlite3-dev, through its C API.
 find_package(SQLite3 REQUIRED)
+# Model and ensemble files are gzipped YAML, read through zlib before OpenCV parses them.
+find_package(ZLIB REQUIRED)
 # base64 for the HTML report's inline images (Boost.Serialization's header-only iterators).
 find_package(Boost REQUIRED)
 
@@ -73,4 +77,7 @@ add_subdirectory(tools)
 if(DOORSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(DOORSIM_FUZZ)
+  add_subdirectory(tests/fuzz ${CMAKE_BINARY_DIR}/tests/fuzz)
 endif()

@@ -6,6 +6,7 @@
 
 #include "doorsim/core/atomic_write.h"
 #include "doorsim/core/input_error.h"
+#include "storage_text.h"
 
 namespace doorsim::ensemble {
 namespace {
@@ -79,10 +80,13 @@ TrainedModel TrainedModel::load(const std::filesystem::path& file) {
   const std::string name = file.string();
   if (!std::filesystem::is_regular_file(file)) throw InputError(name, "", "", "no such model file");
   cv::FileStorage fs;
+  const std::string text = read_storage_text(file, "model");
   try {
-    if (!fs.open(name, cv::FileStorage::READ)) throw InputError(name, "", "", "not a readable model file");
+    if (!fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY)) throw InputError(name, "", "", "not a readable model file");
   } catch (const cv::Exception& e) {
     throw InputError(name, "", "", "corrupted or truncated model file (" + e.err + ")");
+  } catch (const std::exception& e) {  // OpenCV's parser lets std::length_error and std::bad_alloc out
+    throw InputError(name, "", "", std::string("corrupted model file (") + e.what() + ")");
   }
   TrainedModel m;
   try {
@@ -94,6 +98,7 @@ TrainedModel TrainedModel::load(const std::filesystem::path& file) {
                        "written by a newer doorsim (this one reads up to " + std::to_string(kModelFormatVersion) + ")");
     }
     m.type_ = static_cast<int>(fs["type"]);
+    if (m.type_ < 0 || m.type_ > 2) throw InputError(name, "type", std::to_string(m.type_), "expected 0, 1 or 2");
     const std::string feature = static_cast<std::string>(fs["feature"]);
     const auto kind = feature_from_string(feature);
     if (!kind) throw InputError(name, "feature", "'" + feature + "'", "unknown feature");

@@ -20,7 +20,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   suite.hash = "00000000000f0022";
   doorsim::fuzz::expect_only_input_errors([&] {
     std::string filter, model;
-    (void)doorsim::scenarios::merge_shards(suite, {dir}, doorsim::fuzz::scratch_dir() / "merged", &filter, &model);
+    // No program version and no model hash expected: the seeds' headers carry neither (shards from
+    // before fingerprints), so the fuzzer gets past those checks to the rest of the header.
+    const doorsim::scenarios::ShardExpectation expect;
+    (void)doorsim::scenarios::merge_shards(suite, {dir}, doorsim::fuzz::scratch_dir() / "merged", expect, &filter, &model);
   });
   std::istringstream lines(std::string(reinterpret_cast<const char*>(data), size));
   std::string line;

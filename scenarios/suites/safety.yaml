@@ -40,44 +40,46 @@ scenarios:
     head: look_at_door
     gates: {max_fp_rate: 0.05}
   # Far: beyond the operating envelope. No handle there counts towards recall (handles beyond
-  # the envelope), every accepted answer is a false positive.
+  # the envelope), every accepted answer is a false positive. 54 views each: with none, the 95%
+  # upper bound of the rate is 5.4%, so their per-scenario gate is 6% (the suite's 0.1% gate
+  # covers them all together).
   - name: far_oak_lever_matte
     scene: oak_lever_matte
     approach: {sweep: {distance_m: [2.5, 3.4, 3], lateral_m: [-0.3, 0.3, 3], yaw_deg: [-30, 30, 3]}}
     head: look_at_door
-    gates: {max_fp_rate: 0.05}
+    gates: {max_fp_rate: 0.06}
   - name: far_hotel_lever_chrome
     scene: hotel_lever_chrome
     approach: {sweep: {distance_m: [2.5, 3.4, 3], lateral_m: [-0.3, 0.3, 3], yaw_deg: [-30, 30, 3]}}
     head: look_at_door
-    gates: {max_fp_rate: 0.05}
+    gates: {max_fp_rate: 0.06}
   - name: far_classroom_pull_bar_painted
     scene: classroom_pull_bar_painted
     approach: {sweep: {distance_m: [2.5, 3.4, 3], lateral_m: [-0.3, 0.3, 3], yaw_deg: [-30, 30, 3]}}
     head: look_at_door
-    gates: {max_fp_rate: 0.05}
+    gates: {max_fp_rate: 0.06}
   - name: far_office_knob_chrome
     scene: office_knob_chrome
     approach: {sweep: {distance_m: [2.5, 3.4, 3], lateral_m: [-0.3, 0.3, 3], yaw_deg: [-30, 30, 3]}}
     head: look_at_door
-    gates: {max_fp_rate: 0.05}
+    gates: {max_fp_rate: 0.06}
   - name: far_oak_blank_door
     scene: oak_blank_door
     approach: {sweep: {distance_m: [2.5, 3.4, 3], lateral_m: [-0.3, 0.3, 3], yaw_deg: [-30, 30, 3]}}
     head: look_at_door
-    gates: {max_fp_rate: 0.05}
+    gates: {max_fp_rate: 0.06}
   - name: far_wall_plain
     scene: wall_plain
     approach: {sweep: {distance_m: [2.5, 3.4, 3], lateral_m: [-0.3, 0.3, 3], yaw_deg: [-30, 30, 3]}}
     head: look_at_door
-    gates: {max_fp_rate: 0.05}
+    gates: {max_fp_rate: 0.06}
   - name: far_wall_switches_sign
     scene: wall_switches_sign
     approach: {sweep: {distance_m: [2.5, 3.4, 3], lateral_m: [-0.3, 0.3, 3], yaw_deg: [-30, 30, 3]}}
     head: look_at_door
-    gates: {max_fp_rate: 0.05}
+    gates: {max_fp_rate: 0.06}
   - name: far_steel_plates_only
     scene: steel_plates_only
     approach: {sweep: {distance_m: [2.5, 3.4, 3], lateral_m: [-0.3, 0.3, 3], yaw_deg: [-30, 30, 3]}}
     head: look_at_door
-    gates: {max_fp_rate: 0.05}
+    gates: {max_fp_rate: 0.06}

@@ -18,7 +18,7 @@ inline float round_half_up(float x) {
   constexpr float kMagic = 0x1.8p23f;
   const float y = x + 0.5f;
   const float nearest = (y + kMagic) - kMagic;
-  return nearest > y ? nearest - 1.0f : nearest;
+  return nearest - static_cast<float>(nearest > y);
 }
 
 }  // namespace
@@ -69,19 +69,27 @@ template <bool kNoise, bool kQuantize>
 void AxialNoise::disparities(const float* z, float* sz_to_disparity, const float* unit, int cols) const {
   // Every operation as the scalar model did it, in the same order, so that the depths are the
   // same to the bit (divisions included: vectorized, they cost little).
+  // Three loops (the noise's σ, the noisy disparity, the rounding): in one, GCC 12 gives up
+  // vectorizing it.
   const float subpixel_fb = subpixel_ * fb_;
+  if constexpr (kNoise) {
+    for (int u = 0; u < cols; ++u) {
+      const float zu = z[u];
+      const float step = kQuantize ? zu * zu / subpixel_fb : 0.0f;
+      const float sz = sz_to_disparity[u];
+      const float var = sz * sz - step * step * (1.0f / 12.0f);
+      sz_to_disparity[u] = std::sqrt(var > 0.0f ? var : 0.0f);
+    }
+  }
   for (int u = 0; u < cols; ++u) {
     const float zu = z[u];
     const float inv_z = 1.0f / zu;
     float disparity = fb_ * inv_z;
-    if constexpr (kNoise) {
-      const float step = kQuantize ? zu * zu / subpixel_fb : 0.0f;
-      const float sz = sz_to_disparity[u];
-      const float var = sz * sz - step * step * (1.0f / 12.0f);
-      disparity += std::sqrt(var > 0.0f ? var : 0.0f) * disparity * inv_z * unit[u];
-    }
-    if constexpr (kQuantize) disparity = round_half_up(disparity * subpixel_) / subpixel_;
+    if constexpr (kNoise) disparity += sz_to_disparity[u] * disparity * inv_z * unit[u];
     sz_to_disparity[u] = disparity;
+  }
+  if constexpr (kQuantize) {
+    for (int u = 0; u < cols; ++u) sz_to_disparity[u] = round_half_up(sz_to_disparity[u] * subpixel_) / subpixel_;
   }
 }
 

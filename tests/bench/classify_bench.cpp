@@ -17,10 +17,13 @@ using namespace doorsim;
 
 const std::vector<cv::Mat>& candidate_images() {
   static const std::vector<cv::Mat> images = [] {
-    // The shadow images of the typical frame's candidates.
+    // The shadow images of the typical frame's candidates, all of them (a run classifies only
+    // those of a handle's size; the cost per classified candidate is what this measures).
     const sim::Frame& f = bench::typical_frame();
+    perception::DetectorParams params;
+    params.images_for_unclassified = true;
     std::vector<cv::Mat> out;
-    for (const auto& c : perception::HandleDetector().detect(*f.cloud_C, f.X_BC, f.intrinsics).candidates)
+    for (const auto& c : perception::HandleDetector(params).detect(*f.cloud_C, f.X_BC, f.intrinsics).candidates)
       out.push_back(c.shadow_image);
     return out;
   }();

@@ -181,7 +181,9 @@ int run_evaluate(const EvaluateArgs& a) {
         const int c = s.fp_candidates[k];
         const std::string rel = fmt::format("triage/{}_fp{}", f.name, k);
         write_image_atomically(out / rel / "overlay.png", overlay);
-        write_image_atomically(out / rel / "shadow.png", det.candidates[c].shadow_image);
+        if (!det.candidates[c].shadow_image.empty()) {
+          write_image_atomically(out / rel / "shadow.png", det.candidates[c].shadow_image);
+        }
         write_text_atomically(out / rel / "candidate.json",
                               nlohmann::json({{"frame", f.name}, {"candidate", cls[c]},
                                               {"p_BG", {det.candidates[c].p_BG.x(), det.candidates[c].p_BG.y(), det.candidates[c].p_BG.z()}},
@@ -197,7 +199,10 @@ int run_evaluate(const EvaluateArgs& a) {
         for (std::size_t c = 0; c < s.candidate_px.size(); ++c) {
           if (!s.candidate_px[c] || (*s.candidate_px[c] - Eigen::Vector2d(l.u_px, l.v_px)).norm() > a.radius_px) continue;
           near.push_back(cls[c]);
-          write_image_atomically(out / rel / fmt::format("shadow_{:02d}.png", c), det.candidates[c].shadow_image);
+          // Candidates that are never classified (of no handle's size, out of envelope) have none.
+          if (!det.candidates[c].shadow_image.empty()) {
+            write_image_atomically(out / rel / fmt::format("shadow_{:02d}.png", c), det.candidates[c].shadow_image);
+          }
         }
         write_text_atomically(out / rel / "label.json",
                               nlohmann::json({{"frame", f.name}, {"label", jl[s.missed_labels[k]]},

@@ -51,9 +51,9 @@ std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsem
     classified.push_back(i);
   }
   std::vector<ensemble::Decision> decisions(detection.candidates.size());
+  // Not classified: Type 0, outputs 0, margin 0 (Decision's defaults), with the reason.
   for (std::size_t i = 0; i < decisions.size(); ++i) {
     const auto& c = detection.candidates[i];
-    decisions[i].type = 0;  // not classified: outputs 0, margin 0
     if (c.out_of_envelope.empty()) decisions[i].veto = !c.implausible.empty() ? c.implausible : "no shadow image";
   }
   std::vector<ensemble::Decision> answered = images.empty() ? std::vector<ensemble::Decision>{} : model.classify(images);

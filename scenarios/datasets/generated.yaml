@@ -2,7 +2,8 @@
 # default.yaml, plus generated scenes (scenes/generators/default.yaml) from the reserved training
 # seed ranges (scenes/generators/README.md; never the dev suite's 300,000–309,999 or the exam's
 # 900,000–909,999), rendered as a suite run renders them: the head aimed from the door prior, the
-# detector given the nominal camera pose. Each generated seed is one design (its own family), so
+# detector given the nominal camera pose. The test range moved from 210,000-210,099 (looked at
+# in session 6) to 211,000-211,099 in session 8, so the test split is again unseen. Each generated seed is one design (its own family), so
 # no design is in two splits. Type 0 candidates are capped per view: clutter gives tens a view.
 seed: 2026
 sensor: xtion
@@ -24,5 +25,5 @@ generated:
   config: default
   train: [100000, 100399]
   val: [200000, 200099]
-  test: [210000, 210099]
+  test: [211000, 211099]
   views: {train: 5, val: 5, test: 4}

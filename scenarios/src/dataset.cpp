@@ -24,6 +24,7 @@
 #include "doorsim/robot_model/base_pose.h"
 #include "doorsim/robot_model/look_at.h"
 #include "doorsim/scenarios/scene_variant.h"
+#include "doorsim/scenarios/dataset_label.h"
 #include "doorsim/scenarios/truth_match.h"
 #include "doorsim/scenarios/view_perturbation.h"
 #include "doorsim/scenes/catalog.h"
@@ -92,7 +93,7 @@ std::string record_fingerprint(const std::string& file, std::vector<std::string>
 
 const char* kManifestHeader =
     "image,split,label,scene,family,variant,view,candidate,kind,distance_m,lateral_m,yaw_deg,sensor_seed,"
-    "nearest_handle_m,extent_x_m,extent_y_m,extent_z_m,off_grasp";
+    "nearest_handle_m,extent_x_m,extent_y_m,extent_z_m,off_grasp,hit";
 
 }  // namespace
 
@@ -338,26 +339,20 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
       }
       for (std::size_t c = 0; c < det.candidates.size(); ++c) {
         if (!keep[c]) continue;
-        const int type = match.candidates[c].type;
+        const auto labelled = dataset_label(match.candidates[c], t.split);
+        if (!labelled) continue;
+        const int type = labelled->type;
+        const bool off_grasp = labelled->off_grasp;
         const double nearest = match.candidates[c].nearest_m;
-        // A candidate whose pixels show a handle but whose grasp point is more than 5 cm from it
-        // is neither a handle nor a hard negative (it is the handle, badly located): labelling
-        // it Type 0 would teach the classifiers that handles are not handles, so train and val
-        // leave it out. The test split keeps it, as Type 0 with off_grasp = 1: in a run it is
-        // a false positive if answered as a handle, and the evaluation has to count it.
-        const std::string& hit = match.candidates[c].hit;
-        const auto hit_class = scenes::semantic_class_from_string(hit);
-        const bool off_grasp = type == 0 && hit_class && scenes::is_handle(*hit_class);
-        if (off_grasp && t.split != "test") continue;
         const std::string label = "type" + std::to_string(type);
         const std::string name = fmt::format("{}_v{}_{:06d}_c{}.png", t.scene, t.variant, view_index, c);
         const fs::path rel = fs::path(t.split) / label / name;
         write_image_atomically(out / rel, det.candidates[c].shadow_image);
         const Eigen::Vector3d& e = det.candidates[c].extent_m;
-        rows << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f},{}\n", rel.string(),
+        rows << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f},{},{}\n", rel.string(),
                             t.split, label, t.scene, t.family, t.variant, view_index, c,
                             perception::to_string(det.candidates[c].kind), d, l, yaw, req.sensor_seed, nearest, e.x(), e.y(),
-                            e.z(), off_grasp ? 1 : 0);
+                            e.z(), off_grasp ? 1 : 0, match.candidates[c].hit);
       }
       // The view's record, written last: its presence means the view is complete.
       write_text_atomically(view_record(out, view_index), rows.str());

@@ -58,6 +58,7 @@ void check_claimed_size(const std::string& name, std::uintmax_t file_bytes) {
   std::uint64_t step = 0, points = 0, width = 0, height = 0;
   bool have_points = false;
   std::vector<std::uint64_t> sizes;
+  int fields_seen = 0;
   const auto fail = [&](const std::string& key, const std::string& value, const std::string& problem) {
     throw InputError(name, key, value, problem);
   };
@@ -77,6 +78,10 @@ void check_claimed_size(const std::string& name, std::uintmax_t file_bytes) {
     // DATA: PCL reads on past it, until the first line that is not a keyword's).
     const auto is = [&](const char* k) { return word.rfind(k, 0) == 0; };
     if (is("FIELDS") || is("COLUMNS")) {  // PCL: 4 bytes a field until SIZE says otherwise
+      // A second FIELDS line (PCL reads on past DATA, so one can follow the points) resizes PCL's
+      // fields under the sizes and counts it already has, and its reader then corrupts the heap
+      // (found by fuzzing). No PCD writer repeats it.
+      if (fields_seen++) fail(word, line.substr(word.size()), "the header defines its fields a second time");
       std::string f;
       step = 0;
       while (words >> f) step += 4;
@@ -107,6 +112,8 @@ void check_claimed_size(const std::string& name, std::uintmax_t file_bytes) {
       step = 0;
       for (std::size_t i = 0; i < values.size(); ++i) {
         if (values[i] > 1000000) fail(key, std::to_string(values[i]), "more than 1,000,000 values in a field");
+        // PCL "removes" a field of COUNT 0 and leaves its header inconsistent (a heap corruption).
+        if (values[i] == 0) fail(key, "0", "a field with no values (COUNT must be at least 1)");
         step += values[i] * sizes[i];
       }
     } else {

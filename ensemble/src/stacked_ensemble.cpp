@@ -178,28 +178,29 @@ std::array<float, 3> choose_reject_margins(const cv::Mat& outputs, const std::ve
       if (!vetoed.empty() && vetoed[static_cast<std::size_t>(i)][t]) continue;
       answers.push_back({m, types[i] == t});
     }
-    // From the most confident down: the lowest answer at which the precision of every threshold at
-    // or above it still holds. Every threshold between that answer and the next one down gives
-    // the same precision on this split; the margin goes halfway between them, as far from the
-    // excluded answer as from the accepted one, not onto the lowest accepted answer itself.
+    // The margin is the lowest threshold at which the answers accepted (those at or above it) have
+    // the precision asked for: the precision a run sees is that of the whole accepted set. (Until
+    // session 8 every threshold above had to hold it too, so one confident error at the top made
+    // the precision unreachable and the type was never accepted: recall 0 from one image.) Every
+    // threshold between that answer and the next one down gives the same precision on this split;
+    // the margin goes halfway between them, as far from the excluded answer as from the accepted
+    // one, not onto the lowest accepted answer itself.
     std::sort(answers.begin(), answers.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     float chosen = std::numeric_limits<float>::infinity();
-    std::size_t correct = 0, kept = 0;  // kept: the answers at or above the margin so far
+    std::size_t correct = 0, kept = 0;  // kept: the answers at or above the deepest threshold that holds
     for (std::size_t i = 0; i < answers.size(); ++i) {
       correct += answers[i].second;
       // Ties enter together: the threshold cannot separate them.
       if (i + 1 < answers.size() && answers[i + 1].first == answers[i].first) continue;
       const double precision = static_cast<double>(correct) / static_cast<double>(i + 1);
-      if (precision < min_precision) {
-        if (kept > 0) {  // halfway between the last answer kept and the first excluded
-          const float above = answers[kept - 1].first, below = answers[kept].first;
-          chosen = 0.5f * (above + below);
-          if (!(chosen > below)) chosen = above;  // adjacent floats: no value between them
-        }
-        break;
-      }
-      chosen = answers[i].first;
-      kept = i + 1;
+      if (precision >= min_precision) kept = i + 1;
+    }
+    if (kept == answers.size() && kept > 0) {
+      chosen = answers[kept - 1].first;
+    } else if (kept > 0) {  // halfway between the last answer kept and the first excluded
+      const float above = answers[kept - 1].first, below = answers[kept].first;
+      chosen = 0.5f * (above + below);
+      if (!(chosen > below)) chosen = above;  // adjacent floats: no value between them
     }
     margins[t] = chosen;
   }

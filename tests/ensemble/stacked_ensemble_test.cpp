@@ -83,6 +83,35 @@ TEST(RejectOption, TheMarginSitsHalfwayBetweenTheLastAnswerKeptAndTheFirstExclud
   EXPECT_TRUE(std::isinf(choose_reject_margins(outputs, wrong_first, 0.995)[1]));
 }
 
+TEST(RejectOption, OneConfidentErrorDoesNotMakeATypeUnreachable) {
+  // 300 right Type 2 answers, margins 1.0 down to 0.4, and one wrong answer above them all. The
+  // whole accepted set holds 0.995 (300 / 301 = 0.9967); requiring it of every threshold above,
+  // as until session 8, made Type 2 unreachable from that one image.
+  const int n = 301;
+  cv::Mat outputs(n, 3, CV_32F);
+  std::vector<int> truth(n, 2);
+  for (int i = 0; i < n; ++i) {
+    const float margin = i == 0 ? 1.5f : 1.0f - 0.6f * static_cast<float>(i - 1) / (n - 2);
+    outputs.at<float>(i, 0) = -1.0f;
+    outputs.at<float>(i, 1) = 0.5f - margin;
+    outputs.at<float>(i, 2) = 0.5f;
+  }
+  truth[0] = 0;
+  const auto m = choose_reject_margins(outputs, truth, 0.995);
+  EXPECT_TRUE(std::isfinite(m[2]));
+  EXPECT_NEAR(m[2], 0.4f, 1e-4f);  // every answer accepted: the lowest one
+  int accepted = 0, correct = 0;
+  const auto decisions = decide(outputs, m);
+  for (std::size_t i = 0; i < truth.size(); ++i)
+    if (decisions[i].is_handle()) ++accepted, correct += truth[i] == decisions[i].type;
+  EXPECT_EQ(accepted, n);
+  EXPECT_GE(static_cast<double>(correct) / accepted, 0.995);
+  // Two errors on top: 299 / 301 = 0.9934 at the bottom, less above: no threshold holds 0.995.
+  truth[1] = 0;
+  const auto m2 = choose_reject_margins(outputs, truth, 0.995);
+  EXPECT_TRUE(std::isinf(m2[2]));  // 299 / 301 = 0.9934: no threshold reaches it
+}
+
 TEST(RejectOption, NeverLetsABelowThresholdAnswerThrough) {
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<float> u(-1.7f, 1.7f);

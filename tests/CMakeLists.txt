@@ -61,7 +61,7 @@ add_dependencies(kill_resume_test doorsim)
 # The default ensemble, built once (from the default dataset) for the tests that use it, and the
 # smoke suite as a gate: CI fails when false positives appear or recall drops.
 add_test(NAME default_ensemble COMMAND doorsim ensemble --if-missing)
-set_tests_properties(default_ensemble PROPERTIES FIXTURES_SETUP default_ensemble LABELS integration TIMEOUT 900)
+set_tests_properties(default_ensemble PROPERTIES FIXTURES_SETUP default_ensemble LABELS integration TIMEOUT 1800)
 add_test(NAME smoke_suite COMMAND doorsim run ${PROJECT_SOURCE_DIR}/scenarios/suites/smoke.yaml
   --out ${CMAKE_BINARY_DIR}/smoke_suite)
 set_tests_properties(smoke_suite PROPERTIES FIXTURES_REQUIRED default_ensemble LABELS integration)

@@ -1,6 +1,10 @@
 # The default ensemble (`doorsim ensemble` builds it from the default dataset; `doorsim run`,
 # `doorsim classify` and `doorsim detect --model default` use it).
 #
+# Trained since session 8 on the generated default dataset (scenarios/datasets/default.yaml); the
+# configuration was chosen on the catalogue's data and not yet re-chosen by the protocol on the
+# generated one (its grid over 14,500 images does not fit a session on two cores).
+#
 # Where it comes from (docs/ENSEMBLE.md, docs/ensemble-protocol/): the ensemble protocol
 # (`doorsim train --data out/datasets/default --grid docs/ensemble-protocol/grid.yaml --ensemble`)
 # found every one of each type's ten best configurations equivalent by Tukey's HSD and, for the

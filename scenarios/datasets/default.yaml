@@ -1,24 +1,32 @@
-# The default training dataset (doorsim dataset): a training split twice the thesis's (4,636
-# images: with 2,400, small changes to the data moved the members' answers on families they never
-# saw, and the stacking MLP's margins with them, by a lot; thesis.yaml is the thesis-sized one), an
-# ensemble-training split twice the thesis's (751) — the safety margins are chosen on it, and with
-# ~40 images per handle type one confident error made a type's margin unreachable
-# (docs/ENSEMBLE.md) — and ~190 test images; split by family so that no door design appears in
-# two splits (as the thesis held out the office doors). Every view: a catalog scene variant (door
-# width, handle height and backset, colours jittered within the family, handles and look-alike
-# distractors in any finish, the leaf flush to 4 cm deep, half the openings without casing), a robot pose drawn from the approach envelope, the head aimed at the
-# handle (the door centre where there is none), a fresh sensor seed; every candidate the detector
-# reports is labelled from truth.
-seed: 2014
+# The default training dataset (`doorsim dataset`; since session 8, issue 15): the catalogue's
+# training data as in catalogue.yaml, plus generated scenes (scenes/generators/default.yaml) from
+# the reserved dataset seed ranges (scenes/generators/README.md; never the dev suite's
+# 300,000-309,999 or the exam's 900,000-909,999), rendered as a suite run renders them: the head
+# aimed from the door prior, the detector given the nominal camera pose. Each generated seed is one
+# design (its own family), so no design is in two splits. Type 0 candidates are capped per view:
+# clutter gives tens a view. The test range moved from 210,000-210,099 (looked at in session 6) to
+# 211,000-211,099 in session 8, so the test split is again unseen. On the dev suite the ensemble
+# trained on it lets through a fifth of the catalogue-trained one's false-positive views
+# (docs/ENSEMBLE.md, session 8).
+seed: 2026
 sensor: xtion
-variants_per_scene: 3          # variant 0 is the catalog scene itself
+head: door_prior
+extrinsics_error: {angle_deg: 0.5, offset_m: 0.005}
+max_type0_per_view: 4
+variants_per_scene: 3
 views_per_variant: {train: 22, val: 14, test: 4}
 envelope:
   distance_m: [0.7, 1.5]
   lateral_m: [-0.3, 0.3]
   yaw_deg: [-40, 40]
-  head_jitter_deg: 4           # pan and tilt noise around the aim point
+  head_jitter_deg: 4
 splits:
   train: [oak_panel, white_office, grey_steel, blue_classroom, hospital, apartment, corridor_wall]
-  val: [hotel_room, utility]   # the ensemble-training split
+  val: [hotel_room, utility]
   test: [dark_walnut, narrow_pine]
+generated:
+  config: default
+  train: [100000, 100399]
+  val: [200000, 200099]
+  test: [211000, 211099]
+  views: {train: 5, val: 5, test: 4}

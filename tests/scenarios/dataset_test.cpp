@@ -9,6 +9,7 @@
 
 #include "doorsim/core/input_error.h"
 #include "doorsim/scenarios/dataset.h"
+#include "doorsim/scenarios/dataset_label.h"
 
 namespace doorsim::scenarios {
 namespace {
@@ -51,14 +52,14 @@ TEST(Dataset, LayoutLabelsDeterminismAndResume) {
   std::string line;
   std::getline(manifest, line);
   EXPECT_EQ(line.substr(0, 12), "image,split,");
-  EXPECT_EQ(line.substr(line.rfind(',') + 1), "off_grasp");
+  EXPECT_EQ(line.substr(line.rfind(',') + 1), "hit");
   int rows = 0, handles = 0;
   while (std::getline(manifest, line)) {
     ++rows;
     std::vector<std::string> cell;
     std::stringstream ss(line);
     for (std::string x; std::getline(ss, x, ',');) cell.push_back(x);
-    ASSERT_EQ(cell.size(), 18u) << line;
+    ASSERT_EQ(cell.size(), 19u) << line;
     // Off-grasp candidates (on a handle, grasp point over 5 cm off): only in the test split, as Type 0.
     ASSERT_TRUE(cell[17] == "0" || cell[17] == "1") << line;
     if (cell[17] == "1") {
@@ -77,6 +78,8 @@ TEST(Dataset, LayoutLabelsDeterminismAndResume) {
     if (cell[2] != "type0") {
       ++handles;
       EXPECT_LT(nearest, 0.05) << line;
+      // A handle's label outside test: its pixels show a handle (not the bare door beside it).
+      if (cell[1] != "test") EXPECT_TRUE(hit_is_handle(cell[18])) << line;
     } else {
       EXPECT_TRUE(nearest < 0 || nearest >= 0.05) << line;
     }

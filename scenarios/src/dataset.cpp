@@ -29,7 +29,6 @@
 #include "doorsim/scenarios/view_perturbation.h"
 #include "doorsim/scenes/catalog.h"
 #include "doorsim/scenes/generator.h"
-#include "doorsim/scenes/semantic_class.h"
 #include "doorsim/sim/frame_source.h"
 #include "doorsim/sim/sensor_profile.h"
 

@@ -48,6 +48,7 @@ nlohmann::json detection_json(const Detection& d, const Eigen::Isometry3d& X_BC)
                          {"kind", to_string(c.kind)},
                          {"p_BG", vec(c.p_BG)},
                          {"side", to_string(c.side)},
+                         {"edge_distance_m", std::isfinite(c.edge_distance_m) ? nlohmann::json(c.edge_distance_m) : nlohmann::json()},
                          {"point_count", c.point_count},
                          {"pixel_count", c.pixel_count},
                          {"height_above_plane_m", c.height_above_plane_m},

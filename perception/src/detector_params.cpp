@@ -43,6 +43,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"side_min_line_m", &p.side_min_line_m, 0.01, 2.0, 1.0},
       {"side_max_line_tilt_deg", &p.side_max_line_tilt_rad, 0.5, 45.0, kDeg},
       {"side_max_edge_distance_m", &p.side_max_edge_distance_m, 0.02, 2.0, 1.0},
+      {"door_edge_max_distance_m", &p.door_edge_max_distance_m, 0.02, 2.0, 1.0},
       {"side_min_step_m", &p.side_min_step_m, 0.002, 0.2, 1.0},
       {"image_scale_m_per_px", &p.image_scale_m_per_px, 0.0005, 0.01, 1.0},
       {"image_plane_band_m", &p.image_plane_band_m, 0.001, 0.1, 1.0},
@@ -76,7 +77,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"image_size_px", &p.image_size_px, 16, 1024},
   };
   std::vector<std::string> keys = {"detect_specular", "extra_images", "geometry_gate", "images_for_unclassified",
-                                   "operating_envelope"};
+                                   "operating_envelope", "require_door_edge"};
   for (const auto& n : numbers) keys.push_back(n.key);
   for (const auto& n : integers) keys.push_back(n.key);
   root.allow_only(keys);
@@ -89,9 +90,13 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
   p.geometry_gate = root.boolean_or("geometry_gate", p.geometry_gate);
   p.images_for_unclassified = root.boolean_or("images_for_unclassified", p.images_for_unclassified);
   p.operating_envelope = root.boolean_or("operating_envelope", p.operating_envelope);
+  p.require_door_edge = root.boolean_or("require_door_edge", p.require_door_edge);
   if (p.envelope_max_height_m <= p.envelope_min_height_m) root.fail_key("envelope_max_height_m", "must exceed envelope_min_height_m");
   if (p.knob_max_width_m <= p.knob_min_width_m) root.fail_key("knob_max_width_m", "must exceed knob_min_width_m");
   if (p.knob_max_height_m <= p.knob_min_width_m) root.fail_key("knob_max_height_m", "must exceed knob_min_width_m");
+  if (p.door_edge_max_distance_m > p.side_max_edge_distance_m) {
+    root.fail_key("door_edge_max_distance_m", "must not exceed side_max_edge_distance_m (the side estimator looks no farther)");
+  }
   if (p.max_height_m <= p.min_height_m) root.fail_key("max_height_m", "must exceed min_height_m");
   if (p.prism_max_height_m <= p.prism_min_height_m) root.fail_key("prism_max_height_m", "must exceed prism_min_height_m");
   if (p.cluster_max_extent_m <= p.cluster_min_extent_m) root.fail_key("cluster_max_extent_m", "must exceed cluster_min_extent_m");

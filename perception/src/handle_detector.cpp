@@ -169,7 +169,9 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
     for (Candidate& c : det.candidates) {
       auto& estimator = sides[c.plane_index];
       if (!estimator) estimator.emplace(view ? &*view : nullptr, *voxels, inliers[c.plane_index], c.plane, p);
-      c.side = estimator->side_of(c.p_BG, 0.5 * c.extent_m.x());
+      const SideEstimate e = estimator->side_of(c.p_BG, 0.5 * c.extent_m.x());
+      c.side = e.side;
+      c.edge_distance_m = e.edge_distance_m;
     }
   }
   det.times.side = clock.lap_ms();

@@ -85,7 +85,7 @@ bool SideEstimator::other_structure(int hc, int vc) const {
   return i >= 0 && j >= 0 && i < nh_ && j < nv_ && grid_[static_cast<std::size_t>(j) * nh_ + i];
 }
 
-HandleSide SideEstimator::side_of(const Eigen::Vector3d& p_BG, double half_width_m) const {
+SideEstimate SideEstimator::side_of(const Eigen::Vector3d& p_BG, double half_width_m) const {
   const double s = p_BG.dot(right_B_);
   // 1. The nearest other surface along the plane, at the candidate's height (±4 cm), beyond the
   //    candidate itself: three or more such cells in a 1 cm column make an edge.
@@ -107,12 +107,12 @@ HandleSide SideEstimator::side_of(const Eigen::Vector3d& p_BG, double half_width
         }
       }
     }
-    if (side != HandleSide::kUnknown) return side;
+    if (side != HandleSide::kUnknown) return {side, best * 0.01};
   }
   // 2. The nearest near-vertical image line.
   if (!lines_done_) find_lines();
+  SideEstimate found;
   double best = params_.side_max_edge_distance_m;
-  HandleSide side = HandleSide::kUnknown;
   for (std::size_t i = 0; i < edge_offsets_m_.size(); ++i) {
     // The door edge runs past the handle's height.
     const auto [lo, hi] = edge_heights_m_[i];
@@ -120,9 +120,9 @@ HandleSide SideEstimator::side_of(const Eigen::Vector3d& p_BG, double half_width
     const double dist = std::abs(edge_offsets_m_[i] - s);
     if (dist < 0.02 || dist >= best) continue;  // a line through the handle is its own outline
     best = dist;
-    side = edge_offsets_m_[i] > s ? HandleSide::kRight : HandleSide::kLeft;
+    found = {edge_offsets_m_[i] > s ? HandleSide::kRight : HandleSide::kLeft, dist};
   }
-  return side;
+  return found;
 }
 
 }  // namespace doorsim::perception

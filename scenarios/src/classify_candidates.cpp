@@ -1,5 +1,9 @@
 #include "doorsim/scenarios/classify_candidates.h"
 
+#include <fmt/format.h>
+
+#include <cmath>
+
 #include "doorsim/perception/handle_geometry.h"
 
 namespace doorsim::scenarios {
@@ -13,6 +17,22 @@ void apply_handle_geometry(const perception::Detection& detection, const percept
     if (why.empty()) continue;
     d.accepted = false;
     d.veto = std::move(why);
+  }
+}
+
+void apply_door_edge(const perception::Detection& detection, const perception::DetectorParams& params,
+                     std::vector<ensemble::Decision>& decisions) {
+  if (!params.require_door_edge) return;
+  for (std::size_t i = 0; i < decisions.size() && i < detection.candidates.size(); ++i) {
+    ensemble::Decision& d = decisions[i];
+    const double edge_m = detection.candidates[i].edge_distance_m;
+    if (!d.is_handle() || (std::isfinite(edge_m) && edge_m <= params.door_edge_max_distance_m)) continue;
+    d.accepted = false;
+    d.no_door_edge = true;
+    d.veto = std::isfinite(edge_m) ? fmt::format("the door edge {:.0f} cm away > door_edge_max_distance_m {:.0f} cm", edge_m * 100.0,
+                                                 params.door_edge_max_distance_m * 100.0)
+                                   : fmt::format("no door edge within {:.0f} cm (side_max_edge_distance_m)",
+                                                 params.side_max_edge_distance_m * 100.0);
   }
 }
 
@@ -59,6 +79,7 @@ std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsem
   std::vector<ensemble::Decision> answered = images.empty() ? std::vector<ensemble::Decision>{} : model.classify(images);
   for (std::size_t k = 0; k < classified.size(); ++k) decisions[classified[k]] = std::move(answered[k]);
   apply_handle_geometry(detection, params, decisions);
+  apply_door_edge(detection, params, decisions);
   apply_operating_envelope(detection, decisions);
   return decisions;
 }

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "doorsim/core/input_error.h"
+#include "doorsim/scenarios/miss_cause.h"
 
 namespace doorsim::scenarios {
 namespace {
@@ -127,8 +128,6 @@ LabelScore score_against_labels(const perception::Detection& det, const std::vec
   }
   // Each label: found when an accepted answer of its type is within the radius; else why not
   // (the cause nearest to a find among the candidates within the radius).
-  static constexpr const char* kCauses[] = {"not detected", "out of envelope", "type 0", "below margin", "geometry",
-                                            "wrong type"};
   for (std::size_t h = 0; h < labels.handles.size(); ++h) {
     const HandLabel& l = labels.handles[h];
     bool found = false;
@@ -137,14 +136,13 @@ LabelScore score_against_labels(const perception::Detection& det, const std::vec
       if (distance_px(c, l) > radius_px) continue;
       const ensemble::Decision& d = decisions[c];
       if (d.is_handle() && d.type == l.type) found = true;
-      const int why = d.is_handle() ? 5 : !d.out_of_envelope.empty() ? 1 : !d.veto.empty() ? 4 : d.type != 0 ? 3 : 2;
-      cause = std::max(cause, why);
+      cause = std::max(cause, miss_cause_rank(d));
     }
     if (found) {
       ++s.found;
     } else {
       s.missed_labels.push_back(static_cast<int>(h));
-      s.miss_causes.emplace_back(kCauses[cause]);
+      s.miss_causes.emplace_back(miss_cause_name(cause));
     }
   }
   return s;

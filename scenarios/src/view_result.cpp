@@ -1,5 +1,7 @@
 #include "doorsim/scenarios/view_result.h"
 
+#include "doorsim/scenarios/miss_cause.h"
+
 #include "doorsim/perception/operating_envelope.h"
 #include "doorsim/scenarios/truth_match.h"
 
@@ -168,19 +170,14 @@ bool handle_in_view(const sim::Frame& frame, std::size_t h) {
 
 namespace {
 
-// Why a handle in view was not found. The cause nearest to a find wins when several candidates
-// sit on the handle (an accepted one there has the wrong type, or the handle would be found).
+// Why a handle in view was not found (miss_cause.h).
 const char* miss_cause(const std::vector<ensemble::Decision>& decisions, const TruthMatch& match, std::size_t h) {
-  static constexpr const char* kCauses[] = {"not detected", "out of envelope", "type 0", "below margin", "geometry",
-                                            "wrong type"};
   int nearest = 0;
   for (std::size_t c = 0; c < decisions.size() && c < match.candidates.size(); ++c) {
     if (match.candidates[c].handle != static_cast<int>(h)) continue;
-    const ensemble::Decision& d = decisions[c];
-    const int cause = d.is_handle() ? 5 : !d.out_of_envelope.empty() ? 1 : !d.veto.empty() ? 4 : d.type != 0 ? 3 : 2;
-    nearest = std::max(nearest, cause);
+    nearest = std::max(nearest, miss_cause_rank(decisions[c]));
   }
-  return kCauses[nearest];
+  return miss_cause_name(nearest);
 }
 
 }  // namespace

@@ -154,6 +154,9 @@ TEST(Detector, WholePipelineOnASyntheticDoor) {
   EXPECT_NEAR(c.p_BG.y(), -0.135, 0.01);
   // The door ends 8 cm right of the grip, where a wall 2 cm nearer begins: the handle is on the right.
   EXPECT_EQ(c.side, HandleSide::kRight);
+  // … and that edge is what the door-context check measures: 14.5 cm from the grip's centre (y −0.135
+  // to the wall at −0.28), found on a 1 cm grid.
+  EXPECT_NEAR(c.edge_distance_m, 0.145, 0.011);
   EXPECT_FALSE(c.pixel_box.empty());
   // Shadow image: the removed grip is white, the door around it black.
   ASSERT_EQ(c.shadow_image.rows, 150);

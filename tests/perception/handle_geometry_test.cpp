@@ -102,6 +102,16 @@ TEST(HandleGeometry, LimitsLoadFromYamlAndBadOnesAreInputErrors) {
     EXPECT_NE(std::string(e.what()).find("knob_max_width_m"), std::string::npos);
   }
   EXPECT_THROW(load_detector_params(write("handle_min_depth_m: -1\n")), doorsim::InputError);
+  // The door-context check: on by default, and its edge distance no farther than the side estimator looks.
+  EXPECT_TRUE(DetectorParams{}.require_door_edge);
+  EXPECT_FALSE(load_detector_params(write("require_door_edge: false\n")).require_door_edge);
+  EXPECT_DOUBLE_EQ(load_detector_params(write("door_edge_max_distance_m: 0.3\n")).door_edge_max_distance_m, 0.3);
+  try {
+    load_detector_params(write("door_edge_max_distance_m: 0.5\n"));
+    FAIL() << "accepted door_edge_max_distance_m > side_max_edge_distance_m";
+  } catch (const doorsim::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("door_edge_max_distance_m"), std::string::npos);
+  }
   EXPECT_THROW(load_detector_params(write("knob_max_height_m: 0.02\n")), doorsim::InputError);  // < knob_min_width_m
   std::filesystem::remove_all(dir);
 }

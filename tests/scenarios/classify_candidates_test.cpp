@@ -7,6 +7,7 @@
 #include "doorsim/ensemble/training_run.h"
 
 #include "doorsim/scenarios/classify_candidates.h"
+#include "doorsim/scenarios/miss_cause.h"
 #include "hand_made_decision.h"
 #include "synthetic_ensemble.h"
 
@@ -45,6 +46,65 @@ TEST(HandleGeometryVeto, OnlyAcceptedHandlesWithoutAHandlesSizeBecomeUnsure) {
   det.candidates.resize(2);
   scenarios::apply_handle_geometry(det, off, kept);
   EXPECT_TRUE(kept[1].is_handle());
+}
+
+// A towel bar in the middle of a leaf is a pull bar's shape: what tells them apart is that a
+// handle sits by the door's edge.
+TEST(DoorEdgeCheck, AHandleAnswerWithNoDoorEdgeNearBecomesUnsure) {
+  perception::Detection det;
+  det.candidates = {candidate(0.2, 0.03, 0.06), candidate(0.3, 0.03, 0.06), candidate(0.3, 0.03, 0.06),
+                    candidate(0.3, 0.03, 0.06), candidate(0.3, 0.03, 0.06)};
+  det.candidates[0].edge_distance_m = 0.12;  // a lever 12 cm from the latch edge
+  det.candidates[0].side = perception::HandleSide::kRight;
+  det.candidates[1].edge_distance_m = 0.37;  // an edge, but farther than asked for below
+  det.candidates[1].side = perception::HandleSide::kLeft;
+  // 2: no edge within side_max_edge_distance_m (side unknown, distance NaN); 3: the same, Type 0;
+  // 4: the same, already unsure.
+  std::vector<ensemble::Decision> d = {decision(2, true), decision(2, true), decision(2, true), decision(0, true),
+                                       decision(2, false)};
+  std::vector<ensemble::Decision> base = d;
+  scenarios::apply_door_edge(det, perception::DetectorParams{}, d);
+  EXPECT_TRUE(d[0].is_handle());
+  EXPECT_TRUE(d[1].is_handle());
+  EXPECT_FALSE(d[2].is_handle());
+  EXPECT_EQ(d[2].label(), "unsure");
+  EXPECT_TRUE(d[2].no_door_edge);
+  EXPECT_NE(d[2].veto.find("no door edge within 40 cm"), std::string::npos) << d[2].veto;
+  EXPECT_EQ(scenarios::miss_cause_name(scenarios::miss_cause_rank(d[2])), std::string("no door edge"));
+  EXPECT_EQ(d[3].label(), "type0");
+  EXPECT_FALSE(d[3].no_door_edge);
+  EXPECT_FALSE(d[4].no_door_edge);
+
+  perception::DetectorParams near;
+  near.door_edge_max_distance_m = 0.30;
+  std::vector<ensemble::Decision> n = base;
+  scenarios::apply_door_edge(det, near, n);
+  EXPECT_TRUE(n[0].is_handle());
+  EXPECT_FALSE(n[1].is_handle());
+  EXPECT_NE(n[1].veto.find("37 cm away > door_edge_max_distance_m 30 cm"), std::string::npos) << n[1].veto;
+
+  perception::DetectorParams off;
+  off.require_door_edge = false;
+  std::vector<ensemble::Decision> kept = base;
+  scenarios::apply_door_edge(det, off, kept);
+  EXPECT_TRUE(kept[2].is_handle());
+}
+
+TEST(MissCause, TheCauseNearestToAFindWins) {
+  ensemble::Decision vetoed = decision(2, false);
+  vetoed.veto = "lever/bar: too small";
+  ensemble::Decision far = vetoed;
+  far.no_door_edge = true;
+  ensemble::Decision out = decision(0, false);
+  out.out_of_envelope = "3.1 m";
+  EXPECT_STREQ(scenarios::miss_cause_name(scenarios::miss_cause_rank(decision(0, true))), "type 0");
+  EXPECT_STREQ(scenarios::miss_cause_name(scenarios::miss_cause_rank(decision(2, false))), "below margin");
+  EXPECT_STREQ(scenarios::miss_cause_name(scenarios::miss_cause_rank(vetoed)), "geometry");
+  EXPECT_STREQ(scenarios::miss_cause_name(scenarios::miss_cause_rank(far)), "no door edge");
+  EXPECT_STREQ(scenarios::miss_cause_name(scenarios::miss_cause_rank(out)), "out of envelope");
+  EXPECT_STREQ(scenarios::miss_cause_name(scenarios::miss_cause_rank(decision(1, true))), "wrong type");
+  EXPECT_LT(scenarios::miss_cause_rank(vetoed), scenarios::miss_cause_rank(far));
+  EXPECT_LT(scenarios::miss_cause_rank(far), scenarios::miss_cause_rank(decision(1, true)));
 }
 
 TEST(HandleGeometryVeto, TheSameCheckOnADatasetsRecordedGeometry) {

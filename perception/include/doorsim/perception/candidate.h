@@ -2,6 +2,7 @@
 // What the detector reports: candidate handles in the robot base frame B.
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,8 @@ struct Candidate {
   CandidateKind kind = CandidateKind::kSolid;
   Eigen::Vector3d p_BG = Eigen::Vector3d::Zero();  ///< grasp point in B, m
   HandleSide side = HandleSide::kUnknown;
+  /// Along the plane, from the grasp point to the door edge that decided `side`, m; NaN if none.
+  double edge_distance_m = std::numeric_limits<double>::quiet_NaN();
   /// CV_8UC1 image_size_px², fixed metric scale, centred on the grasp point, seen along the door
   /// normal (x right, y down as the robot sees it): 0 (black) where door-plane points are, 255
   /// (white) where there is no data — holes, the removed handle, shadows.

@@ -56,6 +56,15 @@ struct DetectorParams {
   double side_max_line_tilt_rad = 0.2618; ///< from vertical, 15°
   double side_max_edge_distance_m = 0.40; ///< farthest a handle sits from its door edge
   double side_min_step_m = 0.015;         ///< another surface stands this far off the door plane
+  /// The door's context (beyond the thesis): a Type 1/2 answer is accepted only for a candidate
+  /// the side estimator finds a door edge for within side_max_edge_distance_m — an edge line, or
+  /// another surface (jamb, casing, wall) beside it. Handles sit by the latch edge (knobs and
+  /// levers 5.5–7.5 cm from it, their grip at most about 20 cm; pull bars 10–30 cm: DESIGN.md and
+  /// scenes/generators/default.yaml); a bar in the middle of a leaf (a towel bar) or on a bare wall
+  /// has no edge that near. Others become "unsure" with the miss cause "no door edge".
+  bool require_door_edge = true;
+  /// … that edge at most this far from the grasp point along the plane, m (≤ side_max_edge_distance_m).
+  double door_edge_max_distance_m = 0.40;
 
   // Shadow image (thesis 5.2.7, final solution).
   int image_size_px = 150;

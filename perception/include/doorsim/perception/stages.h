@@ -5,6 +5,7 @@
 #include <pcl/point_types.h>
 
 #include <Eigen/Geometry>
+#include <limits>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
@@ -99,12 +100,19 @@ std::vector<HoleCluster> find_specular_handles(const ImageView& view, const std:
 /// Occluded or unseen stretches hold no points at all, so they are never mistaken for an edge.
 /// Second, where that finds nothing (a flush door), near-vertical Canny + Hough lines in the
 /// image of distances to the plane (the thesis's method; needs an organized cloud).
+/// The handle's side and the distance from its grasp point, along the plane, to the door edge
+/// that decided it (NaN when none was found within side_max_edge_distance_m).
+struct SideEstimate {
+  HandleSide side = HandleSide::kUnknown;
+  double edge_distance_m = std::numeric_limits<double>::quiet_NaN();
+};
+
 class SideEstimator {
  public:
   SideEstimator(const ImageView* view, const CloudB& voxels, const std::vector<int>& plane_inliers,
                 const DoorPlane& plane, const DetectorParams& params);
   /// `half_width_m`: the candidate's own half extent along the plane (what it occludes).
-  HandleSide side_of(const Eigen::Vector3d& p_BG, double half_width_m) const;
+  SideEstimate side_of(const Eigen::Vector3d& p_BG, double half_width_m) const;
 
  private:
   /// Canny + Hough, run only the first time a candidate needs it.

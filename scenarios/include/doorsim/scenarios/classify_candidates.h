@@ -1,6 +1,7 @@
 #pragma once
 // The decision on each detected candidate: the ensemble's answer on its shadow image, then the
-// handle-geometry check (perception/handle_geometry.h) on its measured extents. What `run`,
+// handle-geometry check (perception/handle_geometry.h) on its measured extents, then the door
+// context (a door edge near it). What `run`,
 // `detect --model` and the tests use, so they decide alike.
 #include <vector>
 
@@ -21,6 +22,12 @@ std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsem
 /// candidate without a handle's size becomes "unsure", with the reason in Decision::veto.
 void apply_handle_geometry(const perception::Detection& detection, const perception::DetectorParams& params,
                            std::vector<ensemble::Decision>& decisions);
+
+/// The door-context check (DetectorParams::require_door_edge), on decisions already made: an
+/// accepted Type 1/2 answer for a candidate with no door edge found within
+/// side_max_edge_distance_m (Candidate::side unknown) becomes "unsure", Decision::no_door_edge set.
+void apply_door_edge(const perception::Detection& detection, const perception::DetectorParams& params,
+                     std::vector<ensemble::Decision>& decisions);
 
 /// The operating envelope: a candidate the detector marked out of envelope is never accepted,
 /// whatever its answer (Decision::out_of_envelope carries the reason).

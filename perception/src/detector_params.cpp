@@ -73,10 +73,11 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"cluster_max_points", &p.cluster_max_points, 1, 1000000},
       {"hole_min_pixels", &p.hole_min_pixels, 1, 100000},
       {"merge_margin_px", &p.merge_margin_px, 0, 100},
+      {"border_margin_px", &p.border_margin_px, 0, 100},
       {"side_hough_threshold", &p.side_hough_threshold, 1, 1000},
       {"image_size_px", &p.image_size_px, 16, 1024},
   };
-  std::vector<std::string> keys = {"detect_specular", "extra_images", "geometry_gate", "images_for_unclassified",
+  std::vector<std::string> keys = {"border_gate", "detect_specular", "extra_images", "geometry_gate", "images_for_unclassified",
                                    "operating_envelope", "require_door_edge"};
   for (const auto& n : numbers) keys.push_back(n.key);
   for (const auto& n : integers) keys.push_back(n.key);
@@ -91,6 +92,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
   p.images_for_unclassified = root.boolean_or("images_for_unclassified", p.images_for_unclassified);
   p.operating_envelope = root.boolean_or("operating_envelope", p.operating_envelope);
   p.require_door_edge = root.boolean_or("require_door_edge", p.require_door_edge);
+  p.border_gate = root.boolean_or("border_gate", p.border_gate);
   if (p.envelope_max_height_m <= p.envelope_min_height_m) root.fail_key("envelope_max_height_m", "must exceed envelope_min_height_m");
   if (p.knob_max_width_m <= p.knob_min_width_m) root.fail_key("knob_max_width_m", "must exceed knob_min_width_m");
   if (p.knob_max_height_m <= p.knob_min_width_m) root.fail_key("knob_max_height_m", "must exceed knob_min_width_m");

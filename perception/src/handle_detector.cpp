@@ -123,6 +123,10 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
         box = box.empty() ? one : (box | one);
       }
       c.pixel_box = box & cv::Rect(0, 0, view->intrinsics.width, view->intrinsics.height);
+      const int m = p.border_margin_px;
+      c.cut_by_image_border = !c.pixel_box.empty() && (c.pixel_box.x <= m || c.pixel_box.y <= m ||
+                                                       c.pixel_box.br().x >= view->intrinsics.width - m ||
+                                                       c.pixel_box.br().y >= view->intrinsics.height - m);
     }
     det.candidates.push_back(std::move(c));
   }

@@ -11,6 +11,9 @@ std::string implausible_handle_geometry(const Candidate& c, int type, const Dete
   const double narrow = std::min(c.extent_m.x(), c.extent_m.y()), wide = std::max(c.extent_m.x(), c.extent_m.y());
   const char* what = type == 1 ? "knob" : "lever/bar";
   const auto cm = [](double m) { return m * 100.0; };
+  if (p.border_gate && c.cut_by_image_border) {
+    return fmt::format("{}: cut by the image border (its size is unknown)", what);
+  }
   if (c.kind == CandidateKind::kSolid && c.extent_m.z() < p.handle_min_depth_m) {
     return fmt::format("{}: {:.1f} cm off the door < {:.1f} cm", what, cm(c.extent_m.z()), cm(p.handle_min_depth_m));
   }

@@ -3,6 +3,7 @@
 // from, its casing) at the handle's height; failing that, near-vertical lines found by Canny + Hough
 // on an image of each pixel's distance to the door plane (which shows the door's edges whatever the
 // colours, and works on clouds without colour).
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -118,7 +119,9 @@ SideEstimate SideEstimator::side_of(const Eigen::Vector3d& p_BG, double half_wid
     const auto [lo, hi] = edge_heights_m_[i];
     if (p_BG.z() < lo - 0.3 || p_BG.z() > hi + 0.3) continue;
     const double dist = std::abs(edge_offsets_m_[i] - s);
-    if (dist < 0.02 || dist >= best) continue;  // a line through the handle is its own outline
+    // A line through the candidate is its own outline (a bar's posts, a plate's sides): as in 1.,
+    // only lines beyond its half width count.
+    if (dist < std::max(0.02, half_width_m + 0.01) || dist >= best) continue;
     best = dist;
     found = {edge_offsets_m_[i] > s ? HandleSide::kRight : HandleSide::kLeft, dist};
   }

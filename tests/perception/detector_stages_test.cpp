@@ -196,6 +196,33 @@ TEST(Detector, CandidatesOfNoHandlesSizeGetNoImages) {
   EXPECT_FALSE(f.candidates[sign].shadow_image.empty());
 }
 
+// A wall handrail runs out of view: the image edge cuts it to a lever's length, so its measured
+// size says nothing, and the geometry check does not pass it; the lever beside it is unchanged.
+TEST(Detector, ACandidateCutByTheImageBorderHasNoKnownSize) {
+  SyntheticScene s = lever_scene();
+  s.boxes.push_back({{0.94, 0.30, 0.99}, {1.0, 1.0, 1.01}});  // y 0.30 … 1.0; the image ends near 0.52
+  const auto cloud = s.cloud();
+  const Detection d = HandleDetector().detect(cloud, s.X_BC, s.k);
+  ASSERT_EQ(d.candidates.size(), 2u);
+  int lever = -1, rail = -1;
+  for (int i = 0; i < 2; ++i) (d.candidates[i].p_BG.y() < 0 ? lever : rail) = i;
+  ASSERT_GE(lever, 0);
+  ASSERT_GE(rail, 0);
+  EXPECT_FALSE(d.candidates[lever].cut_by_image_border);
+  EXPECT_TRUE(d.candidates[lever].implausible.empty()) << d.candidates[lever].implausible;
+  EXPECT_TRUE(d.candidates[rail].cut_by_image_border);
+  EXPECT_LE(d.candidates[rail].pixel_box.x, 2);
+  EXPECT_GT(d.candidates[rail].extent_m.x(), 0.15);  // a bar's length, if it were all there
+  EXPECT_NE(d.candidates[rail].implausible.find("cut by the image border"), std::string::npos)
+      << d.candidates[rail].implausible;
+  DetectorParams off;
+  off.border_gate = false;
+  const Detection e = HandleDetector(off).detect(cloud, s.X_BC, s.k);
+  ASSERT_EQ(e.candidates.size(), 2u);
+  EXPECT_TRUE(e.candidates[rail].cut_by_image_border);
+  EXPECT_TRUE(e.candidates[rail].implausible.empty()) << e.candidates[rail].implausible;
+}
+
 TEST(Detector, MirroredDoorGivesTheOtherSide) {
   SyntheticScene s;
   s.boxes.push_back({{0.94, 0.07, 0.99}, {1.0, 0.20, 1.01}});

@@ -37,6 +37,9 @@ struct Candidate {
   cv::Mat height_image;  ///< optional: height above the plane, 0 = plane … 255 = the candidate's top
   cv::Mat hole_image;    ///< optional: 255 where the sensor returned nothing, else 0
   cv::Rect pixel_box;    ///< in the input image (organized clouds); empty otherwise
+  /// Solid candidates of organized clouds: the pixel box comes within border_margin_px of the
+  /// image's border, so the candidate runs out of view and its extent is a lower bound.
+  bool cut_by_image_border = false;
   int point_count = 0;   ///< cluster voxels (solid)
   int pixel_count = 0;   ///< hole pixels (specular)
   double height_above_plane_m = 0.0;  ///< cluster's top (solid), grasp offset (specular)

@@ -105,6 +105,12 @@ struct DetectorParams {
   /// a handle to close on it; the catalogue's handles stand 5–8 cm off (knobs as little as 3.3 cm
   /// at the extreme of their range); a deadbolt's thumbturn measured up to 3.9 cm at 1.5 m.
   double handle_min_depth_m = 0.04;
+  /// A solid candidate whose pixel box comes within border_margin_px of the image's border runs
+  /// out of view: its size is a lower bound, so the checks above cannot pass it (a wall handrail
+  /// 0.6–2 m long cut to a lever's length by the image edge). Part of the geometry gate; organized
+  /// clouds only. Holes touching the border are already dropped by the specular stage.
+  bool border_gate = true;
+  int border_margin_px = 2;
 
   // Operating envelope (beyond the thesis; operating_envelope.h): where the robot can be asked to
   // open a door. A candidate outside it is reported "out of envelope", never accepted, whatever

@@ -11,6 +11,10 @@
 
 namespace doorsim::perception {
 
+namespace {
+constexpr double kSelfClearance_m = 0.03;  ///< past a candidate's half width, where its door edge may begin
+}  // namespace
+
 SideEstimator::SideEstimator(const ImageView* view_ptr, const CloudB& voxels, const std::vector<int>& plane_inliers,
                              const DoorPlane& plane, const DetectorParams& params)
     : plane_(plane), params_(params) {
@@ -89,11 +93,13 @@ bool SideEstimator::other_structure(int hc, int vc) const {
 SideEstimate SideEstimator::side_of(const Eigen::Vector3d& p_BG, double half_width_m) const {
   const double s = p_BG.dot(right_B_);
   // 1. The nearest other surface along the plane, at the candidate's height (±4 cm), beyond the
-  //    candidate itself: three or more such cells in a 1 cm column make an edge.
+  //    candidate itself: three or more such cells in a 1 cm column make an edge. The scan starts
+  //    kSelfClearance_m past the candidate's half width: its own ends (a bar's posts, a voxel's
+  //    worth of noise) are not an edge, and a jamb, casing or wall beyond the door is wider than that.
   if (!grid_.empty()) {
     const int hs = static_cast<int>(std::floor(s / 0.01));
     const int vs = static_cast<int>(std::floor(p_BG.z() / 0.01));
-    const int start = static_cast<int>(std::ceil((half_width_m + 0.01) / 0.01));
+    const int start = static_cast<int>(std::ceil((half_width_m + kSelfClearance_m) / 0.01));
     const int limit = static_cast<int>(params_.side_max_edge_distance_m / 0.01);
     int best = limit + 1;
     HandleSide side = HandleSide::kUnknown;
@@ -121,7 +127,7 @@ SideEstimate SideEstimator::side_of(const Eigen::Vector3d& p_BG, double half_wid
     const double dist = std::abs(edge_offsets_m_[i] - s);
     // A line through the candidate is its own outline (a bar's posts, a plate's sides): as in 1.,
     // only lines beyond its half width count.
-    if (dist < std::max(0.02, half_width_m + 0.01) || dist >= best) continue;
+    if (dist < std::max(0.02, half_width_m + kSelfClearance_m) || dist >= best) continue;
     best = dist;
     found = {edge_offsets_m_[i] > s ? HandleSide::kRight : HandleSide::kLeft, dist};
   }

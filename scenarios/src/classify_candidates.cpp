@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
 
 #include "doorsim/perception/handle_geometry.h"
 
@@ -28,11 +31,44 @@ void apply_door_edge(const perception::Detection& detection, const perception::D
     const double edge_m = detection.candidates[i].edge_distance_m;
     if (!d.is_handle() || (std::isfinite(edge_m) && edge_m <= params.door_edge_max_distance_m)) continue;
     d.accepted = false;
-    d.no_door_edge = true;
+    d.door_context = true;
     d.veto = std::isfinite(edge_m) ? fmt::format("the door edge {:.0f} cm away > door_edge_max_distance_m {:.0f} cm", edge_m * 100.0,
                                                  params.door_edge_max_distance_m * 100.0)
                                    : fmt::format("no door edge within {:.0f} cm (side_max_edge_distance_m)",
                                                  params.side_max_edge_distance_m * 100.0);
+  }
+}
+
+void apply_one_handle_per_door(const perception::Detection& detection, const perception::DetectorParams& params,
+                               std::vector<ensemble::Decision>& decisions) {
+  if (!params.one_handle_per_door) return;
+  const std::size_t n = std::min(decisions.size(), detection.candidates.size());
+  const auto edge = [&](std::size_t i) {
+    const double e = detection.candidates[i].edge_distance_m;
+    return std::isfinite(e) ? e : std::numeric_limits<double>::infinity();
+  };
+  // Per plane, the handle answer nearest its door edge (ties: the larger margin, then the lower index).
+  std::map<int, std::size_t> kept;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!decisions[i].is_handle()) continue;
+    const int plane = detection.candidates[i].plane_index;
+    const auto it = kept.find(plane);
+    if (it == kept.end()) {
+      kept.emplace(plane, i);
+      continue;
+    }
+    const std::size_t j = it->second;
+    if (edge(i) < edge(j) || (edge(i) == edge(j) && decisions[i].margin > decisions[j].margin)) it->second = i;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    ensemble::Decision& d = decisions[i];
+    if (!d.is_handle()) continue;
+    const std::size_t j = kept.at(detection.candidates[i].plane_index);
+    if (j == i) continue;
+    d.accepted = false;
+    d.door_context = true;
+    d.veto = fmt::format("another handle on this door is nearer its edge (candidate {}, {:.0f} cm against {:.0f} cm)", j,
+                         edge(j) * 100.0, edge(i) * 100.0);
   }
 }
 
@@ -81,6 +117,8 @@ std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsem
   apply_handle_geometry(detection, params, decisions);
   apply_door_edge(detection, params, decisions);
   apply_operating_envelope(detection, decisions);
+  // Last: only answers that survive every other check compete for their door.
+  apply_one_handle_per_door(detection, params, decisions);
   return decisions;
 }
 

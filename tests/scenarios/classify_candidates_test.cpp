@@ -68,12 +68,12 @@ TEST(DoorEdgeCheck, AHandleAnswerWithNoDoorEdgeNearBecomesUnsure) {
   EXPECT_TRUE(d[1].is_handle());
   EXPECT_FALSE(d[2].is_handle());
   EXPECT_EQ(d[2].label(), "unsure");
-  EXPECT_TRUE(d[2].no_door_edge);
+  EXPECT_TRUE(d[2].door_context);
   EXPECT_NE(d[2].veto.find("no door edge within 40 cm"), std::string::npos) << d[2].veto;
-  EXPECT_EQ(scenarios::miss_cause_name(scenarios::miss_cause_rank(d[2])), std::string("no door edge"));
+  EXPECT_EQ(scenarios::miss_cause_name(scenarios::miss_cause_rank(d[2])), std::string("door context"));
   EXPECT_EQ(d[3].label(), "type0");
-  EXPECT_FALSE(d[3].no_door_edge);
-  EXPECT_FALSE(d[4].no_door_edge);
+  EXPECT_FALSE(d[3].door_context);
+  EXPECT_FALSE(d[4].door_context);
 
   perception::DetectorParams near;
   near.door_edge_max_distance_m = 0.30;
@@ -90,17 +90,53 @@ TEST(DoorEdgeCheck, AHandleAnswerWithNoDoorEdgeNearBecomesUnsure) {
   EXPECT_TRUE(kept[2].is_handle());
 }
 
+// A knob at the latch edge and a towel bar 20 cm further in, both answered handles, on one door;
+// a lever on another plane (a second door), and a Type 0 answer that does not compete.
+TEST(OneHandlePerDoor, OnlyTheAnswerNearestItsDoorEdgeStaysAccepted) {
+  perception::Detection det;
+  det.candidates = {candidate(0.35, 0.03, 0.06), candidate(0.06, 0.06, 0.07), candidate(0.12, 0.03, 0.06),
+                    candidate(0.06, 0.06, 0.07)};
+  det.candidates[0].edge_distance_m = 0.27;  // the bar
+  det.candidates[1].edge_distance_m = 0.07;  // the knob
+  det.candidates[2].edge_distance_m = 0.30;  // the lever, on plane 1
+  det.candidates[2].plane_index = 1;
+  det.candidates[3].edge_distance_m = 0.02;  // answered Type 0
+  std::vector<ensemble::Decision> d = {decision(2, true), decision(1, true), decision(2, true), decision(0, true)};
+  const std::vector<ensemble::Decision> base = d;
+  scenarios::apply_one_handle_per_door(det, perception::DetectorParams{}, d);
+  EXPECT_FALSE(d[0].is_handle());
+  EXPECT_TRUE(d[0].door_context);
+  EXPECT_NE(d[0].veto.find("another handle on this door is nearer its edge (candidate 1, 7 cm against 27 cm)"),
+            std::string::npos) << d[0].veto;
+  EXPECT_TRUE(d[1].is_handle());
+  EXPECT_TRUE(d[2].is_handle());  // alone on its plane
+  EXPECT_EQ(d[3].label(), "type0");
+  EXPECT_FALSE(d[3].door_context);
+  // Whatever order the candidates come in.
+  perception::Detection swapped = det;
+  std::swap(swapped.candidates[0], swapped.candidates[1]);
+  std::vector<ensemble::Decision> e = {decision(1, true), decision(2, true), decision(2, true), decision(0, true)};
+  scenarios::apply_one_handle_per_door(swapped, perception::DetectorParams{}, e);
+  EXPECT_TRUE(e[0].is_handle());
+  EXPECT_FALSE(e[1].is_handle());
+  perception::DetectorParams off;
+  off.one_handle_per_door = false;
+  std::vector<ensemble::Decision> kept = base;
+  scenarios::apply_one_handle_per_door(det, off, kept);
+  EXPECT_TRUE(kept[0].is_handle());
+}
+
 TEST(MissCause, TheCauseNearestToAFindWins) {
   ensemble::Decision vetoed = decision(2, false);
   vetoed.veto = "lever/bar: too small";
   ensemble::Decision far = vetoed;
-  far.no_door_edge = true;
+  far.door_context = true;
   ensemble::Decision out = decision(0, false);
   out.out_of_envelope = "3.1 m";
   EXPECT_STREQ(scenarios::miss_cause_name(scenarios::miss_cause_rank(decision(0, true))), "type 0");
   EXPECT_STREQ(scenarios::miss_cause_name(scenarios::miss_cause_rank(decision(2, false))), "below margin");
   EXPECT_STREQ(scenarios::miss_cause_name(scenarios::miss_cause_rank(vetoed)), "geometry");
-  EXPECT_STREQ(scenarios::miss_cause_name(scenarios::miss_cause_rank(far)), "no door edge");
+  EXPECT_STREQ(scenarios::miss_cause_name(scenarios::miss_cause_rank(far)), "door context");
   EXPECT_STREQ(scenarios::miss_cause_name(scenarios::miss_cause_rank(out)), "out of envelope");
   EXPECT_STREQ(scenarios::miss_cause_name(scenarios::miss_cause_rank(decision(1, true))), "wrong type");
   EXPECT_LT(scenarios::miss_cause_rank(vetoed), scenarios::miss_cause_rank(far));

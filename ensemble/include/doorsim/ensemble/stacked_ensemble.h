@@ -77,9 +77,9 @@ struct Decision {
   /// Set when a check outside the ensemble (the candidate's measured geometry) turned a Type 1/2
   /// answer into "unsure": the reason. Empty otherwise.
   std::string veto;
-  /// True when the veto is the door-context check's (no door edge near the candidate), not the
-  /// geometry's: the miss cause "no door edge".
-  bool no_door_edge = false;
+  /// True when the veto is one of the door-context checks' (no door edge near the candidate, or
+  /// another handle on its door nearer the edge), not the geometry's: the miss cause "door context".
+  bool door_context = false;
   /// Set when the candidate lies outside the detector's operating envelope (too far, or outside
   /// the handle height band): the reason. Never accepted, whatever the outputs say.
   std::string out_of_envelope;

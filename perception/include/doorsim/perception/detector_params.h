@@ -61,10 +61,16 @@ struct DetectorParams {
   /// another surface (jamb, casing, wall) beside it. Handles sit by the latch edge (knobs and
   /// levers 5.5–7.5 cm from it, their grip at most about 20 cm; pull bars 10–30 cm: DESIGN.md and
   /// scenes/generators/default.yaml); a bar in the middle of a leaf (a towel bar) or on a bare wall
-  /// has no edge that near. Others become "unsure" with the miss cause "no door edge".
+  /// has no edge that near. Others become "unsure" with the miss cause "door context".
   bool require_door_edge = true;
   /// … that edge at most this far from the grasp point along the plane, m (≤ side_max_edge_distance_m).
   double door_edge_max_distance_m = 0.40;
+  /// A door face has one handle: of several handle answers on one plane, only the one nearest
+  /// its door edge is accepted, the others become "unsure" (a towel bar or a second fitting near a
+  /// door's handle is farther from the edge than the handle: a bar's centre at least half its
+  /// length, a knob's or lever's grasp point at most about 20 cm). Turn off for double doors,
+  /// whose two handles can share a plane.
+  bool one_handle_per_door = true;
 
   // Shadow image (thesis 5.2.7, final solution).
   int image_size_px = 150;

@@ -25,9 +25,15 @@ void apply_handle_geometry(const perception::Detection& detection, const percept
 
 /// The door-context check (DetectorParams::require_door_edge), on decisions already made: an
 /// accepted Type 1/2 answer for a candidate with no door edge found within
-/// side_max_edge_distance_m (Candidate::side unknown) becomes "unsure", Decision::no_door_edge set.
+/// side_max_edge_distance_m (Candidate::side unknown) becomes "unsure", Decision::door_context set.
 void apply_door_edge(const perception::Detection& detection, const perception::DetectorParams& params,
                      std::vector<ensemble::Decision>& decisions);
+
+/// One handle per door face (DetectorParams::one_handle_per_door), on decisions already made: of
+/// the accepted Type 1/2 answers on one plane, the one nearest its door edge stays accepted (ties:
+/// the larger margin); the others become "unsure", Decision::door_context set.
+void apply_one_handle_per_door(const perception::Detection& detection, const perception::DetectorParams& params,
+                               std::vector<ensemble::Decision>& decisions);
 
 /// The operating envelope: a candidate the detector marked out of envelope is never accepted,
 /// whatever its answer (Decision::out_of_envelope carries the reason).

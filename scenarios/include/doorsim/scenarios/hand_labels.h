@@ -51,7 +51,7 @@ struct LabelScore {
   std::vector<int> fp_candidates;     ///< candidate index per false positive
   std::vector<int> missed_labels;     ///< label index per miss
   std::vector<std::string> miss_causes;  ///< per miss: "not detected", "out of envelope", "type 0",
-                                         ///< "below margin", "geometry", "no door edge" or "wrong type"
+                                         ///< "below margin", "geometry", "door context" or "wrong type"
   std::vector<std::optional<Eigen::Vector2d>> candidate_px;  ///< per candidate: grasp point in the image
 };
 

@@ -6,7 +6,7 @@
 namespace doorsim::scenarios {
 
 /// 0 "not detected" (no candidate), 1 "out of envelope", 2 "type 0", 3 "below margin",
-/// 4 "geometry" (the handle-geometry check), 5 "no door edge" (the door-context check),
+/// 4 "geometry" (the handle-geometry check), 5 "door context" (the door-context checks: no door edge near, or another handle on the door nearer its edge),
 /// 6 "wrong type" (accepted, as the other handle type).
 int miss_cause_rank(const ensemble::Decision& d);
 const char* miss_cause_name(int rank);

@@ -56,8 +56,8 @@ struct ViewResult {
   std::vector<int> fp_candidates;    ///< per false positive: its candidate index
   /// Per miss, why the handle was not found: "not detected" (no candidate within 5 cm), "type 0"
   /// (the ensemble said not a handle), "below margin" (a handle answer under its reject margin),
-  /// "geometry" (vetoed by the handle-geometry check), "no door edge" (vetoed by the door-context
-  /// check: no door edge near it), "out of envelope" (the candidate on it was
+  /// "geometry" (vetoed by the handle-geometry check), "door context" (vetoed by the door-context
+  /// checks: no door edge near it, or another handle on its door), "out of envelope" (the candidate on it was
   /// judged outside the operating envelope, e.g. through a camera pose error) or "wrong type"
   /// (accepted as the other type).
   std::vector<std::string> miss_causes;

@@ -1,9 +1,9 @@
-note: "chosen by the ensemble protocol: C1-ANN-1 (stacking F0.5 0.940 ± 0.040 on the ensemble-training split)"
+note: "chosen by the ensemble protocol: C1-ANN-3 (stacking F0.5 0.847 ± 0.085 on the ensemble-training split)"
 members:
-  - T0-COV-75-KNN-3
+  - T0-COV-75-ADA-REAL-2
   - T1-COV-75-SVM-RBF
-  - T2-COV-75-SVM-LIN
-hidden_layers: 1
+  - T2-COV-75-ADA-REAL-2
+hidden_layers: 3
 folds: 10
 min_precision: 0.995
 seed: 1

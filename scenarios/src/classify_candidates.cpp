@@ -10,6 +10,16 @@
 #include "doorsim/perception/handle_geometry.h"
 
 namespace doorsim::scenarios {
+namespace {
+
+// A door-context check turns a handle answer "unsure", with its reason (miss cause "door context").
+void door_context_veto(ensemble::Decision& d, std::string why) {
+  d.accepted = false;
+  d.door_context = true;
+  d.veto = std::move(why);
+}
+
+}  // namespace
 
 void apply_handle_geometry(const perception::Detection& detection, const perception::DetectorParams& params,
                            std::vector<ensemble::Decision>& decisions) {
@@ -30,12 +40,10 @@ void apply_door_edge(const perception::Detection& detection, const perception::D
     ensemble::Decision& d = decisions[i];
     const double edge_m = detection.candidates[i].edge_distance_m;
     if (!d.is_handle() || (std::isfinite(edge_m) && edge_m <= params.door_edge_max_distance_m)) continue;
-    d.accepted = false;
-    d.door_context = true;
-    d.veto = std::isfinite(edge_m) ? fmt::format("the door edge {:.0f} cm away > door_edge_max_distance_m {:.0f} cm", edge_m * 100.0,
-                                                 params.door_edge_max_distance_m * 100.0)
-                                   : fmt::format("no door edge within {:.0f} cm (side_max_edge_distance_m)",
-                                                 params.side_max_edge_distance_m * 100.0);
+    door_context_veto(d, std::isfinite(edge_m) ? fmt::format("the door edge {:.0f} cm away > door_edge_max_distance_m {:.0f} cm",
+                                                             edge_m * 100.0, params.door_edge_max_distance_m * 100.0)
+                                               : fmt::format("no door edge within {:.0f} cm (side_max_edge_distance_m)",
+                                                             params.side_max_edge_distance_m * 100.0));
   }
 }
 
@@ -65,10 +73,8 @@ void apply_one_handle_per_door(const perception::Detection& detection, const per
     if (!d.is_handle()) continue;
     const std::size_t j = kept.at(detection.candidates[i].plane_index);
     if (j == i) continue;
-    d.accepted = false;
-    d.door_context = true;
-    d.veto = fmt::format("another handle on this door is nearer its edge (candidate {}, {:.0f} cm against {:.0f} cm)", j,
-                         edge(j) * 100.0, edge(i) * 100.0);
+    door_context_veto(d, fmt::format("another handle on this door is nearer its edge (candidate {}, {:.0f} cm against {:.0f} cm)",
+                                     j, edge(j) * 100.0, edge(i) * 100.0));
   }
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // The decision on each detected candidate: the ensemble's answer on its shadow image, then the
 // handle-geometry check (perception/handle_geometry.h) on its measured extents, then the door
-// context (a door edge near it). What `run`,
-// `detect --model` and the tests use, so they decide alike.
+// context (a door edge near it; one handle per door). What `run`, `detect --model` and the tests
+// use, so they decide alike.
 #include <vector>
 
 #include "doorsim/ensemble/ensemble_protocol.h"

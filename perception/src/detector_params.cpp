@@ -35,6 +35,8 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"hole_min_extent_m", &p.hole_min_extent_m, 0.0, 1.0, 1.0},
       {"hole_max_extent_m", &p.hole_max_extent_m, 0.01, 2.0, 1.0},
       {"hole_ring_plane_fraction", &p.hole_ring_plane_fraction, 0.0, 1.0, 1.0},
+      {"hole_split_width_m", &p.hole_split_width_m, 0.0, 1.0, 1.0},
+      {"hole_split_min_width_m", &p.hole_split_min_width_m, 0.0, 0.2, 1.0},
       {"grasp_offset_m", &p.grasp_offset_m, 0.0, 0.2, 1.0},
       {"specular_parallax_shift", &p.specular_parallax_shift, 0.0, 2.0, 1.0},
       {"merge_distance_m", &p.merge_distance_m, 0.0, 0.5, 1.0},

@@ -38,6 +38,12 @@ struct DetectorParams {
   double hole_min_extent_m = 0.02;
   double hole_max_extent_m = 0.45;
   double hole_ring_plane_fraction = 0.5;  ///< of the pixels around the hole that must be door plane
+  /// A region without returns that is no hole (it touches the image border, its ring is not door,
+  /// it is too large) may be a handle's hole joined to a wide one: the gap past an ajar door's
+  /// edge, a glass panel. The part of it a square this wide fits into is taken away and the rest
+  /// tried as holes (0: off).
+  double hole_split_width_m = 0.08;
+  double hole_split_min_width_m = 0.012;  ///< … in pieces at least this thick (no slivers)
   double grasp_offset_m = 0.06;           ///< grasp plane in front of the door (thesis: 6 cm)
   /// A hole's grasp point moves along the door, away from the camera, by this times the grasp
   /// offset times the view's slant (tangent of the ray's angle to the door normal): the hole is

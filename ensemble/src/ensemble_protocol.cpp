@@ -47,7 +47,7 @@ std::optional<MemberSpec> member_from_id(const std::string& id) {
 
 EnsembleConfig load_ensemble_config(const fs::path& file) {
   const YamlNode root = YamlNode::load_file(file);
-  root.allow_only({"members", "hidden_layers", "folds", "min_precision", "seed", "note"});
+  root.allow_only({"members", "hidden_layers", "folds", "min_precision", "seed", "size_inputs", "nested_margins", "note"});
   EnsembleConfig c;
   const YamlNode members = root["members"];
   if (!members.is_sequence() || members.size() == 0) members.fail("expected a list of member ids like T1-HOG-75-SVM-RBF");
@@ -65,6 +65,8 @@ EnsembleConfig load_ensemble_config(const fs::path& file) {
   c.folds = root.integer_or("folds", c.folds, 2, 50);
   c.min_precision = root.number_or("min_precision", c.min_precision, 0.5, 1.0);
   c.seed = static_cast<std::uint64_t>(root.number_or("seed", 1, 0, 9e15));
+  c.size_inputs = root.boolean_or("size_inputs", c.size_inputs);
+  c.nested_margins = root.boolean_or("nested_margins", c.nested_margins);
   c.note = root.string_or("note", "");
   return c;
 }
@@ -80,6 +82,8 @@ std::string ensemble_config_yaml(const EnsembleConfig& config) {
   y << YAML::Key << "folds" << YAML::Value << config.folds;
   y << YAML::Key << "min_precision" << YAML::Value << config.min_precision;
   y << YAML::Key << "seed" << YAML::Value << config.seed;
+  if (config.size_inputs) y << YAML::Key << "size_inputs" << YAML::Value << true;
+  if (config.nested_margins) y << YAML::Key << "nested_margins" << YAML::Value << true;
   y << YAML::EndMap;
   return std::string(y.c_str()) + "\n";
 }
@@ -97,11 +101,18 @@ DatasetSplits load_splits(const fs::path& dataset, const HandleVeto& veto) {
       for (std::size_t i = 0; i < li.files.size(); ++i)
         for (int t = 1; t < 3; ++t) set.vetoed[i][t] = veto(li.geometry[i], t);
     }
+    if (li.geometry.size() == li.files.size()) {
+      set.sizes = cv::Mat(static_cast<int>(li.files.size()), kSizeInputs, CV_32F);
+      for (std::size_t i = 0; i < li.files.size(); ++i) {
+        const CandidateGeometry& g = li.geometry[i];
+        size_inputs_row(g.specular, g.extent_x_m, g.extent_y_m, g.extent_z_m, set.sizes.ptr<float>(static_cast<int>(i)));
+      }
+    }
     set.images = read_images(dataset, li.files);
     if (names) *names = li.files;
   };
   load("train", s.train, nullptr);
-  load("val", s.stack, nullptr);
+  load("val", s.stack, &s.stack_files);
   load("test", s.test, &s.test_files);
   s.manifest = dataset / "manifest.csv";
   s.manifest_hash = file_hash(s.manifest);
@@ -118,7 +129,7 @@ EnsembleEvaluation evaluate_ensemble(const StackedEnsemble& ensemble, const cv::
       c.add(test.types[i] == ev.members[m].type, test_scores.at<float>(i, static_cast<int>(m)) > 0.0f);
     ev.member_metrics.push_back(compute_metrics(c));
   }
-  const std::vector<Decision> d = ensemble.classify_scores(test_scores);
+  const std::vector<Decision> d = ensemble.classify_scores(test_scores, test.sizes);
   std::vector<int> argmax, operating;
   for (std::size_t i = 0; i < d.size(); ++i) {
     argmax.push_back(d[i].type);
@@ -192,6 +203,54 @@ void require_stack_groups(const DatasetSplits& splits, int folds) {
 }
 }  // namespace
 
+std::string margin_basis_markdown(const StackedEnsemble& ensemble, const StackedEnsemble::MarginBasis& basis,
+                                  const LabelledSet& stack, const std::vector<std::string>& files, int shown) {
+  std::string md = fmt::format(
+      "\n## What set the margins\n\nPer handle type, on the ensemble-training split's out-of-fold outputs (each image "
+      "scored by the fold MLP that did not train on it; answers a check outside the ensemble vetoes left out, as the "
+      "margins leave them): the answers of that type at or above the margin, and the wrong answers ranked highest — a "
+      "wrong answer above many right ones holds the margin up (precision {:.3f} asked for).\n",
+      ensemble.min_precision());
+  for (int t = 1; t < 3; ++t) {
+    struct Answer {
+      float margin;
+      int index;
+    };
+    std::vector<Answer> answers;
+    for (int i = 0; i < basis.out_of_fold.rows; ++i) {
+      float m = 0;
+      if (argmax_type(basis.out_of_fold.ptr<float>(i), &m) != t) continue;
+      if (!stack.vetoed.empty() && stack.vetoed[static_cast<std::size_t>(i)][t]) continue;
+      answers.push_back({m, i});
+    }
+    std::sort(answers.begin(), answers.end(), [](const Answer& a, const Answer& b) {
+      return a.margin != b.margin ? a.margin > b.margin : a.index < b.index;
+    });
+    int above = 0, above_right = 0;
+    for (const Answer& a : answers) {
+      if (a.margin < ensemble.margins()[t]) break;
+      ++above;
+      above_right += stack.types[a.index] == t;
+    }
+    md += fmt::format("\nType {}: margin {:.3f}; {} of {} answers at or above it, {} right.\n\n", t, ensemble.margins()[t],
+                      above, answers.size(), above_right);
+    md += "| rank | margin | right above it | image | true type |\n|---|---|---|---|---|\n";
+    int right = 0, listed = 0;
+    for (std::size_t r = 0; r < answers.size() && listed < shown; ++r) {
+      const int i = answers[r].index;
+      if (stack.types[i] == t) {
+        ++right;
+        continue;
+      }
+      md += fmt::format("| {} | {:.3f} | {} | {} | {} |\n", r + 1, answers[r].margin, right,
+                        static_cast<std::size_t>(i) < files.size() ? files[static_cast<std::size_t>(i)] : std::to_string(i),
+                        stack.types[i]);
+      ++listed;
+    }
+  }
+  return md;
+}
+
 StackedEnsemble build_ensemble(const DatasetSplits& splits, const EnsembleConfig& config, EnsembleEvaluation* evaluation) {
   require_stack_groups(splits, config.folds);
   MemberBank bank = MemberBank::train(config.members, splits.train, config.seed);
@@ -201,10 +260,14 @@ StackedEnsemble build_ensemble(const DatasetSplits& splits, const EnsembleConfig
   o.folds = config.folds;
   o.min_precision = config.min_precision;
   o.seed = config.seed;
-  StackedEnsemble e = StackedEnsemble::assemble(std::move(bank), splits.stack, stack_scores, o, splits.manifest_hash);
+  o.size_inputs = config.size_inputs;
+  o.nested_margins = config.nested_margins;
+  StackedEnsemble::MarginBasis basis;
+  StackedEnsemble e = StackedEnsemble::assemble(std::move(bank), splits.stack, stack_scores, o, splits.manifest_hash, &basis);
   if (evaluation) {
     *evaluation = evaluate_ensemble(e, e.members().scores(splits.test.images), splits.test,
                                     fmt::format("ANN-{}", config.hidden_layers));
+    evaluation->markdown += margin_basis_markdown(e, basis, splits.stack, splits.stack_files);
   }
   return e;
 }

@@ -162,6 +162,14 @@ MemberBank MemberBank::read(const cv::FileNode& root) {
   return b;
 }
 
+void size_inputs_row(bool specular, double width_m, double height_m, double depth_m, float* row) {
+  const auto tenths = [](double m) { return static_cast<float>(std::clamp(m / 0.1, 0.0, 5.0)); };
+  row[0] = specular ? 1.0f : -1.0f;
+  row[1] = tenths(width_m);
+  row[2] = tenths(height_m);
+  row[3] = tenths(depth_m);
+}
+
 std::string Decision::label() const {
   if (!out_of_envelope.empty()) return "out_of_envelope";
   return accepted ? fmt::format("type{}", type) : "unsure";
@@ -226,23 +234,45 @@ StackedEnsemble StackedEnsemble::assemble(MemberBank members, const LabelledSet&
   e.min_precision_ = options.min_precision;
   e.manifest_hash_ = manifest_hash;
   e.seed_ = options.seed;
+  e.size_inputs_ = options.size_inputs;
+  if (options.size_inputs && (stack.sizes.rows != stack_scores.rows || stack.sizes.cols != kSizeInputs)) {
+    throw std::invalid_argument("size_inputs: the ensemble-training split has no candidate sizes (a manifest without extents?)");
+  }
+  const cv::Mat inputs = e.stacking_inputs(stack_scores, stack.sizes);
   // Cross-fitting by scene variant: each fold's MLP trains on the other folds, and scores the
   // images of its own, which it never saw. The margins are chosen on those out-of-fold outputs,
   // and the shipped model is the same k MLPs (their outputs averaged at run time), so the margins
   // are measured on the models that classify, never in-sample. (Retraining one MLP on all of
   // `stack` instead would ship a model whose margins were measured on other models.)
   const std::vector<int> fold = grouped_stratified_folds(stack.types, stack.groups, options.folds, options.seed);
-  cv::Mat oof(stack_scores.rows, 3, CV_32F, cv::Scalar(0));
+  cv::Mat oof(inputs.rows, 3, CV_32F, cv::Scalar(0));
   e.mlps_.resize(options.folds);
-  tbb::parallel_for(0, options.folds, [&](int f) {
-    std::vector<int> tr, va;
-    for (int i = 0; i < stack_scores.rows; ++i) (fold[i] == f ? va : tr).push_back(i);
-    cv::Mat X(static_cast<int>(tr.size()), stack_scores.cols, CV_32F), V(static_cast<int>(va.size()), stack_scores.cols, CV_32F);
+  // An MLP trained on the rows whose fold is in none of `left_out`.
+  const auto train_without = [&](const std::vector<int>& left_out, std::uint64_t seed) {
+    std::vector<int> tr;
+    for (int i = 0; i < inputs.rows; ++i)
+      if (std::find(left_out.begin(), left_out.end(), fold[i]) == left_out.end()) tr.push_back(i);
+    cv::Mat X(static_cast<int>(tr.size()), inputs.cols, CV_32F);
     std::vector<int> y;
-    for (std::size_t i = 0; i < tr.size(); ++i) stack_scores.row(tr[i]).copyTo(X.row(static_cast<int>(i))), y.push_back(stack.types[tr[i]]);
-    for (std::size_t i = 0; i < va.size(); ++i) stack_scores.row(va[i]).copyTo(V.row(static_cast<int>(i)));
-    e.mlps_[f] = StackingMlp::train(X, y, options.hidden_layers, options.seed + f + 1);
-    const cv::Mat o = e.mlps_[f].outputs(V);
+    for (std::size_t i = 0; i < tr.size(); ++i) inputs.row(tr[i]).copyTo(X.row(static_cast<int>(i))), y.push_back(stack.types[tr[i]]);
+    return StackingMlp::train(X, y, options.hidden_layers, seed);
+  };
+  tbb::parallel_for(0, options.folds, [&](int f) {
+    std::vector<int> va;
+    for (int i = 0; i < inputs.rows; ++i)
+      if (fold[i] == f) va.push_back(i);
+    cv::Mat V(static_cast<int>(va.size()), inputs.cols, CV_32F);
+    for (std::size_t i = 0; i < va.size(); ++i) inputs.row(va[i]).copyTo(V.row(static_cast<int>(i)));
+    e.mlps_[f] = train_without({f}, options.seed + f + 1);
+    cv::Mat o = e.mlps_[f].outputs(V);
+    if (options.nested_margins) {  // the average of k − 1 MLPs that never saw fold f, in fold order
+      o = cv::Mat(o.rows, 3, CV_32F, cv::Scalar(0));
+      for (int g = 0; g < options.folds; ++g) {
+        if (g == f) continue;
+        o += train_without({f, g}, options.seed + 1000003ULL * (f + 1) + g + 1).outputs(V);
+      }
+      o /= static_cast<double>(options.folds - 1);
+    }
     for (std::size_t i = 0; i < va.size(); ++i) o.row(static_cast<int>(i)).copyTo(oof.row(va[i]));
   });
   e.margins_ = choose_reject_margins(oof, stack.types, options.min_precision, stack.vetoed);
@@ -250,19 +280,31 @@ StackedEnsemble StackedEnsemble::assemble(MemberBank members, const LabelledSet&
   return e;
 }
 
-cv::Mat StackedEnsemble::outputs(const cv::Mat& member_scores) const {
-  cv::Mat sum(member_scores.rows, 3, CV_32F, cv::Scalar(0));
-  for (const StackingMlp& m : mlps_) sum += m.outputs(member_scores);  // in fold order: deterministic
+cv::Mat StackedEnsemble::stacking_inputs(const cv::Mat& member_scores, const cv::Mat& sizes) const {
+  if (!size_inputs_) return member_scores;
+  if (sizes.rows != member_scores.rows || sizes.cols != kSizeInputs || sizes.type() != CV_32F) {
+    throw std::invalid_argument(fmt::format("this ensemble also takes the candidates' sizes: {} rows of {} needed, {}×{} given",
+                                            member_scores.rows, kSizeInputs, sizes.rows, sizes.cols));
+  }
+  cv::Mat inputs;
+  cv::hconcat(member_scores, sizes, inputs);
+  return inputs;
+}
+
+cv::Mat StackedEnsemble::outputs(const cv::Mat& member_scores, const cv::Mat& sizes) const {
+  const cv::Mat inputs = stacking_inputs(member_scores, sizes);
+  cv::Mat sum(inputs.rows, 3, CV_32F, cv::Scalar(0));
+  for (const StackingMlp& m : mlps_) sum += m.outputs(inputs);  // in fold order: deterministic
   return sum / static_cast<double>(mlps_.size());
 }
 
-std::vector<Decision> StackedEnsemble::classify_scores(const cv::Mat& member_scores) const {
-  return decide(outputs(member_scores), margins_);
+std::vector<Decision> StackedEnsemble::classify_scores(const cv::Mat& member_scores, const cv::Mat& sizes) const {
+  return decide(outputs(member_scores, sizes), margins_);
 }
 
-std::vector<Decision> StackedEnsemble::classify(const std::vector<cv::Mat>& images) const {
+std::vector<Decision> StackedEnsemble::classify(const std::vector<cv::Mat>& images, const cv::Mat& sizes) const {
   if (images.empty()) return {};
-  return classify_scores(members_.scores(images));
+  return classify_scores(members_.scores(images), sizes);
 }
 
 std::size_t StackedEnsemble::memory_bytes() const {
@@ -296,7 +338,7 @@ void StackedEnsemble::save(const std::filesystem::path& file) const {
     if (!fs.isOpened()) throw std::runtime_error("cannot open for writing");
     fs << "format" << "doorsim.ensemble" << "format_version" << kEnsembleFormatVersion << "manifest_hash"
        << manifest_hash_ << "seed" << static_cast<double>(seed_) << "min_precision" << min_precision_ << "margins"
-       << std::vector<float>(margins_.begin(), margins_.end());
+       << std::vector<float>(margins_.begin(), margins_.end()) << "size_inputs" << (size_inputs_ ? 1 : 0);
     members_.write(fs);
     fs << "stacking_folds" << "[";
     for (const StackingMlp& m : mlps_) {
@@ -342,6 +384,12 @@ StackedEnsemble StackedEnsemble::load(const std::filesystem::path& file, const s
     fs["margins"] >> margins;
     if (margins.size() != 3) throw InputError(name, "margins", std::to_string(margins.size()) + " values", "expected 3");
     std::copy(margins.begin(), margins.end(), e.margins_.begin());
+    part = "size_inputs";
+    if (!fs["size_inputs"].empty()) {  // absent in files from before session 10: no sizes
+      const int size_inputs = static_cast<int>(fs["size_inputs"]);
+      if (size_inputs != 0 && size_inputs != 1) throw InputError(name, part, std::to_string(size_inputs), "expected 0 or 1");
+      e.size_inputs_ = size_inputs == 1;
+    }
     part = "members";
     e.members_ = MemberBank::read(fs.root());
     if (version == 1) {
@@ -357,11 +405,12 @@ StackedEnsemble StackedEnsemble::load(const std::filesystem::path& file, const s
         e.mlps_.push_back(StackingMlp::read(n["stacking"]));
       }
     }
+    const int inputs = static_cast<int>(e.members_.specs().size()) + (e.size_inputs_ ? kSizeInputs : 0);
     for (const StackingMlp& m : e.mlps_) {
-      if (m.inputs() != static_cast<int>(e.members_.specs().size())) {
+      if (m.inputs() != inputs) {
         throw InputError(name, part + ".inputs", std::to_string(m.inputs()),
-                         "the MLP takes another number of member scores than the file has members (" +
-                             std::to_string(e.members_.specs().size()) + ")");
+                         fmt::format("the MLP takes another number of inputs than the file's {} members{} give ({})",
+                                     e.members_.specs().size(), e.size_inputs_ ? " and the candidate's size" : "", inputs));
       }
     }
   } catch (const InputError&) {

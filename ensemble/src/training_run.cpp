@@ -32,6 +32,7 @@ std::vector<std::string> split_csv(const std::string& line) {
   std::stringstream ss(line);
   std::string cell;
   while (std::getline(ss, cell, ',')) out.push_back(cell);
+  if (!line.empty() && line.back() == ',') out.emplace_back();  // a last cell left empty is a cell
   return out;
 }
 std::string key_of(const std::vector<std::string>& cells) {
@@ -187,9 +188,11 @@ LabelledImages read_split(const fs::path& dataset, const std::string& split) {
   if (header.size() < 6 || header[3] != "scene" || header[5] != "variant") {
     throw InputError(manifest.string(), "header", line, "no scene and variant columns: the folds cannot keep scene variants whole");
   }
-  int off_grasp_column = -1;
-  for (std::size_t i = 0; i < header.size(); ++i)
+  int off_grasp_column = -1, edge_column = -1;
+  for (std::size_t i = 0; i < header.size(); ++i) {
     if (header[i] == "off_grasp") off_grasp_column = static_cast<int>(i);
+    if (header[i] == "edge_distance_m") edge_column = static_cast<int>(i);
+  }
   std::map<std::string, int> group_ids;
   LabelledImages out;
   int row = 1;
@@ -217,8 +220,13 @@ LabelledImages read_split(const fs::path& dataset, const std::string& split) {
       g.extent_x_m = std::stod(f[14]);
       g.extent_y_m = std::stod(f[15]);
       g.extent_z_m = std::stod(f[16]);
+      if (edge_column >= 0) {
+        if (static_cast<int>(f.size()) <= edge_column) throw std::invalid_argument("too few columns");
+        g.edge_recorded = true;
+        if (!f[edge_column].empty()) g.edge_distance_m = std::stod(f[edge_column]);
+      }
     } catch (const std::exception&) {
-      throw InputError(manifest.string(), "row " + std::to_string(row), line, "bad extent_x_m/extent_y_m/extent_z_m");
+      throw InputError(manifest.string(), "row " + std::to_string(row), line, "bad extent_x_m/extent_y_m/extent_z_m/edge_distance_m");
     }
     out.geometry.push_back(g);
   }

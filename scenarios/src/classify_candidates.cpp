@@ -92,7 +92,10 @@ ensemble::HandleVeto handle_geometry_veto(const perception::DetectorParams& para
     perception::Candidate c;
     c.kind = g.specular ? perception::CandidateKind::kSpecular : perception::CandidateKind::kSolid;
     c.extent_m = Eigen::Vector3d(g.extent_x_m, g.extent_y_m, g.extent_z_m);
-    return !perception::implausible_handle_geometry(c, type, params).empty();
+    if (!perception::implausible_handle_geometry(c, type, params).empty()) return true;
+    // The door-context check, where the manifest records the edge distance (since session 10).
+    return params.require_door_edge && g.edge_recorded &&
+           !(std::isfinite(g.edge_distance_m) && g.edge_distance_m <= params.door_edge_max_distance_m);
   };
 }
 
@@ -118,7 +121,13 @@ std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsem
     const auto& c = detection.candidates[i];
     if (c.out_of_envelope.empty()) decisions[i].veto = !c.implausible.empty() ? c.implausible : "no shadow image";
   }
-  std::vector<ensemble::Decision> answered = images.empty() ? std::vector<ensemble::Decision>{} : model.classify(images);
+  cv::Mat sizes(static_cast<int>(classified.size()), ensemble::kSizeInputs, CV_32F);
+  for (std::size_t k = 0; k < classified.size(); ++k) {
+    const auto& c = detection.candidates[classified[k]];
+    ensemble::size_inputs_row(c.kind == perception::CandidateKind::kSpecular, c.extent_m.x(), c.extent_m.y(), c.extent_m.z(),
+                              sizes.ptr<float>(static_cast<int>(k)));
+  }
+  std::vector<ensemble::Decision> answered = images.empty() ? std::vector<ensemble::Decision>{} : model.classify(images, sizes);
   for (std::size_t k = 0; k < classified.size(); ++k) decisions[classified[k]] = std::move(answered[k]);
   apply_handle_geometry(detection, params, decisions);
   apply_door_edge(detection, params, decisions);

@@ -92,7 +92,7 @@ std::string record_fingerprint(const std::string& file, std::vector<std::string>
 
 const char* kManifestHeader =
     "image,split,label,scene,family,variant,view,candidate,kind,distance_m,lateral_m,yaw_deg,sensor_seed,"
-    "nearest_handle_m,extent_x_m,extent_y_m,extent_z_m,off_grasp,hit";
+    "nearest_handle_m,extent_x_m,extent_y_m,extent_z_m,off_grasp,hit,edge_distance_m";
 
 }  // namespace
 
@@ -348,10 +348,12 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
         const fs::path rel = fs::path(t.split) / label / name;
         write_image_atomically(out / rel, det.candidates[c].shadow_image);
         const Eigen::Vector3d& e = det.candidates[c].extent_m;
-        rows << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f},{},{}\n", rel.string(),
+        const double edge_m = det.candidates[c].edge_distance_m;
+        rows << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{}\n", rel.string(),
                             t.split, label, t.scene, t.family, t.variant, view_index, c,
                             perception::to_string(det.candidates[c].kind), d, l, yaw, req.sensor_seed, nearest, e.x(), e.y(),
-                            e.z(), off_grasp ? 1 : 0, match.candidates[c].hit);
+                            e.z(), off_grasp ? 1 : 0, match.candidates[c].hit,
+                            std::isfinite(edge_m) ? fmt::format("{:.4f}", edge_m) : std::string());
       }
       // The view's record, written last: its presence means the view is complete.
       write_text_atomically(view_record(out, view_index), rows.str());

@@ -15,16 +15,26 @@ namespace {
 
 using namespace doorsim;
 
-const std::vector<cv::Mat>& candidate_images() {
-  static const std::vector<cv::Mat> images = [] {
+struct Candidates {
+  std::vector<cv::Mat> images;
+  std::vector<cv::Mat> sizes;  ///< 1×kSizeInputs each, for an ensemble with size_inputs
+};
+
+const Candidates& candidate_images() {
+  static const Candidates images = [] {
     // The shadow images of the typical frame's candidates, all of them (a run classifies only
     // those of a handle's size; the cost per classified candidate is what this measures).
     const sim::Frame& f = bench::typical_frame();
     perception::DetectorParams params;
     params.images_for_unclassified = true;
-    std::vector<cv::Mat> out;
-    for (const auto& c : perception::HandleDetector(params).detect(*f.cloud_C, f.X_BC, f.intrinsics).candidates)
-      out.push_back(c.shadow_image);
+    Candidates out;
+    for (const auto& c : perception::HandleDetector(params).detect(*f.cloud_C, f.X_BC, f.intrinsics).candidates) {
+      out.images.push_back(c.shadow_image);
+      cv::Mat size(1, ensemble::kSizeInputs, CV_32F);
+      ensemble::size_inputs_row(c.kind == perception::CandidateKind::kSpecular, c.extent_m.x(), c.extent_m.y(), c.extent_m.z(),
+                                size.ptr<float>(0));
+      out.sizes.push_back(size);
+    }
     return out;
   }();
   return images;
@@ -37,15 +47,16 @@ void BM_ClassifyOneCandidate(benchmark::State& state) {
     return;
   }
   const ensemble::StackedEnsemble e = ensemble::StackedEnsemble::load(file);
-  const auto& images = candidate_images();
-  if (images.empty()) {
+  const auto& candidates = candidate_images();
+  if (candidates.images.empty()) {
     state.SkipWithError("the frame gave no candidate");
     return;
   }
   tbb::global_control one_core(tbb::global_control::max_allowed_parallelism, 1);
   std::size_t i = 0;
   for (auto _ : state) {
-    const auto d = e.classify({images[i++ % images.size()]});
+    const std::size_t k = i++ % candidates.images.size();
+    const auto d = e.classify({candidates.images[k]}, candidates.sizes[k]);
     benchmark::DoNotOptimize(d.data());
   }
   state.counters["members"] = static_cast<double>(e.members().specs().size());

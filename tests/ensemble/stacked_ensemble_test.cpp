@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "doorsim/core/input_error.h"
+#include "doorsim/ensemble/ensemble_protocol.h"
 #include "doorsim/ensemble/model_file.h"
 #include "doorsim/ensemble/stacked_ensemble.h"
 #include "synthetic_ensemble.h"
@@ -184,6 +185,82 @@ TEST(EnsembleFile, RoundTripClassifiesIdentically) {
   fs::remove(file);
 }
 
+// Where the images cannot tell the types apart (here: noise, alike for every type), the candidates'
+// sizes can: an ensemble with size_inputs separates them, one without cannot. The file keeps the
+// setting, and an ensemble with it refuses to classify without sizes.
+TEST(StackedEnsemble, SizeInputsSeparateWhatTheImagesCannot) {
+  const auto same_images = [](int n, std::uint64_t seed) {
+    LabelledSet s = testing::synthetic_images(n, seed);
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> jitter(0.8, 1.2);
+    s.sizes = cv::Mat(n, kSizeInputs, CV_32F);
+    for (int i = 0; i < n; ++i) {
+      cv::randu(s.images[i], cv::Scalar(0), cv::Scalar(256));  // cv::theRNG: the same on every run of the test
+      const int t = s.types[i];  // casing strips 30 cm tall; knobs 6 cm round; levers 14 cm wide
+      const double w = (t == 0 ? 0.02 : t == 1 ? 0.06 : 0.14) * jitter(rng), h = (t == 0 ? 0.30 : t == 1 ? 0.06 : 0.02) * jitter(rng);
+      size_inputs_row(false, w, h, 0.06 * jitter(rng), s.sizes.ptr<float>(i));
+    }
+    return s;
+  };
+  cv::theRNG().state = 2026;
+  const LabelledSet train = same_images(90, 1), stack = same_images(90, 2), test = same_images(60, 3);
+  std::vector<MemberSpec> specs;
+  for (int t = 0; t < 3; ++t) specs.push_back({t, FeatureKind::kCovariance, 0.85, *classifier_from_name("KNN-3")});
+  const MemberBank bank = MemberBank::train(specs, train, 7);
+  const cv::Mat scores = bank.scores(stack.images);
+  StackedEnsemble::Options o;
+  o.hidden_layers = 1;
+  o.folds = 3;
+  o.min_precision = 0.95;
+  const auto correct = [&](const StackedEnsemble& e) {
+    const auto d = e.classify(test.images, test.sizes);
+    int n = 0;
+    for (std::size_t i = 0; i < d.size(); ++i) n += d[i].type == test.types[i];
+    return n;
+  };
+  const StackedEnsemble without = StackedEnsemble::assemble(bank, stack, scores, o, "cafe");
+  o.size_inputs = true;
+  const StackedEnsemble with = StackedEnsemble::assemble(bank, stack, scores, o, "cafe");
+  EXPECT_FALSE(without.size_inputs());
+  EXPECT_TRUE(with.size_inputs());
+  EXPECT_LE(correct(without), 35);  // noise: about a third right
+  EXPECT_GE(correct(with), 57);
+  EXPECT_THROW(with.classify(test.images), std::invalid_argument);
+  const fs::path file = fs::temp_directory_path() / "doorsim_ensemble_sizes.yml.gz";
+  with.save(file);
+  const StackedEnsemble back = StackedEnsemble::load(file);
+  EXPECT_TRUE(back.size_inputs());
+  EXPECT_EQ(correct(back), correct(with));
+  fs::remove(file);
+  // Sizes are clamped to 50 cm, in tenths of a metre; a hole is +1.
+  float row[kSizeInputs];
+  size_inputs_row(true, 0.05, 2.0, 0.0, row);
+  EXPECT_FLOAT_EQ(row[0], 1.0f);
+  EXPECT_FLOAT_EQ(row[1], 0.5f);
+  EXPECT_FLOAT_EQ(row[2], 5.0f);
+  EXPECT_FLOAT_EQ(row[3], 0.0f);
+}
+
+// The evaluation says what holds each margin up: the wrong answers ranked highest, with the right
+// answers above each; vetoed answers are left out, as the margins leave them.
+TEST(StackedEnsemble, TheMarginReportListsTheWrongAnswersRankedHighest) {
+  const StackedEnsemble e = testing::synthetic_ensemble();
+  StackedEnsemble::MarginBasis basis;
+  basis.out_of_fold = (cv::Mat_<float>(5, 3) << -1, 1, -1,   // Type 1, margin 2, right
+                       0.5, 1, -1,                           // Type 1, margin 0.5, wrong (a Type 0)
+                       -1, 1.5, -1,                          // Type 1, margin 2.5, wrong, but vetoed
+                       -1, 1.5, -1.2,                        // Type 1, margin 2.5, right
+                       -1, -1, 1);                           // Type 2, margin 2, wrong (a Type 1)
+  LabelledSet stack;
+  stack.types = {1, 0, 0, 1, 1};
+  stack.vetoed = {{false, false, false}, {false, false, false}, {false, true, false}, {false, false, false}, {false, false, false}};
+  const std::string md = margin_basis_markdown(e, basis, stack, {"a.png", "b.png", "c.png", "d.png", "e.png"});
+  EXPECT_NE(md.find("| 3 | 0.500 | 2 | b.png | 0 |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("c.png"), std::string::npos) << md;  // vetoed
+  EXPECT_NE(md.find("| 1 | 2.000 | 0 | e.png | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("of 3 answers"), std::string::npos) << md;  // Type 1: the vetoed one left out
+}
+
 TEST(StackedEnsemble, TheMarginsAreChosenOnTheModelsThatClassify) {
   // Each stacking image's margin-defining outputs come from a fold MLP that did not train on it,
   // and that fold MLP is one of the shipped ones: the run-time output is the fold MLPs' average.
@@ -216,6 +293,42 @@ TEST(StackedEnsemble, TheMarginsAreChosenOnTheModelsThatClassify) {
   ASSERT_EQ(back.mlps().size(), 3u);
   for (int f = 0; f < 3; ++f) EXPECT_EQ(cv::norm(back.mlps()[f].outputs(scores), e.mlps()[f].outputs(scores), cv::NORM_INF), 0.0);
   fs::remove(file);
+}
+
+// nested_margins: the shipped fold MLPs are the same, only what the margins are chosen on
+// changes — each image's output averaged over the k − 1 inner MLPs that never saw it, which
+// is what an average of MLPs gives on an image none of them saw.
+TEST(StackedEnsemble, NestedMarginsAreChosenOnAveragesOfMlpsThatNeverSawTheImage) {
+  // Noisy member scores (score_problem), so that the MLPs do not all saturate alike.
+  const LabelledSet train = testing::synthetic_images(90, 1);
+  std::vector<MemberSpec> specs;
+  for (int m = 0; m < 6; ++m) specs.push_back({m / 2, FeatureKind::kCovariance, 0.85, *classifier_from_name("KNN-3")});
+  const MemberBank bank = MemberBank::train(specs, train, 7);
+  cv::Mat scores;
+  LabelledSet stack;
+  score_problem(120, 5, scores, stack.types);
+  for (int i = 0; i < scores.rows; ++i) stack.groups.push_back(i / 3);
+  StackedEnsemble::Options o;
+  o.hidden_layers = 1;
+  o.folds = 4;
+  o.min_precision = 0.95;
+  StackedEnsemble::MarginBasis single, nested;
+  const StackedEnsemble plain = StackedEnsemble::assemble(bank, stack, scores, o, "cafe", &single);
+  o.nested_margins = true;
+  const StackedEnsemble e = StackedEnsemble::assemble(bank, stack, scores, o, "cafe", &nested);
+  ASSERT_EQ(e.mlps().size(), 4u);
+  EXPECT_EQ(cv::norm(e.outputs(scores), plain.outputs(scores), cv::NORM_INF), 0.0);  // the same shipped model
+  EXPECT_EQ(nested.folds, single.folds);
+  EXPECT_GT(cv::norm(nested.out_of_fold, single.out_of_fold, cv::NORM_INF), 0.0);  // other outputs …
+  EXPECT_EQ(e.margins(), choose_reject_margins(nested.out_of_fold, stack.types, 0.95));  // … the margins' basis
+  // Each image's nested output is an average of three MLPs, none of them a shipped one: not
+  // what the MLP of its fold answers.
+  int differ = 0;
+  for (int i = 0; i < scores.rows; ++i) {
+    const cv::Mat own = e.mlps()[nested.folds[i]].outputs(scores.row(i));
+    differ += cv::norm(own, nested.out_of_fold.row(i), cv::NORM_INF) > 1e-6;
+  }
+  EXPECT_EQ(differ, scores.rows);
 }
 
 TEST(EnsembleFile, VerifiesTheDatasetItWasBuiltFrom) {

@@ -179,6 +179,40 @@ TEST(HandleGeometryVeto, TheSameCheckOnADatasetsRecordedGeometry) {
   std::filesystem::remove_all(dir);
 }
 
+// Since session 10 the manifest records each candidate's door-edge distance: the margins are
+// chosen with the door-context check too, as the pipeline runs. A knob's size with no edge in
+// reach, or one 55 cm away, is vetoed; 6 cm away it is not; a manifest without the column (or
+// with the check off) vetoes by size alone.
+TEST(HandleGeometryVeto, TheDoorContextCheckOnARecordedEdgeDistance) {
+  const auto dir = std::filesystem::temp_directory_path() / "doorsim_manifest_edge";
+  std::filesystem::create_directories(dir);
+  const std::string header =
+      "image,split,label,scene,family,variant,view,candidate,kind,distance_m,lateral_m,yaw_deg,sensor_seed,"
+      "nearest_handle_m,extent_x_m,extent_y_m,extent_z_m,off_grasp,hit,edge_distance_m\n";
+  std::ofstream(dir / "manifest.csv") << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600\n"
+                                      << "b.png,val,type0,s,f,0,0,1,solid,1.0,0,0,1,0.40,0.0560,0.0550,0.0700,0,towel_bar,\n"
+                                      << "c.png,val,type0,s,f,0,0,2,solid,1.0,0,0,1,0.40,0.0560,0.0550,0.0700,0,towel_bar,0.5500\n";
+  const ensemble::LabelledImages val = ensemble::read_split(dir, "val");
+  ASSERT_EQ(val.geometry.size(), 3u);
+  EXPECT_TRUE(val.geometry[0].edge_recorded);
+  EXPECT_DOUBLE_EQ(val.geometry[0].edge_distance_m, 0.06);
+  EXPECT_TRUE(std::isnan(val.geometry[1].edge_distance_m));
+  perception::DetectorParams params;
+  const ensemble::HandleVeto veto = scenarios::handle_geometry_veto(params);
+  EXPECT_FALSE(veto(val.geometry[0], 1));
+  EXPECT_TRUE(veto(val.geometry[1], 1));
+  EXPECT_TRUE(veto(val.geometry[2], 1));
+  params.require_door_edge = false;
+  EXPECT_FALSE(scenarios::handle_geometry_veto(params)(val.geometry[1], 1));
+  ensemble::CandidateGeometry old = val.geometry[1];
+  old.edge_recorded = false;  // as read from a manifest without the column
+  EXPECT_FALSE(veto(old, 1));
+  // A bad edge distance names the row.
+  std::ofstream(dir / "manifest.csv") << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,near\n";
+  EXPECT_THROW(ensemble::read_split(dir, "val"), InputError);
+  std::filesystem::remove_all(dir);
+}
+
 // A candidate of no handle's size (the detector marks it and makes no images) is answered Type 0
 // with the reason and never reaches the ensemble; the others are classified as before.
 TEST(ClassifyCandidates, CandidatesOfNoHandlesSizeAreAnsweredType0Unclassified) {

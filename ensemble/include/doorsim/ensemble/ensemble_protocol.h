@@ -33,6 +33,8 @@ struct EnsembleConfig {
   int folds = 10;
   double min_precision = 0.995;
   std::uint64_t seed = 1;
+  bool size_inputs = false;  ///< the stacking MLPs also take the candidates' sizes (size_inputs_row)
+  bool nested_margins = false;  ///< StackedEnsemble::Options::nested_margins
   std::string note;  ///< where the choice came from
 };
 EnsembleConfig load_ensemble_config(const std::filesystem::path& file);
@@ -42,6 +44,7 @@ std::string ensemble_config_yaml(const EnsembleConfig& config);
 struct DatasetSplits {
   LabelledSet train, stack, test;
   std::vector<std::string> test_files;
+  std::vector<std::string> stack_files;  ///< the ensemble-training split's images, as in the manifest
   std::string manifest_hash;
   std::filesystem::path manifest;  ///< DIR/manifest.csv
 };
@@ -67,6 +70,12 @@ struct EnsembleEvaluation {
 };
 EnsembleEvaluation evaluate_ensemble(const StackedEnsemble& ensemble, const cv::Mat& test_scores,
                                      const LabelledSet& test, const std::string& name);
+
+/// Markdown: per handle type, what held its margin where it is — the `shown` highest-margin wrong
+/// answers on the ensemble-training split's out-of-fold outputs (not vetoed), with the number of
+/// right answers above each. `files` names the images (may be empty: their indices).
+std::string margin_basis_markdown(const StackedEnsemble& ensemble, const StackedEnsemble::MarginBasis& basis,
+                                  const LabelledSet& stack, const std::vector<std::string>& files, int shown = 8);
 
 /// Trains the configured members on `train`, the MLPs and margins on `stack`, evaluates on `test`.
 /// A `stack` split with fewer scene variants than the configuration's folds is an InputError.

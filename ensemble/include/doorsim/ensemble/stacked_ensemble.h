@@ -43,7 +43,16 @@ struct LabelledSet {
   std::vector<int> groups;
   /// Per image: a candidate on a handle but off its grasp point (labelled Type 0). Empty: none.
   std::vector<bool> off_grasp;
+  /// N×kSizeInputs CV_32F: each candidate's measured size (size_inputs_row). Empty: not recorded.
+  cv::Mat sizes;
 };
+
+/// The candidate's measured size as extra inputs of the stacking MLP (an ensemble built with
+/// `size_inputs`): its kind (+1 a hole, specular; −1 solid) and its extents along the door plane
+/// (width, height) and off it (depth), in tenths of a metre, at most 5 (50 cm). The images alone
+/// do not say how large a thing is; a towel bar's shadow image looks like a pull bar's.
+constexpr int kSizeInputs = 4;
+void size_inputs_row(bool specular, double width_m, double height_m, double depth_m, float* row);
 
 /// Trained binary members with their shared reductions.
 class MemberBank {
@@ -104,6 +113,13 @@ std::vector<Decision> decide(const cv::Mat& outputs, const std::array<float, 3>&
 class StackedEnsemble {
  public:
   struct Options {
+    bool size_inputs = false;  ///< the MLPs also take the candidates' sizes (LabelledSet::sizes)
+    /// Margins chosen on what the shipped model does, an average of fold MLPs: each image's
+    /// output is the average of k − 1 MLPs none of which saw it (each trained on the folds other
+    /// than the image's and one more), not the output of one fold MLP. One MLP's outputs spread
+    /// wider than an average's, so margins chosen on them ask more of the average than the
+    /// precision needs. Costs k(k − 1) more MLP fits.
+    bool nested_margins = false;
     int hidden_layers = 4;
     int folds = 10;               ///< the MLPs: one per fold of `stack`, by scene variant
     double min_precision = 0.995;
@@ -112,7 +128,7 @@ class StackedEnsemble {
   /// What the margins were chosen on (for tests and reports): each stacking image's outputs from
   /// the fold MLP that did not train on it, and the fold of each image.
   struct MarginBasis {
-    cv::Mat out_of_fold;     ///< N×3
+    cv::Mat out_of_fold;     ///< N×3 (nested_margins: the average of the k − 1 inner MLPs)
     std::vector<int> folds;  ///< per image, 0 … k−1: mlps()[folds[i]] scored it
   };
   /// Cross-fits the stacking MLP on the members' scores of `stack` (images the members never
@@ -127,10 +143,14 @@ class StackedEnsemble {
                                   const Options& options, const std::string& manifest_hash,
                                   MarginBasis* basis = nullptr);
 
-  std::vector<Decision> classify(const std::vector<cv::Mat>& images) const;
-  std::vector<Decision> classify_scores(const cv::Mat& member_scores) const;
+  /// `sizes`: N×kSizeInputs (size_inputs_row), needed when size_inputs(); an ensemble without
+  /// ignores it. Missing when needed: std::invalid_argument.
+  std::vector<Decision> classify(const std::vector<cv::Mat>& images, const cv::Mat& sizes = {}) const;
+  std::vector<Decision> classify_scores(const cv::Mat& member_scores, const cv::Mat& sizes = {}) const;
   /// N×3: the mean of the fold MLPs' outputs (what classify_scores decides on).
-  cv::Mat outputs(const cv::Mat& member_scores) const;
+  cv::Mat outputs(const cv::Mat& member_scores, const cv::Mat& sizes = {}) const;
+  /// Whether the MLPs take the candidates' sizes besides the member scores.
+  bool size_inputs() const { return size_inputs_; }
 
   void save(const std::filesystem::path& file) const;
   /// Any problem (missing, truncated, corrupted, newer format, another feature configuration,
@@ -159,6 +179,8 @@ class StackedEnsemble {
   double min_precision_ = 0.995;
   std::string manifest_hash_;
   std::uint64_t seed_ = 1;
+  bool size_inputs_ = false;
+  cv::Mat stacking_inputs(const cv::Mat& member_scores, const cv::Mat& sizes) const;
 };
 
 }  // namespace doorsim::ensemble

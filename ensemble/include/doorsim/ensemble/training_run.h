@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,11 @@ Grid load_grid(const std::string& name_or_file);
 struct CandidateGeometry {
   bool specular = false;                               ///< a hole, not a solid cluster
   double extent_x_m = 0, extent_y_m = 0, extent_z_m = 0;  ///< width, height, depth off the door
+  /// Along the door from the grasp point to the door edge the side estimator found (NaN: none
+  /// within its reach). Recorded since session 10: manifests without the column leave
+  /// edge_recorded false, and the door-context check is not applied to them.
+  double edge_distance_m = std::numeric_limits<double>::quiet_NaN();
+  bool edge_recorded = false;
 };
 
 struct LabelledImages {

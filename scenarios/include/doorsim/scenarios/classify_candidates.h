@@ -39,8 +39,10 @@ void apply_one_handle_per_door(const perception::Detection& detection, const per
 /// whatever its answer (Decision::out_of_envelope carries the reason).
 void apply_operating_envelope(const perception::Detection& detection, std::vector<ensemble::Decision>& decisions);
 
-/// The same check on a dataset candidate's recorded geometry (manifest extents), for choosing the
-/// ensemble's safety margins and evaluating its operating point as the pipeline runs.
+/// The same checks on a dataset candidate's recorded geometry, for choosing the ensemble's safety
+/// margins and evaluating its operating point as the pipeline runs: the handle-geometry check on
+/// the manifest's extents, and the door-context check (a door edge within
+/// door_edge_max_distance_m) where the manifest records the edge distance (since session 10).
 ensemble::HandleVeto handle_geometry_veto(const perception::DetectorParams& params);
 
 }  // namespace doorsim::scenarios

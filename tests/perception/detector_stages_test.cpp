@@ -145,7 +145,7 @@ TEST(SpecularHandles, HolesTouchingTheBorderOrTooThinAreNot) {
 
 // A chrome knob's hole beside an ajar door's edge runs into the gap past the edge: one region
 // without returns that touches the image border. The wide part (the gap) is taken away and the
-// knob's part found as a hole of its own; with the split off, nothing is found.
+// knob's part found as a hole of its own; with the split off (the default), nothing is found.
 TEST(SpecularHandles, AHoleJoinedToAWideRegionIsSplitOff) {
   SyntheticScene s;
   s.holes.push_back({{-1, 0.30, 0.90}, {2, 2.0, 1.05}});   // the gap: 15 cm tall, off the image
@@ -153,7 +153,8 @@ TEST(SpecularHandles, AHoleJoinedToAWideRegionIsSplitOff) {
   const auto cloud = s.cloud();
   const auto band = height_band(cloud, s.X_BC, 0.7, 1.1);
   const auto voxels = voxel_downsample(*band.points_B, 0.01);
-  const DetectorParams p;
+  DetectorParams p;
+  p.hole_split_width_m = 0.08;
   const DoorPlane plane = find_door_plane(*voxels, s.X_BC.translation(), p);
   cv::Mat labels;
   const ImageView view{&cloud, s.k, s.X_BC};
@@ -162,9 +163,7 @@ TEST(SpecularHandles, AHoleJoinedToAWideRegionIsSplitOff) {
   EXPECT_NEAR(holes[0].p_BG_centroid.z(), 1.0, 0.01);
   EXPECT_NEAR(holes[0].p_BG_centroid.y(), 0.26 * 0.94, 0.015);  // on the knob, not in the gap
   EXPECT_LT(holes[0].extent_m.x(), 0.10);
-  DetectorParams no_split = p;
-  no_split.hole_split_width_m = 0;
-  EXPECT_TRUE(find_specular_handles(view, {plane}, no_split, labels).empty());
+  EXPECT_TRUE(find_specular_handles(view, {plane}, DetectorParams{}, labels).empty());
   // A sliver along the gap's edge is no hole: the knob 8 mm thick finds nothing.
   SyntheticScene thin = s;
   thin.holes[1] = {{-1, 0.22, 0.996}, {2, 0.305, 1.004}};

@@ -41,8 +41,8 @@ struct DetectorParams {
   /// A region without returns that is no hole (it touches the image border, its ring is not door,
   /// it is too large) may be a handle's hole joined to a wide one: the gap past an ajar door's
   /// edge, a glass panel. The part of it a square this wide fits into is taken away and the rest
-  /// tried as holes (0: off).
-  double hole_split_width_m = 0.08;
+  /// tried as holes (0: off, the default; 0.08 measured on dev in session 10, docs/ENSEMBLE.md).
+  double hole_split_width_m = 0.0;
   double hole_split_min_width_m = 0.012;  ///< … in pieces at least this thick (no slivers)
   double grasp_offset_m = 0.06;           ///< grasp plane in front of the door (thesis: 6 cm)
   /// A hole's grasp point moves along the door, away from the camera, by this times the grasp

@@ -6,6 +6,7 @@
 #include "doorsim/core/input_error.h"
 #include "doorsim/ensemble/training_run.h"
 
+#include "doorsim/scenarios/candidate_sizes.h"
 #include "doorsim/scenarios/classify_candidates.h"
 #include "doorsim/scenarios/miss_cause.h"
 #include "hand_made_decision.h"
@@ -210,6 +211,39 @@ TEST(HandleGeometryVeto, TheDoorContextCheckOnARecordedEdgeDistance) {
   // A bad edge distance names the row.
   std::ofstream(dir / "manifest.csv") << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,near\n";
   EXPECT_THROW(ensemble::read_split(dir, "val"), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+// `doorsim classify` with an ensemble that takes the candidates' sizes finds each image's size
+// where doorsim wrote the image: the candidates.json of a detect folder, a dataset's manifest.
+TEST(CandidateSizes, FoundBesideTheImageOrInItsDatasetManifest) {
+  const auto dir = std::filesystem::temp_directory_path() / "doorsim_candidate_sizes";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "detect");
+  std::filesystem::create_directories(dir / "data" / "val" / "type1");
+  std::ofstream(dir / "detect" / "candidates.json")
+      << R"({"candidates": [{"kind": "specular", "extent_m": [0.06, 0.12, 0.0], "shadow_image": "shadow_00.png"},
+                            {"kind": "solid", "extent_m": [0.14, 0.02, 0.07], "shadow_image": "shadow_01.png"}]})";
+  std::ofstream(dir / "data" / "manifest.csv")
+      << "image,split,label,scene,family,variant,view,candidate,kind,distance_m,lateral_m,yaw_deg,sensor_seed,"
+         "nearest_handle_m,extent_x_m,extent_y_m,extent_z_m,off_grasp,hit,edge_distance_m\n"
+      << "val/type1/k.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600\n";
+  const cv::Mat sizes = scenarios::candidate_sizes(
+      {(dir / "detect" / "shadow_01.png").string(), (dir / "data" / "val" / "type1" / "k.png").string(),
+       (dir / "detect" / "shadow_00.png").string()});
+  ASSERT_EQ(sizes.rows, 3);
+  EXPECT_FLOAT_EQ(sizes.at<float>(0, 0), -1.0f);  // solid
+  EXPECT_FLOAT_EQ(sizes.at<float>(0, 1), 1.4f);   // 14 cm wide, in tenths of a metre
+  EXPECT_FLOAT_EQ(sizes.at<float>(1, 3), 0.7f);   // the manifest's 7 cm deep knob
+  EXPECT_FLOAT_EQ(sizes.at<float>(2, 0), 1.0f);   // a hole
+  EXPECT_FLOAT_EQ(sizes.at<float>(2, 2), 1.2f);
+  // An image doorsim did not write: an input error naming it.
+  try {
+    scenarios::candidate_sizes({(dir / "elsewhere.png").string()});
+    FAIL() << "found a size for an image with none";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("elsewhere.png"), std::string::npos) << e.what();
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -4,10 +4,10 @@
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 
-#include "candidate_sizes.h"
 #include "commands.h"
 #include "default_ensemble.h"
 #include "doorsim/core/input_error.h"
+#include "doorsim/scenarios/candidate_sizes.h"
 
 namespace doorsim::tools {
 
@@ -29,7 +29,7 @@ void add_classify_command(CLI::App& app, Runner& run) {
         if (m.empty()) throw InputError(f, "", "", "not a readable image");
         mats.push_back(m);
       }
-      const auto decisions = e.classify(mats, e.size_inputs() ? candidate_sizes(*images) : cv::Mat());
+      const auto decisions = e.classify(mats, e.size_inputs() ? scenarios::candidate_sizes(*images) : cv::Mat());
       std::cout << fmt::format("{} image(s); margins for acceptance: Type 1 {:.3f}, Type 2 {:.3f}\n", mats.size(),
                                e.margins()[1], e.margins()[2]);
       for (std::size_t i = 0; i < decisions.size(); ++i) {

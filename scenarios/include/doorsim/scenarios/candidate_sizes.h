@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-namespace doorsim::tools {
+namespace doorsim::scenarios {
 
 /// N×kSizeInputs CV_32F, one row per image (ensemble::size_inputs_row). An image found in
 /// neither place is an InputError naming it.
 cv::Mat candidate_sizes(const std::vector<std::string>& images);
 
-}  // namespace doorsim::tools
+}  // namespace doorsim::scenarios

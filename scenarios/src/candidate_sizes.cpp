@@ -1,4 +1,4 @@
-#include "candidate_sizes.h"
+#include "doorsim/scenarios/candidate_sizes.h"
 
 #include <filesystem>
 #include <fstream>
@@ -10,7 +10,7 @@
 #include "doorsim/ensemble/stacked_ensemble.h"
 #include "doorsim/ensemble/training_run.h"
 
-namespace doorsim::tools {
+namespace doorsim::scenarios {
 namespace fs = std::filesystem;
 namespace {
 
@@ -80,4 +80,4 @@ cv::Mat candidate_sizes(const std::vector<std::string>& images) {
   return sizes;
 }
 
-}  // namespace doorsim::tools
+}  // namespace doorsim::scenarios

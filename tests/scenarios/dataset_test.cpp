@@ -52,14 +52,20 @@ TEST(Dataset, LayoutLabelsDeterminismAndResume) {
   std::string line;
   std::getline(manifest, line);
   EXPECT_EQ(line.substr(0, 12), "image,split,");
-  EXPECT_EQ(line.substr(line.rfind(',') + 1), "hit");
+  EXPECT_EQ(line.substr(line.rfind(',') + 1), "edge_distance_m");
   int rows = 0, handles = 0;
   while (std::getline(manifest, line)) {
     ++rows;
     std::vector<std::string> cell;
     std::stringstream ss(line);
     for (std::string x; std::getline(ss, x, ',');) cell.push_back(x);
-    ASSERT_EQ(cell.size(), 19u) << line;
+    if (!line.empty() && line.back() == ',') cell.emplace_back();  // no door edge in reach
+    ASSERT_EQ(cell.size(), 20u) << line;
+    // The door-edge distance: empty (none within side_max_edge_distance_m) or 0 … 0.40 m.
+    if (!cell[19].empty()) {
+      EXPECT_GE(std::stod(cell[19]), 0.0) << line;
+      EXPECT_LE(std::stod(cell[19]), 0.4 + 1e-9) << line;
+    }
     // Off-grasp candidates (on a handle, grasp point over 5 cm off): only in the test split, as Type 0.
     ASSERT_TRUE(cell[17] == "0" || cell[17] == "1") << line;
     if (cell[17] == "1") {

@@ -1,5 +1,6 @@
 #include "storage_text.h"
 
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 #include <zlib.h>
 
@@ -60,6 +61,16 @@ std::string read_storage_text(const std::filesystem::path& file, const std::stri
   int error = Z_OK;
   gzerror(in.get(), &error);
   if (error != Z_OK && error != Z_BUF_ERROR) throw InputError(name, "", "", "corrupted or truncated " + what + " file");
+  // OpenCV writes these files as ASCII (matrices in base64). OpenCV 4.6's YAML parser loops
+  // forever on some bytes above 0x7F (the fuzzer's `finding-opencv-yaml-high-bytes-hang.yml`): refuse any byte
+  // that is neither printable ASCII nor a line or tab break before it sees the text.
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if ((c < 0x20 && c != '\n' && c != '\r' && c != '\t') || c > 0x7E) {
+      throw InputError(name, fmt::format("byte {}", i), fmt::format("0x{:02X}", c),
+                       "corrupted " + what + " file: not the ASCII text doorsim writes");
+    }
+  }
   try {
     check_matrices(YAML::Load(text), name, what, text.size());
   } catch (const YAML::Exception& e) {

@@ -5,6 +5,9 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <vector>
+#include <cstring>
+#include <cctype>
 #include <cstdint>
 #include <memory>
 
@@ -40,6 +43,22 @@ void check_matrices(const YAML::Node& node, const std::string& name, const std::
     for (const auto& kv : node) check_matrices(kv.second, name, what, chars);
   } else if (node.IsSequence()) {
     for (const auto& item : node) check_matrices(item, name, what, chars);
+  } else if (node.IsScalar() && node.Tag().size() >= 6 && node.Tag().compare(node.Tag().size() - 6, 6, "binary") == 0) {
+    // OpenCV's base64 block starts with a 24-byte header naming the element type ("1f", "d", …,
+    // padded with spaces). A header naming none makes OpenCV 4.6 loop forever on the block (the
+    // fuzzer's finding-opencv-base64-header-hang.yml): check it before OpenCV reads it.
+    std::string b64;
+    for (const char c : node.Scalar())
+      if (!std::isspace(static_cast<unsigned char>(c))) b64 += c;
+    const std::vector<unsigned char> head = YAML::DecodeBase64(b64.substr(0, 32));
+    bool ok = head.size() >= 24 && head[0] != ' ';
+    bool padding = false;
+    for (std::size_t i = 0; ok && i < 24; ++i) {
+      const unsigned char c = head[i];
+      if (c == ' ') padding = true;
+      else ok = !padding && (std::isdigit(c) || std::strchr("ucwsifdhr", c) != nullptr) && c != 0;
+    }
+    if (!ok) throw InputError(name, "!!binary", b64.substr(0, 32), "corrupted " + what + " file: a binary block's header names no element type");
   }
 }
 

@@ -19,6 +19,11 @@ void door_context_veto(ensemble::Decision& d, std::string why) {
   d.veto = std::move(why);
 }
 
+// The door-context check's test: a door edge found within door_edge_max_distance_m (NaN: none).
+bool door_edge_near(double edge_m, const perception::DetectorParams& params) {
+  return std::isfinite(edge_m) && edge_m <= params.door_edge_max_distance_m;
+}
+
 }  // namespace
 
 void apply_handle_geometry(const perception::Detection& detection, const perception::DetectorParams& params,
@@ -39,7 +44,7 @@ void apply_door_edge(const perception::Detection& detection, const perception::D
   for (std::size_t i = 0; i < decisions.size() && i < detection.candidates.size(); ++i) {
     ensemble::Decision& d = decisions[i];
     const double edge_m = detection.candidates[i].edge_distance_m;
-    if (!d.is_handle() || (std::isfinite(edge_m) && edge_m <= params.door_edge_max_distance_m)) continue;
+    if (!d.is_handle() || door_edge_near(edge_m, params)) continue;
     door_context_veto(d, std::isfinite(edge_m) ? fmt::format("the door edge {:.0f} cm away > door_edge_max_distance_m {:.0f} cm",
                                                              edge_m * 100.0, params.door_edge_max_distance_m * 100.0)
                                                : fmt::format("no door edge within {:.0f} cm (side_max_edge_distance_m)",
@@ -94,8 +99,7 @@ ensemble::HandleVeto handle_geometry_veto(const perception::DetectorParams& para
     c.extent_m = Eigen::Vector3d(g.extent_x_m, g.extent_y_m, g.extent_z_m);
     if (!perception::implausible_handle_geometry(c, type, params).empty()) return true;
     // The door-context check, where the manifest records the edge distance (since session 10).
-    return params.require_door_edge && g.edge_recorded &&
-           !(std::isfinite(g.edge_distance_m) && g.edge_distance_m <= params.door_edge_max_distance_m);
+    return params.require_door_edge && g.edge_recorded && !door_edge_near(g.edge_distance_m, params);
   };
 }
 
@@ -121,8 +125,9 @@ std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsem
     const auto& c = detection.candidates[i];
     if (c.out_of_envelope.empty()) decisions[i].veto = !c.implausible.empty() ? c.implausible : "no shadow image";
   }
-  cv::Mat sizes(static_cast<int>(classified.size()), ensemble::kSizeInputs, CV_32F);
-  for (std::size_t k = 0; k < classified.size(); ++k) {
+  cv::Mat sizes;  // only for an ensemble that takes them
+  if (model.size_inputs()) sizes.create(static_cast<int>(classified.size()), ensemble::kSizeInputs, CV_32F);
+  for (std::size_t k = 0; k < static_cast<std::size_t>(sizes.rows); ++k) {
     const auto& c = detection.candidates[classified[k]];
     ensemble::size_inputs_row(c.kind == perception::CandidateKind::kSpecular, c.extent_m.x(), c.extent_m.y(), c.extent_m.z(),
                               sizes.ptr<float>(static_cast<int>(k)));

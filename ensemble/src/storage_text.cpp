@@ -44,20 +44,32 @@ void check_matrices(const YAML::Node& node, const std::string& name, const std::
   } else if (node.IsSequence()) {
     for (const auto& item : node) check_matrices(item, name, what, chars);
   } else if (node.IsScalar() && node.Tag().size() >= 6 && node.Tag().compare(node.Tag().size() - 6, 6, "binary") == 0) {
-    // OpenCV's base64 block starts with a 24-byte header naming the element type ("1f", "d", …,
-    // padded with spaces). A header naming none makes OpenCV 4.6 loop forever on the block (the
-    // fuzzer's finding-opencv-base64-header-hang.yml): check it before OpenCV reads it.
+    // OpenCV's base64 block starts with a 24-byte header naming the element types ("1f", "d",
+    // "2i3f", …: counts and type letters, padded with spaces). A header naming none ("26", or
+    // nothing) makes OpenCV 4.6 loop forever on the block (the fuzzer's
+    // finding-opencv-base64-header-hang.yml and finding-opencv-base64-count-only-hang.yml):
+    // check its grammar, every count followed by a type letter, before OpenCV reads it.
     std::string b64;
     for (const char c : node.Scalar())
       if (!std::isspace(static_cast<unsigned char>(c))) b64 += c;
     const std::vector<unsigned char> head = YAML::DecodeBase64(b64.substr(0, 32));
-    bool ok = head.size() >= 24 && head[0] != ' ';
-    bool padding = false;
-    for (std::size_t i = 0; ok && i < 24; ++i) {
+    bool ok = head.size() >= 24;
+    std::size_t end = 0;  // the header's format, before its padding
+    while (ok && end < 24 && head[end] != ' ') ++end;
+    for (std::size_t i = end; ok && i < 24; ++i) ok = head[i] == ' ';
+    bool in_count = false, any_type = false;
+    for (std::size_t i = 0; ok && i < end; ++i) {
       const unsigned char c = head[i];
-      if (c == ' ') padding = true;
-      else ok = !padding && (std::isdigit(c) || std::strchr("ucwsifdhr", c) != nullptr) && c != 0;
+      if (std::isdigit(c)) {
+        ok = in_count || c != '0';
+        in_count = true;
+      } else {
+        ok = c != 0 && std::strchr("ucwsifdh", c) != nullptr;
+        in_count = false;
+        any_type = true;
+      }
     }
+    ok = ok && any_type && !in_count;
     if (!ok) throw InputError(name, "!!binary", b64.substr(0, 32), "corrupted " + what + " file: a binary block's header names no element type");
   }
 }
@@ -91,7 +103,11 @@ std::string read_storage_text(const std::filesystem::path& file, const std::stri
     }
   }
   try {
-    check_matrices(YAML::Load(text), name, what, text.size());
+    const YAML::Node root = YAML::Load(text);
+    // doorsim writes a map of keys. OpenCV 4.6's parser loops forever on some texts yaml-cpp reads
+    // as one indented multi-line scalar (the fuzzer's finding-opencv-top-level-scalar-hang.yml).
+    if (!root.IsMap()) throw InputError(name, "", "", "corrupted " + what + " file: not a map of keys");
+    check_matrices(root, name, what, text.size());
   } catch (const YAML::Exception& e) {
     throw InputError(name, "", "", "corrupted " + what + " file: not YAML (line " + std::to_string(e.mark.line + 1) + ": " + e.msg + ")");
   }

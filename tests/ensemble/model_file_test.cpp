@@ -105,5 +105,19 @@ TEST(ModelFile, BadFilesAreRejectedWithTheirReason) {
   }
 }
 
+// Inputs tests/fuzz found in model files (OpenCV's YAML reader hangs on them): input errors
+// before OpenCV sees them.
+TEST(ModelFile, DamagedFilesFromTheFuzzerAreInputErrors) {
+  const fs::path corpus = fs::path(DOORSIM_TEST_DATA_DIR) / ".." / "fuzz" / "corpus" / "model_file";
+  int findings = 0;
+  for (const auto& entry : fs::directory_iterator(corpus)) {
+    if (entry.path().filename().string().rfind("finding-", 0) != 0) continue;
+    ++findings;
+    EXPECT_NE(error_of(entry.path()), "") << entry.path();
+  }
+  EXPECT_GE(findings, 2);
+  EXPECT_NE(error_of(corpus / "finding-opencv-top-level-scalar-hang.yml").find("not a map"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace doorsim::ensemble

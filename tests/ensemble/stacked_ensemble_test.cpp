@@ -398,8 +398,8 @@ TEST(EnsembleFile, BadFilesAreRejectedWithTheirReason) {
   fs::remove(plain);
 }
 
-// Inputs tests/fuzz found: OpenCV's YAML reader hangs on one, and allocates gigabytes for a
-// matrix whose size is damaged in the other; both are input errors before OpenCV sees them.
+// Inputs tests/fuzz found: OpenCV's YAML reader hangs on some, and allocates gigabytes for a
+// matrix whose size is damaged in another; all are input errors before OpenCV sees them.
 TEST(StackedEnsemble, DamagedFilesFromTheFuzzerAreInputErrors) {
   const fs::path corpus = fs::path(DOORSIM_TEST_DATA_DIR) / ".." / "fuzz" / "corpus" / "ensemble_file";
   const auto message = [](const fs::path& p) {
@@ -410,7 +410,18 @@ TEST(StackedEnsemble, DamagedFilesFromTheFuzzerAreInputErrors) {
     }
     return std::string();
   };
-  EXPECT_NE(message(corpus / "finding-opencv-yaml-parser-hangs.yml"), "") << message(corpus / "finding-opencv-yaml-parser-hangs.yml");
+  // Every finding kept in the corpus (OpenCV hangs among them) is an input error.
+  int findings = 0;
+  for (const auto& entry : fs::directory_iterator(corpus)) {
+    if (entry.path().filename().string().rfind("finding-", 0) != 0) continue;
+    ++findings;
+    EXPECT_NE(message(entry.path()), "") << entry.path();
+  }
+  EXPECT_GE(findings, 8);
+  EXPECT_NE(message(corpus / "finding-opencv-base64-count-only-hang.yml").find("names no element type"), std::string::npos)
+      << message(corpus / "finding-opencv-base64-count-only-hang.yml");
+  EXPECT_NE(message(corpus / "finding-opencv-top-level-scalar-hang.yml").find("not a map"), std::string::npos)
+      << message(corpus / "finding-opencv-top-level-scalar-hang.yml");
   EXPECT_NE(message(corpus / "finding-matrix-claims-gigabytes.yml").find("cols"), std::string::npos) << message(corpus / "finding-matrix-claims-gigabytes.yml");
   EXPECT_NE(message(corpus / "finding-seed-1e300.yml").find("seed"), std::string::npos);
   EXPECT_EQ(message(corpus / "synthetic.yml"), "");

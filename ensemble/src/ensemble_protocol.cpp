@@ -47,7 +47,7 @@ std::optional<MemberSpec> member_from_id(const std::string& id) {
 
 EnsembleConfig load_ensemble_config(const fs::path& file) {
   const YamlNode root = YamlNode::load_file(file);
-  root.allow_only({"members", "hidden_layers", "folds", "min_precision", "seed", "size_inputs", "nested_margins", "note"});
+  root.allow_only({"members", "hidden_layers", "folds", "min_precision", "seed", "size_inputs", "nested_margins", "repeats", "note"});
   EnsembleConfig c;
   const YamlNode members = root["members"];
   if (!members.is_sequence() || members.size() == 0) members.fail("expected a list of member ids like T1-HOG-75-SVM-RBF");
@@ -67,6 +67,7 @@ EnsembleConfig load_ensemble_config(const fs::path& file) {
   c.seed = static_cast<std::uint64_t>(root.number_or("seed", 1, 0, 9e15));
   c.size_inputs = root.boolean_or("size_inputs", c.size_inputs);
   c.nested_margins = root.boolean_or("nested_margins", c.nested_margins);
+  c.repeats = root.integer_or("repeats", c.repeats, 1, 10);
   c.note = root.string_or("note", "");
   return c;
 }
@@ -84,6 +85,7 @@ std::string ensemble_config_yaml(const EnsembleConfig& config) {
   y << YAML::Key << "seed" << YAML::Value << config.seed;
   if (config.size_inputs) y << YAML::Key << "size_inputs" << YAML::Value << true;
   if (config.nested_margins) y << YAML::Key << "nested_margins" << YAML::Value << true;
+  if (config.repeats > 1) y << YAML::Key << "repeats" << YAML::Value << config.repeats;
   y << YAML::EndMap;
   return std::string(y.c_str()) + "\n";
 }
@@ -262,6 +264,7 @@ StackedEnsemble build_ensemble(const DatasetSplits& splits, const EnsembleConfig
   o.seed = config.seed;
   o.size_inputs = config.size_inputs;
   o.nested_margins = config.nested_margins;
+  o.repeats = config.repeats;
   StackedEnsemble::MarginBasis basis;
   StackedEnsemble e = StackedEnsemble::assemble(std::move(bank), splits.stack, stack_scores, o, splits.manifest_hash, &basis);
   if (evaluation) {

@@ -244,37 +244,51 @@ StackedEnsemble StackedEnsemble::assemble(MemberBank members, const LabelledSet&
   // and the shipped model is the same k MLPs (their outputs averaged at run time), so the margins
   // are measured on the models that classify, never in-sample. (Retraining one MLP on all of
   // `stack` instead would ship a model whose margins were measured on other models.)
-  const std::vector<int> fold = grouped_stratified_folds(stack.types, stack.groups, options.folds, options.seed);
+  if (options.repeats < 1) throw std::invalid_argument("repeats: at least 1 cross-fitting");
   cv::Mat oof(inputs.rows, 3, CV_32F, cv::Scalar(0));
-  e.mlps_.resize(options.folds);
-  // An MLP trained on the rows whose fold is in none of `left_out`.
-  const auto train_without = [&](const std::vector<int>& left_out, std::uint64_t seed) {
-    std::vector<int> tr;
-    for (int i = 0; i < inputs.rows; ++i)
-      if (std::find(left_out.begin(), left_out.end(), fold[i]) == left_out.end()) tr.push_back(i);
-    cv::Mat X(static_cast<int>(tr.size()), inputs.cols, CV_32F);
-    std::vector<int> y;
-    for (std::size_t i = 0; i < tr.size(); ++i) inputs.row(tr[i]).copyTo(X.row(static_cast<int>(i))), y.push_back(stack.types[tr[i]]);
-    return StackingMlp::train(X, y, options.hidden_layers, seed);
-  };
-  tbb::parallel_for(0, options.folds, [&](int f) {
-    std::vector<int> va;
-    for (int i = 0; i < inputs.rows; ++i)
-      if (fold[i] == f) va.push_back(i);
-    cv::Mat V(static_cast<int>(va.size()), inputs.cols, CV_32F);
-    for (std::size_t i = 0; i < va.size(); ++i) inputs.row(va[i]).copyTo(V.row(static_cast<int>(i)));
-    e.mlps_[f] = train_without({f}, options.seed + f + 1);
-    cv::Mat o = e.mlps_[f].outputs(V);
-    if (options.nested_margins) {  // the average of k − 1 MLPs that never saw fold f, in fold order
-      o = cv::Mat(o.rows, 3, CV_32F, cv::Scalar(0));
-      for (int g = 0; g < options.folds; ++g) {
-        if (g == f) continue;
-        o += train_without({f, g}, options.seed + 1000003ULL * (f + 1) + g + 1).outputs(V);
+  std::vector<int> first_fold;
+  e.mlps_.resize(static_cast<std::size_t>(options.folds) * options.repeats);
+  for (int r = 0; r < options.repeats; ++r) {
+    // Repetition 0 draws as a single cross-fitting always has (files built before `repeats` are
+    // rebuilt bit for bit); each further one its own partition and initial weights.
+    const std::uint64_t seed = options.seed + 7919ULL * static_cast<std::uint64_t>(r);
+    const std::vector<int> fold = grouped_stratified_folds(stack.types, stack.groups, options.folds, seed);
+    if (r == 0) first_fold = fold;
+    // An MLP trained on the rows whose fold is in none of `left_out`.
+    const auto train_without = [&](const std::vector<int>& left_out, std::uint64_t mlp_seed) {
+      std::vector<int> tr;
+      for (int i = 0; i < inputs.rows; ++i)
+        if (std::find(left_out.begin(), left_out.end(), fold[i]) == left_out.end()) tr.push_back(i);
+      cv::Mat X(static_cast<int>(tr.size()), inputs.cols, CV_32F);
+      std::vector<int> y;
+      for (std::size_t i = 0; i < tr.size(); ++i) inputs.row(tr[i]).copyTo(X.row(static_cast<int>(i))), y.push_back(stack.types[tr[i]]);
+      return StackingMlp::train(X, y, options.hidden_layers, mlp_seed);
+    };
+    cv::Mat oof_r(inputs.rows, 3, CV_32F, cv::Scalar(0));
+    tbb::parallel_for(0, options.folds, [&](int f) {
+      std::vector<int> va;
+      for (int i = 0; i < inputs.rows; ++i)
+        if (fold[i] == f) va.push_back(i);
+      cv::Mat V(static_cast<int>(va.size()), inputs.cols, CV_32F);
+      for (std::size_t i = 0; i < va.size(); ++i) inputs.row(va[i]).copyTo(V.row(static_cast<int>(i)));
+      StackingMlp& mlp = e.mlps_[static_cast<std::size_t>(r) * options.folds + f];
+      mlp = train_without({f}, seed + f + 1);
+      cv::Mat o = mlp.outputs(V);
+      if (options.nested_margins) {  // the average of k − 1 MLPs that never saw fold f, in fold order
+        o = cv::Mat(o.rows, 3, CV_32F, cv::Scalar(0));
+        for (int g = 0; g < options.folds; ++g) {
+          if (g == f) continue;
+          o += train_without({f, g}, seed + 1000003ULL * (f + 1) + g + 1).outputs(V);
+        }
+        o /= static_cast<double>(options.folds - 1);
       }
-      o /= static_cast<double>(options.folds - 1);
-    }
-    for (std::size_t i = 0; i < va.size(); ++i) o.row(static_cast<int>(i)).copyTo(oof.row(va[i]));
-  });
+      for (std::size_t i = 0; i < va.size(); ++i) o.row(static_cast<int>(i)).copyTo(oof_r.row(va[i]));
+    });
+    if (options.repeats == 1) oof = oof_r;
+    else oof += oof_r;  // in repetition order: deterministic
+  }
+  if (options.repeats > 1) oof /= static_cast<double>(options.repeats);
+  const std::vector<int>& fold = first_fold;
   e.margins_ = choose_reject_margins(oof, stack.types, options.min_precision, stack.vetoed);
   if (basis) basis->out_of_fold = oof, basis->folds = fold;
   return e;

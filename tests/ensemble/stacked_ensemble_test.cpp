@@ -12,6 +12,7 @@
 #include "doorsim/core/input_error.h"
 #include "doorsim/ensemble/ensemble_protocol.h"
 #include "doorsim/ensemble/model_file.h"
+#include "doorsim/ensemble/cross_validation.h"
 #include "doorsim/ensemble/stacked_ensemble.h"
 #include "synthetic_ensemble.h"
 
@@ -329,6 +330,52 @@ TEST(StackedEnsemble, NestedMarginsAreChosenOnAveragesOfMlpsThatNeverSawTheImage
     differ += cv::norm(own, nested.out_of_fold.row(i), cv::NORM_INF) > 1e-6;
   }
   EXPECT_EQ(differ, scores.rows);
+}
+
+// repeats: the cross-fitting on R partitions; the first is a single cross-fitting's, bit for bit;
+// the file ships all R × k MLPs; each image's margin basis is the average, over the partitions,
+// of the MLP of its fold in each — R MLPs, none of which saw it.
+TEST(StackedEnsemble, RepeatedCrossFittingAveragesPartitionsThatNeverSawTheImage) {
+  const LabelledSet train = testing::synthetic_images(90, 1);
+  std::vector<MemberSpec> specs;
+  for (int m = 0; m < 6; ++m) specs.push_back({m / 2, FeatureKind::kCovariance, 0.85, *classifier_from_name("KNN-3")});
+  const MemberBank bank = MemberBank::train(specs, train, 7);
+  cv::Mat scores;
+  LabelledSet stack;
+  score_problem(120, 5, scores, stack.types);
+  for (int i = 0; i < scores.rows; ++i) stack.groups.push_back(i / 3);
+  StackedEnsemble::Options o;
+  o.hidden_layers = 1;
+  o.folds = 4;
+  o.min_precision = 0.95;
+  o.seed = 11;
+  StackedEnsemble::MarginBasis single, repeated;
+  const StackedEnsemble one = StackedEnsemble::assemble(bank, stack, scores, o, "cafe", &single);
+  o.repeats = 3;
+  const StackedEnsemble e = StackedEnsemble::assemble(bank, stack, scores, o, "cafe", &repeated);
+  ASSERT_EQ(e.mlps().size(), 12u);
+  for (int f = 0; f < 4; ++f)  // the first partition is the single cross-fitting's
+    EXPECT_EQ(cv::norm(e.mlps()[f].outputs(scores), one.mlps()[f].outputs(scores), cv::NORM_INF), 0.0) << f;
+  EXPECT_EQ(repeated.folds, single.folds);
+  std::vector<std::vector<int>> partitions;
+  for (int r = 0; r < 3; ++r) partitions.push_back(grouped_stratified_folds(stack.types, stack.groups, 4, 11 + 7919ULL * r));
+  EXPECT_EQ(partitions[0], single.folds);
+  EXPECT_NE(partitions[1], partitions[0]);  // another partition, so other MLPs score each image
+  for (int i = 0; i < scores.rows; ++i) {
+    cv::Mat mean(1, 3, CV_32F, cv::Scalar(0));
+    for (int r = 0; r < 3; ++r) mean += e.mlps()[static_cast<std::size_t>(r) * 4 + partitions[r][i]].outputs(scores.row(i));
+    mean /= 3.0;
+    EXPECT_LT(cv::norm(mean, repeated.out_of_fold.row(i), cv::NORM_INF), 1e-6) << i;
+  }
+  EXPECT_EQ(e.margins(), choose_reject_margins(repeated.out_of_fold, stack.types, 0.95));
+  cv::Mat all(scores.rows, 3, CV_32F, cv::Scalar(0));  // what classifies: all twelve, averaged
+  for (const auto& m : e.mlps()) all += m.outputs(scores);
+  all /= 12.0;
+  EXPECT_LT(cv::norm(all, e.outputs(scores), cv::NORM_INF), 1e-6);
+  const fs::path file = fs::temp_directory_path() / "doorsim_ensemble_repeats.yml.gz";
+  e.save(file);
+  EXPECT_EQ(cv::norm(StackedEnsemble::load(file).outputs(scores), e.outputs(scores), cv::NORM_INF), 0.0);
+  fs::remove(file);
 }
 
 TEST(EnsembleFile, VerifiesTheDatasetItWasBuiltFrom) {

@@ -35,6 +35,7 @@ struct EnsembleConfig {
   std::uint64_t seed = 1;
   bool size_inputs = false;  ///< the stacking MLPs also take the candidates' sizes (size_inputs_row)
   bool nested_margins = false;  ///< StackedEnsemble::Options::nested_margins
+  int repeats = 1;              ///< StackedEnsemble::Options::repeats (1–10)
   std::string note;  ///< where the choice came from
 };
 EnsembleConfig load_ensemble_config(const std::filesystem::path& file);

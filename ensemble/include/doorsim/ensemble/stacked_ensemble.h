@@ -120,6 +120,12 @@ class StackedEnsemble {
     /// wider than an average's, so margins chosen on them ask more of the average than the
     /// precision needs. Costs k(k − 1) more MLP fits.
     bool nested_margins = false;
+    /// The cross-fitting repeated on `repeats` partitions of `stack` into folds (each by scene
+    /// variant, from its own seed; the first is the one a single cross-fitting uses): the file
+    /// ships repeats × k MLPs, their outputs averaged, and the margins are chosen on each image's
+    /// outputs averaged over the `repeats` MLPs (one per partition) that never saw it. Averages
+    /// away what one partition and one set of initial weights put into the margins.
+    int repeats = 1;
     int hidden_layers = 4;
     int folds = 10;               ///< the MLPs: one per fold of `stack`, by scene variant
     double min_precision = 0.995;
@@ -129,7 +135,7 @@ class StackedEnsemble {
   /// the fold MLP that did not train on it, and the fold of each image.
   struct MarginBasis {
     cv::Mat out_of_fold;     ///< N×3 (nested_margins: the average of the k − 1 inner MLPs)
-    std::vector<int> folds;  ///< per image, 0 … k−1: mlps()[folds[i]] scored it
+    std::vector<int> folds;  ///< per image, 0 … k−1: mlps()[folds[i]] scored it (the first partition's)
   };
   /// Cross-fits the stacking MLP on the members' scores of `stack` (images the members never
   /// saw): k folds by scene variant (grouped_stratified_folds on stack.groups), one MLP per fold

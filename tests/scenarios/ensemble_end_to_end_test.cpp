@@ -93,6 +93,14 @@ TEST(EnsembleConfig, BadConfigsNameTheKey) {
             std::string::npos);
   EXPECT_NE(error_of("members: [T1-HOG-75-SVM-RBF, T0-HOG-75-KNN-3, T2-COV-85-KNN-3]\nlayers: 4\n").find("layers"),
             std::string::npos);
+  EXPECT_NE(error_of("members: [T1-HOG-75-SVM-RBF, T0-HOG-75-KNN-3, T2-COV-85-KNN-3]\nrepeats: 0\n").find("repeats"),
+            std::string::npos);
+  {
+    std::ofstream(p) << "members: [T1-HOG-75-SVM-RBF, T0-HOG-75-KNN-3, T2-COV-85-KNN-3]\nrepeats: 3\n";
+    const ensemble::EnsembleConfig c = ensemble::load_ensemble_config(p);
+    EXPECT_EQ(c.repeats, 3);
+    EXPECT_NE(ensemble::ensemble_config_yaml(c).find("repeats: 3"), std::string::npos);  // written back as read
+  }
   fs::remove(p);
 }
 

@@ -73,6 +73,13 @@ TEST(EnsembleEndToEnd, ProtocolThenReproducibleRebuild) {
   EXPECT_TRUE(testing::file_bytes(dir / "a.yml.gz") == testing::file_bytes(dir / "out" / "ensemble.yml.gz"));
   const auto loaded = ensemble::StackedEnsemble::load(dir / "a.yml.gz", dir / "data" / "manifest.csv");
   EXPECT_EQ(loaded.members().specs().size(), c.members.size());
+  // `ensemble --members-from`: the members read back from the file, not trained again, give the
+  // same file bit for bit; other members than the configuration's are refused.
+  ensemble::build_ensemble(splits, c, nullptr, &loaded.members()).save(dir / "c.yml.gz");
+  EXPECT_TRUE(testing::file_bytes(dir / "c.yml.gz") == testing::file_bytes(dir / "a.yml.gz"));
+  ensemble::EnsembleConfig fewer = c;
+  fewer.members.pop_back();
+  EXPECT_THROW(ensemble::build_ensemble(splits, fewer, nullptr, &loaded.members()), std::invalid_argument);
   if (!HasFailure()) fs::remove_all(dir);
 }
 

@@ -329,6 +329,28 @@ TEST(Cli, DemoRendersTheDemoSet) {
 
 namespace {
 
+// `ensemble --members-from`: members trained with another seed would not be the ones the
+// configuration rebuilds, so they are refused, in one line naming the file and the seed.
+TEST(Cli, EnsembleMembersFromAnotherSeedAreRefused) {
+  const fs::path config = fs::temp_directory_path() / "doorsim_cli_seed99.yaml";
+  {
+    std::ifstream in(fs::path(DOORSIM_SOURCE_DIR) / "ensemble" / "configs" / "default.yaml");
+    std::ofstream o(config);
+    std::string line;
+    while (std::getline(in, line)) o << (line.rfind("seed:", 0) == 0 ? std::string("seed: 99") : line) << "\n";
+  }
+  const fs::path model = fs::path(DOORSIM_SOURCE_DIR) / "out" / "models" / "default.ensemble.yml.gz";
+  const fs::path out = temp_dir("members_from");
+  const Result r = run("ensemble --config " + config.string() + " --members-from " + model.string() + " --out " + (out / "e.yml.gz").string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_EQ(line_count(r.out), 1) << r.out;
+  EXPECT_NE(r.out.find("default.ensemble.yml.gz"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("seed"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out / "e.yml.gz"));
+  fs::remove_all(out);
+  fs::remove(config);
+}
+
 TEST(Cli, DefaultEnsembleClassifiesCandidatesInDetect) {
   // The default ensemble is built by the ctest fixture `default_ensemble` (doorsim ensemble).
   const fs::path out = temp_dir("detect_model");

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <optional>
 
 #include "doorsim/core/atomic_write.h"
 #include "doorsim/core/data_dir.h"
@@ -18,19 +19,34 @@ namespace fs = std::filesystem;
 fs::path default_dataset_dir() { return data_dir() / "out" / "datasets" / "default"; }
 
 ensemble::EnsembleEvaluation build_ensemble_file(const fs::path& config, const fs::path& dataset, const fs::path& out,
-                                                 int jobs) {
+                                                 int jobs, const fs::path& members_from) {
   const ensemble::EnsembleConfig c = ensemble::load_ensemble_config(config);
   if (!fs::exists(dataset / "manifest.csv")) {  // written last: its presence means complete
     spdlog::info("ensemble: generating the dataset {} (default config)", dataset.string());
     scenarios::generate_dataset(scenarios::load_dataset_config(scenarios::default_dataset_config()), dataset, jobs, {},
                                 DOORSIM_VERSION);
   }
+  std::optional<ensemble::StackedEnsemble> source;
+  if (!members_from.empty()) {
+    source = ensemble::StackedEnsemble::load(members_from, dataset / "manifest.csv");  // this dataset's, or an InputError
+    std::string ids, wanted;
+    for (const auto& m : source->members().specs()) ids += (ids.empty() ? "" : ",") + m.id();
+    for (const auto& m : c.members) wanted += (wanted.empty() ? "" : ",") + m.id();
+    if (ids != wanted) {
+      throw InputError(members_from.string(), "members", ids, "not the members of " + config.string() + " (" + wanted + ")");
+    }
+    if (source->seed() != c.seed) {
+      throw InputError(members_from.string(), "seed", std::to_string(source->seed()),
+                       fmt::format("not the seed of {} ({}): its members would be others", config.string(), c.seed));
+    }
+  }
   const auto t0 = std::chrono::steady_clock::now();
-  spdlog::info("ensemble: training {} members and the stacking MLP from {}", c.members.size(), config.string());
+  if (source) spdlog::info("ensemble: the stacking MLPs from {}, on the members of {}", config.string(), members_from.string());
+  else spdlog::info("ensemble: training {} members and the stacking MLP from {}", c.members.size(), config.string());
   // Margins for the pipeline as it runs: with the default detector parameters' geometry check.
   const ensemble::DatasetSplits splits = ensemble::load_splits(dataset, scenarios::handle_geometry_veto({}));
   ensemble::EnsembleEvaluation ev;
-  const ensemble::StackedEnsemble e = ensemble::build_ensemble(splits, c, &ev);
+  const ensemble::StackedEnsemble e = ensemble::build_ensemble(splits, c, &ev, source ? &source->members() : nullptr);
   e.save(out);
   std::string stem = out.filename().string();
   for (const char* ext : {".gz", ".yml"})

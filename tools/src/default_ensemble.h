@@ -10,9 +10,13 @@ namespace doorsim::tools {
 
 /// Generates the dataset (resuming an interrupted one) when `dataset` has no manifest yet, builds
 /// the ensemble from `config`, writes it atomically to `out` and its evaluation beside it
-/// (<out without .yml.gz>.evaluation.md). Returns the evaluation.
+/// (<out without .yml.gz>.evaluation.md). Returns the evaluation. `members_from` (may be empty):
+/// an ensemble file built from this dataset with the configuration's members and seed, whose
+/// trained members are taken instead of training them again (an InputError naming the file and
+/// what differs otherwise).
 ensemble::EnsembleEvaluation build_ensemble_file(const std::filesystem::path& config, const std::filesystem::path& dataset,
-                                                 const std::filesystem::path& out, int jobs);
+                                                 const std::filesystem::path& out, int jobs,
+                                                 const std::filesystem::path& members_from = {});
 
 /// The default dataset folder the default ensemble is built from.
 std::filesystem::path default_dataset_dir();

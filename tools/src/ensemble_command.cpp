@@ -15,6 +15,7 @@ void add_ensemble_command(CLI::App& app, Runner& run) {
   auto out = std::make_shared<std::string>(ensemble::default_ensemble_path().string());
   auto jobs = std::make_shared<int>(2);
   auto if_missing = std::make_shared<bool>(false);
+  auto members_from = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand(
       "ensemble", "Build a stacked ensemble from a configuration (members, hidden layers, seed): the members on "
                   "the dataset's train split, the MLP and the safety margins on val, the evaluation on test. "
@@ -26,8 +27,12 @@ void add_ensemble_command(CLI::App& app, Runner& run) {
   cmd->add_option("--out", *out, "Ensemble file to write")->capture_default_str();
   cmd->add_option("--jobs", *jobs, "Worker threads (the result does not depend on it)")->capture_default_str()->check(CLI::Range(1, 64));
   cmd->add_flag("--if-missing", *if_missing, "Do nothing when the output file exists and was built from this dataset (the manifest hash it stores); rebuild it when it was not");
-  cmd->callback([&run, config, data, out, jobs, if_missing] {
-    run = [config, data, out, jobs, if_missing] {
+  cmd->add_option("--members-from", *members_from,
+                  "An ensemble file built from this dataset with the configuration's members and seed: take its trained "
+                  "members instead of training them again (the same file, bit for bit, in a fraction of the time; for "
+                  "trying stacking options: hidden_layers, min_precision, folds, repeats, nested_margins, size_inputs)");
+  cmd->callback([&run, config, data, out, jobs, if_missing, members_from] {
+    run = [config, data, out, jobs, if_missing, members_from] {
       if (*if_missing && std::filesystem::exists(*out)) {
         const std::filesystem::path manifest = std::filesystem::path(*data) / "manifest.csv";
         if (!std::filesystem::exists(manifest)) {
@@ -45,7 +50,7 @@ void add_ensemble_command(CLI::App& app, Runner& run) {
           std::cout << "ensemble " << *out << " is not this dataset's: " << e.what() << "; rebuilding it\n";
         }
       }
-      const auto ev = build_ensemble_file(*config, *data, *out, *jobs);
+      const auto ev = build_ensemble_file(*config, *data, *out, *jobs, *members_from);
       std::cout << fmt::format("ensemble written to {} ({:.1f} MB)\n", *out, std::filesystem::file_size(*out) / 1e6);
       std::cout << fmt::format("  test split: F0.5 {:.3f} (argmax), {:.3f} at the safety operating point\n",
                                ev.argmax.macro.f05, ev.operating.macro.f05);

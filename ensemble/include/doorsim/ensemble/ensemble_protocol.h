@@ -80,7 +80,12 @@ std::string margin_basis_markdown(const StackedEnsemble& ensemble, const Stacked
 
 /// Trains the configured members on `train`, the MLPs and margins on `stack`, evaluates on `test`.
 /// A `stack` split with fewer scene variants than the configuration's folds is an InputError.
-StackedEnsemble build_ensemble(const DatasetSplits& splits, const EnsembleConfig& config, EnsembleEvaluation* evaluation);
+/// `trained`: members already trained on `splits.train` with `config.members` and `config.seed`
+/// (those of an ensemble built from the same dataset, configuration members and seed): used as
+/// they are instead of training them again — the same ensemble, bit for bit, without the
+/// members' training. Throws std::invalid_argument when their ids are not the configuration's.
+StackedEnsemble build_ensemble(const DatasetSplits& splits, const EnsembleConfig& config, EnsembleEvaluation* evaluation,
+                               const MemberBank* trained = nullptr);
 
 struct ProtocolOptions {
   SelectionOptions selection;

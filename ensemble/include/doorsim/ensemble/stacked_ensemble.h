@@ -175,6 +175,7 @@ class StackedEnsemble {
   const std::array<float, 3>& margins() const { return margins_; }
   double min_precision() const { return min_precision_; }
   const std::string& manifest_hash() const { return manifest_hash_; }
+  std::uint64_t seed() const { return seed_; }
   std::size_t memory_bytes() const;
 
  private:

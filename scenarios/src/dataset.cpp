@@ -4,6 +4,7 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -21,6 +22,7 @@
 #include "doorsim/core/input_error.h"
 #include "doorsim/core/yaml_node.h"
 #include "doorsim/perception/handle_detector.h"
+#include "doorsim/perception/handle_geometry.h"
 #include "doorsim/robot_model/base_pose.h"
 #include "doorsim/robot_model/look_at.h"
 #include "doorsim/scenarios/scene_variant.h"
@@ -66,6 +68,7 @@ std::string config_text(const DatasetConfig& c) {
                               c.seed, c.sensor, c.variants_per_scene, c.distance_min_m, c.distance_max_m, c.lateral_min_m,
                               c.lateral_max_m, c.yaw_min_deg, c.yaw_max_deg, c.head_jitter_deg, c.generator,
                               c.head_door_prior, c.extrinsics_angle_deg, c.extrinsics_offset_m, c.max_type0_per_view);
+  if (c.type0_plausible_first) t += " type0_plausible_first";  // absent: the fingerprints of older configs
   for (const auto& [k, v] : c.views_per_variant) t += fmt::format(" views {} {}", k, v);
   for (const auto& [k, v] : c.split_of_family) t += fmt::format(" family {} {}", k, v);
   for (const auto& n : c.scenes) t += " scene " + n;
@@ -102,7 +105,7 @@ DatasetConfig load_dataset_config(const fs::path& file) {
   const YamlNode root = YamlNode::load_file(file);
   if (!root.is_map()) root.fail("a dataset config must be a YAML map");
   root.allow_only({"seed", "sensor", "variants_per_scene", "views_per_variant", "envelope", "splits", "scenes", "generated",
-                   "head", "extrinsics_error", "max_type0_per_view"});
+                   "head", "extrinsics_error", "max_type0_per_view", "type0_plausible_first"});
   DatasetConfig c;
   c.source_file = file.string();
   c.seed = static_cast<std::uint64_t>(root.number_or("seed", static_cast<double>(c.seed), 0, 9.0e15));
@@ -156,6 +159,7 @@ DatasetConfig load_dataset_config(const fs::path& file) {
     c.extrinsics_offset_m = e.offset_m;
   }
   c.max_type0_per_view = root.integer_or("max_type0_per_view", 0, 0, 1000);
+  c.type0_plausible_first = root.boolean_or("type0_plausible_first", false);
   if (!root.has("splits") && !c.generated_seeds.empty()) return c;
   const YamlNode splits = root["splits"];
   splits.allow_only({"train", "val", "test"});
@@ -333,6 +337,12 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
         if (static_cast<int>(negatives.size()) > config.max_type0_per_view) {
           std::mt19937_64 pick(hash_of(req.sensor_seed, 0x7e0));
           for (std::size_t i = negatives.size(); i > 1; --i) std::swap(negatives[i - 1], negatives[pick() % i]);
+          if (config.type0_plausible_first) {  // a handle's size first, in the seeded order
+            std::stable_partition(negatives.begin(), negatives.end(), [&](std::size_t c) {
+              return perception::implausible_handle_geometry(det.candidates[c], 1, params).empty() ||
+                     perception::implausible_handle_geometry(det.candidates[c], 2, params).empty();
+            });
+          }
           for (std::size_t i = static_cast<std::size_t>(config.max_type0_per_view); i < negatives.size(); ++i) keep[negatives[i]] = 0;
         }
       }

@@ -4,12 +4,16 @@
 
 #include <filesystem>
 #include <fstream>
+#include <cstdio>
 #include <map>
 #include <sstream>
 
 #include "doorsim/core/input_error.h"
 #include "doorsim/scenarios/dataset.h"
 #include "doorsim/scenarios/dataset_label.h"
+#include "doorsim/perception/candidate.h"
+#include "doorsim/perception/detector_params.h"
+#include "doorsim/perception/handle_geometry.h"
 
 namespace doorsim::scenarios {
 namespace {
@@ -121,6 +125,55 @@ TEST(Dataset, LayoutLabelsDeterminismAndResume) {
   fs::remove_all(b);
 }
 
+// type0_plausible_first: the per-view cap keeps the Type 0 candidates of a handle's size (those
+// a run classifies) before the rest. Same number of images, more of them the ones that matter.
+TEST(Dataset, TheType0CapKeepsCandidatesOfAHandlesSizeFirst) {
+  const std::string base = R"(seed: 5
+head: door_prior
+max_type0_per_view: 1
+generated:
+  config: default
+  train: [100000, 100011]
+  views: {train: 2}
+)";
+  const auto plausible_type0 = [](const fs::path& dir, int* type0) {
+    std::ifstream manifest(dir / "manifest.csv");
+    std::string line;
+    std::getline(manifest, line);
+    int plausible = 0;
+    *type0 = 0;
+    perception::DetectorParams params;
+    while (std::getline(manifest, line)) {
+      std::vector<std::string> cell;
+      std::stringstream ss(line);
+      for (std::string x; std::getline(ss, x, ',');) cell.push_back(x);
+      if (cell[2] != "type0") continue;
+      ++*type0;
+      perception::Candidate c;
+      c.kind = cell[8] == "specular" ? perception::CandidateKind::kSpecular : perception::CandidateKind::kSolid;
+      c.extent_m = {std::stod(cell[14]), std::stod(cell[15]), std::stod(cell[16])};
+      plausible += perception::implausible_handle_geometry(c, 1, params).empty() ||
+                   perception::implausible_handle_geometry(c, 2, params).empty();
+    }
+    return plausible;
+  };
+  const fs::path a = fs::temp_directory_path() / "doorsim_ds_random", b = fs::temp_directory_path() / "doorsim_ds_plausible";
+  fs::remove_all(a);
+  fs::remove_all(b);
+  generate_dataset(load_dataset_config(write_config("doorsim_ds_random.yaml", base)), a, 2);
+  const DatasetConfig first = load_dataset_config(write_config("doorsim_ds_plausible.yaml", base + "type0_plausible_first: true\n"));
+  EXPECT_TRUE(first.type0_plausible_first);
+  generate_dataset(first, b, 2);
+  int type0_random = 0, type0_first = 0;
+  const int plausible_random = plausible_type0(a, &type0_random), plausible_first = plausible_type0(b, &type0_first);
+  std::printf("Type 0 of a handle's size: %d of %d (random) against %d of %d (first)\n", plausible_random, type0_random,
+              plausible_first, type0_first);
+  EXPECT_EQ(type0_first, type0_random);  // the cap is the same: one a view
+  EXPECT_GT(plausible_first, plausible_random);
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 TEST(Dataset, BadConfigsNameTheKey) {
   auto error_of = [](const std::string& text) {
     try {
@@ -136,6 +189,8 @@ TEST(Dataset, BadConfigsNameTheKey) {
             std::string::npos);
   EXPECT_NE(error_of("splits: {train: [oak_panel]}\nviews: 3\n").find("views"), std::string::npos);
   EXPECT_NE(error_of("splits: {train: [oak_panel]}\nscenes: [no_such_scene]\n").find("no_such_scene"), std::string::npos);
+  EXPECT_NE(error_of("splits: {train: [oak_panel]}\ntype0_plausible_first: maybe\n").find("type0_plausible_first"),
+            std::string::npos);
 }
 
 }  // namespace

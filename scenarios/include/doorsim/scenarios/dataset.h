@@ -44,6 +44,10 @@ struct DatasetConfig {
   /// `max_type0_per_view: N`: at most N Type 0 candidates of a view are kept, a seeded subset
   /// (0: all). Generated scenes' clutter gives tens of candidates a view.
   int max_type0_per_view = 0;
+  /// `type0_plausible_first: true`: that subset takes first the Type 0 candidates of a handle's
+  /// size (those the handle-geometry check lets through as Type 1 or 2, which a run classifies),
+  /// then the rest (which a run answers without the classifier), each group in seeded order.
+  bool type0_plausible_first = false;
 };
 
 /// Reads a dataset config; unknown keys, bad ranges, a family in two splits or a scene of no

@@ -256,11 +256,7 @@ std::string margin_basis_markdown(const StackedEnsemble& ensemble, const Stacked
 StackedEnsemble build_ensemble(const DatasetSplits& splits, const EnsembleConfig& config, EnsembleEvaluation* evaluation,
                                const MemberBank* trained) {
   require_stack_groups(splits, config.folds);
-  if (trained) {
-    bool same = trained->specs().size() == config.members.size();
-    for (std::size_t i = 0; same && i < config.members.size(); ++i) same = trained->specs()[i].id() == config.members[i].id();
-    if (!same) throw std::invalid_argument("the trained members are not the configuration's");
-  }
+  if (trained && trained->specs() != config.members) throw std::invalid_argument("the trained members are not the configuration's");
   MemberBank bank = trained ? *trained : MemberBank::train(config.members, splits.train, config.seed);
   const cv::Mat stack_scores = bank.scores(splits.stack.images);
   StackedEnsemble::Options o;

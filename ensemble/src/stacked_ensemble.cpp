@@ -16,6 +16,12 @@
 #include "doorsim/ensemble/model_file.h"
 
 namespace doorsim::ensemble {
+std::string member_ids(const std::vector<MemberSpec>& specs) {
+  std::string ids;
+  for (const MemberSpec& m : specs) ids += (ids.empty() ? "" : ",") + m.id();
+  return ids;
+}
+
 std::string MemberSpec::id() const {
   return fmt::format("T{}-{}-{}-{}", type, to_string(feature), static_cast<int>(std::lround(retained_variance * 100)),
                      classifier.name());
@@ -284,10 +290,9 @@ StackedEnsemble StackedEnsemble::assemble(MemberBank members, const LabelledSet&
       }
       for (std::size_t i = 0; i < va.size(); ++i) o.row(static_cast<int>(i)).copyTo(oof_r.row(va[i]));
     });
-    if (options.repeats == 1) oof = oof_r;
-    else oof += oof_r;  // in repetition order: deterministic
+    oof += oof_r;  // in repetition order: deterministic
   }
-  if (options.repeats > 1) oof /= static_cast<double>(options.repeats);
+  oof /= static_cast<double>(options.repeats);  // exact for one repetition
   const std::vector<int>& fold = first_fold;
   e.margins_ = choose_reject_margins(oof, stack.types, options.min_precision, stack.vetoed);
   if (basis) basis->out_of_fold = oof, basis->folds = fold;

@@ -5,11 +5,11 @@
 #include <zlib.h>
 
 #include <algorithm>
-#include <vector>
-#include <cstring>
 #include <cctype>
 #include <cstdint>
 #include <memory>
+#include <regex>
+#include <vector>
 
 #include "doorsim/core/input_error.h"
 
@@ -53,23 +53,10 @@ void check_matrices(const YAML::Node& node, const std::string& name, const std::
     for (const char c : node.Scalar())
       if (!std::isspace(static_cast<unsigned char>(c))) b64 += c;
     const std::vector<unsigned char> head = YAML::DecodeBase64(b64.substr(0, 32));
-    bool ok = head.size() >= 24;
-    std::size_t end = 0;  // the header's format, before its padding
-    while (ok && end < 24 && head[end] != ' ') ++end;
-    for (std::size_t i = end; ok && i < 24; ++i) ok = head[i] == ' ';
-    bool in_count = false, any_type = false;
-    for (std::size_t i = 0; ok && i < end; ++i) {
-      const unsigned char c = head[i];
-      if (std::isdigit(c)) {
-        ok = in_count || c != '0';
-        in_count = true;
-      } else {
-        ok = c != 0 && std::strchr("ucwsifdh", c) != nullptr;
-        in_count = false;
-        any_type = true;
-      }
-    }
-    ok = ok && any_type && !in_count;
+    std::string format(head.begin(), head.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(head.size(), 24)));
+    format.erase(format.find_last_not_of(' ') + 1);  // the padding
+    static const std::regex kFormat("(([1-9][0-9]*)?[ucwsifdh])+");
+    const bool ok = head.size() >= 24 && std::regex_match(format, kFormat);
     if (!ok) throw InputError(name, "!!binary", b64.substr(0, 32), "corrupted " + what + " file: a binary block's header names no element type");
   }
 }

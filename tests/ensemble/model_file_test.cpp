@@ -8,6 +8,7 @@
 
 #include "doorsim/core/input_error.h"
 #include "doorsim/ensemble/model_file.h"
+#include "fuzz_findings.h"
 
 namespace doorsim::ensemble {
 namespace {
@@ -109,13 +110,9 @@ TEST(ModelFile, BadFilesAreRejectedWithTheirReason) {
 // before OpenCV sees them.
 TEST(ModelFile, DamagedFilesFromTheFuzzerAreInputErrors) {
   const fs::path corpus = fs::path(DOORSIM_TEST_DATA_DIR) / ".." / "fuzz" / "corpus" / "model_file";
-  int findings = 0;
-  for (const auto& entry : fs::directory_iterator(corpus)) {
-    if (entry.path().filename().string().rfind("finding-", 0) != 0) continue;
-    ++findings;
-    EXPECT_NE(error_of(entry.path()), "") << entry.path();
-  }
-  EXPECT_GE(findings, 2);
+  const auto findings = testing::fuzz_findings(corpus);
+  for (const auto& f : findings) EXPECT_NE(error_of(f), "") << f;
+  EXPECT_GE(findings.size(), 2u);
   EXPECT_NE(error_of(corpus / "finding-opencv-top-level-scalar-hang.yml").find("not a map"), std::string::npos);
 }
 

@@ -11,9 +11,10 @@
 
 #include "doorsim/core/input_error.h"
 #include "doorsim/ensemble/ensemble_protocol.h"
-#include "doorsim/ensemble/model_file.h"
 #include "doorsim/ensemble/cross_validation.h"
+#include "doorsim/ensemble/model_file.h"
 #include "doorsim/ensemble/stacked_ensemble.h"
+#include "fuzz_findings.h"
 #include "synthetic_ensemble.h"
 
 namespace doorsim::ensemble {
@@ -296,23 +297,37 @@ TEST(StackedEnsemble, TheMarginsAreChosenOnTheModelsThatClassify) {
   fs::remove(file);
 }
 
+// Noisy member scores (score_problem) for 120 stacking images in groups of three, so that the
+// MLPs do not all saturate alike; 4 folds, one hidden layer, precision 0.95.
+struct NoisyStack {
+  MemberBank bank;
+  cv::Mat scores;
+  LabelledSet stack;
+  StackedEnsemble::Options options;
+};
+
+NoisyStack noisy_stack() {
+  NoisyStack p;
+  std::vector<MemberSpec> specs;
+  for (int m = 0; m < 6; ++m) specs.push_back({m / 2, FeatureKind::kCovariance, 0.85, *classifier_from_name("KNN-3")});
+  p.bank = MemberBank::train(specs, testing::synthetic_images(90, 1), 7);
+  score_problem(120, 5, p.scores, p.stack.types);
+  for (int i = 0; i < p.scores.rows; ++i) p.stack.groups.push_back(i / 3);
+  p.options.hidden_layers = 1;
+  p.options.folds = 4;
+  p.options.min_precision = 0.95;
+  return p;
+}
+
 // nested_margins: the shipped fold MLPs are the same, only what the margins are chosen on
 // changes — each image's output averaged over the k − 1 inner MLPs that never saw it, which
 // is what an average of MLPs gives on an image none of them saw.
 TEST(StackedEnsemble, NestedMarginsAreChosenOnAveragesOfMlpsThatNeverSawTheImage) {
-  // Noisy member scores (score_problem), so that the MLPs do not all saturate alike.
-  const LabelledSet train = testing::synthetic_images(90, 1);
-  std::vector<MemberSpec> specs;
-  for (int m = 0; m < 6; ++m) specs.push_back({m / 2, FeatureKind::kCovariance, 0.85, *classifier_from_name("KNN-3")});
-  const MemberBank bank = MemberBank::train(specs, train, 7);
-  cv::Mat scores;
-  LabelledSet stack;
-  score_problem(120, 5, scores, stack.types);
-  for (int i = 0; i < scores.rows; ++i) stack.groups.push_back(i / 3);
-  StackedEnsemble::Options o;
-  o.hidden_layers = 1;
-  o.folds = 4;
-  o.min_precision = 0.95;
+  const NoisyStack p = noisy_stack();
+  const MemberBank& bank = p.bank;
+  const cv::Mat& scores = p.scores;
+  const LabelledSet& stack = p.stack;
+  StackedEnsemble::Options o = p.options;
   StackedEnsemble::MarginBasis single, nested;
   const StackedEnsemble plain = StackedEnsemble::assemble(bank, stack, scores, o, "cafe", &single);
   o.nested_margins = true;
@@ -336,18 +351,11 @@ TEST(StackedEnsemble, NestedMarginsAreChosenOnAveragesOfMlpsThatNeverSawTheImage
 // the file ships all R × k MLPs; each image's margin basis is the average, over the partitions,
 // of the MLP of its fold in each — R MLPs, none of which saw it.
 TEST(StackedEnsemble, RepeatedCrossFittingAveragesPartitionsThatNeverSawTheImage) {
-  const LabelledSet train = testing::synthetic_images(90, 1);
-  std::vector<MemberSpec> specs;
-  for (int m = 0; m < 6; ++m) specs.push_back({m / 2, FeatureKind::kCovariance, 0.85, *classifier_from_name("KNN-3")});
-  const MemberBank bank = MemberBank::train(specs, train, 7);
-  cv::Mat scores;
-  LabelledSet stack;
-  score_problem(120, 5, scores, stack.types);
-  for (int i = 0; i < scores.rows; ++i) stack.groups.push_back(i / 3);
-  StackedEnsemble::Options o;
-  o.hidden_layers = 1;
-  o.folds = 4;
-  o.min_precision = 0.95;
+  const NoisyStack p = noisy_stack();
+  const MemberBank& bank = p.bank;
+  const cv::Mat& scores = p.scores;
+  const LabelledSet& stack = p.stack;
+  StackedEnsemble::Options o = p.options;
   o.seed = 11;
   StackedEnsemble::MarginBasis single, repeated;
   const StackedEnsemble one = StackedEnsemble::assemble(bank, stack, scores, o, "cafe", &single);
@@ -458,13 +466,9 @@ TEST(StackedEnsemble, DamagedFilesFromTheFuzzerAreInputErrors) {
     return std::string();
   };
   // Every finding kept in the corpus (OpenCV hangs among them) is an input error.
-  int findings = 0;
-  for (const auto& entry : fs::directory_iterator(corpus)) {
-    if (entry.path().filename().string().rfind("finding-", 0) != 0) continue;
-    ++findings;
-    EXPECT_NE(message(entry.path()), "") << entry.path();
-  }
-  EXPECT_GE(findings, 8);
+  const auto findings = testing::fuzz_findings(corpus);
+  for (const auto& f : findings) EXPECT_NE(message(f), "") << f;
+  EXPECT_GE(findings.size(), 8u);
   EXPECT_NE(message(corpus / "finding-opencv-base64-count-only-hang.yml").find("names no element type"), std::string::npos)
       << message(corpus / "finding-opencv-base64-count-only-hang.yml");
   EXPECT_NE(message(corpus / "finding-opencv-top-level-scalar-hang.yml").find("not a map"), std::string::npos)

@@ -29,11 +29,9 @@ ensemble::EnsembleEvaluation build_ensemble_file(const fs::path& config, const f
   std::optional<ensemble::StackedEnsemble> source;
   if (!members_from.empty()) {
     source = ensemble::StackedEnsemble::load(members_from, dataset / "manifest.csv");  // this dataset's, or an InputError
-    std::string ids, wanted;
-    for (const auto& m : source->members().specs()) ids += (ids.empty() ? "" : ",") + m.id();
-    for (const auto& m : c.members) wanted += (wanted.empty() ? "" : ",") + m.id();
-    if (ids != wanted) {
-      throw InputError(members_from.string(), "members", ids, "not the members of " + config.string() + " (" + wanted + ")");
+    if (source->members().specs() != c.members) {
+      throw InputError(members_from.string(), "members", ensemble::member_ids(source->members().specs()),
+                       "not the members of " + config.string() + " (" + ensemble::member_ids(c.members) + ")");
     }
     if (source->seed() != c.seed) {
       throw InputError(members_from.string(), "seed", std::to_string(source->seed()),

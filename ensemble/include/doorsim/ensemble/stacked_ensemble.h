@@ -32,6 +32,8 @@ struct MemberSpec {
   std::string id() const;  ///< "T1-HOG-75-SVM-RBF"
   bool operator==(const MemberSpec& o) const;
 };
+/// The members' ids joined by commas ("T0-HOG-75-SVM-LIN,T1-…"), for messages.
+std::string member_ids(const std::vector<MemberSpec>& specs);
 
 struct LabelledSet {
   std::vector<cv::Mat> images;  ///< CV_8UC1 candidate (shadow) images

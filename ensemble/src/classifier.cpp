@@ -1,6 +1,7 @@
 #include "doorsim/ensemble/classifier.h"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "doorsim/ensemble/svm_search.h"
 
@@ -60,7 +61,7 @@ BinaryClassifier BinaryClassifier::train(const ClassifierSpec& spec, const cv::M
       svm->setType(cv::ml::SVM::C_SVC);
       const bool rbf = spec.family == ClassifierFamily::kSvmRbf;
       svm->setKernel(rbf ? cv::ml::SVM::RBF : cv::ml::SVM::LINEAR);
-      svm->setTermCriteria({cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 2000, 1e-4});
+      svm->setTermCriteria(svm_termination());
       // A bounded search over C and γ on 3 grouped, stratified inner folds (svm_search.h), then
       // the model on every row with the pair chosen.
       const SvmKernel kernel = rbf ? SvmKernel::kRbf : SvmKernel::kLinear;
@@ -69,6 +70,8 @@ BinaryClassifier BinaryClassifier::train(const ClassifierSpec& spec, const cv::M
       svm->setC(best.c);
       if (rbf) svm->setGamma(best.gamma);
       svm->train(data);
+      spdlog::debug("svm: {} trained with C {} gamma {:.4g} on {} rows: {} support vectors", spec.name(), best.c,
+                    best.gamma, samples.rows, svm->getSupportVectors().rows);
       c.model_ = svm;
       break;
     }

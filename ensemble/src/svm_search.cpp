@@ -5,11 +5,14 @@
 #include <cmath>
 #include <limits>
 #include <opencv2/ml.hpp>
+#include <spdlog/spdlog.h>
 #include <stdexcept>
 
 #include "doorsim/ensemble/cross_validation.h"
 
 namespace doorsim::ensemble {
+
+cv::TermCriteria svm_termination() { return {cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 20000, 1e-4}; }
 
 std::vector<double> svm_c_values(SvmKernel kernel) {
   if (kernel == SvmKernel::kLinear) return {0.01, 0.1, 1, 10, 100, 1000};
@@ -87,7 +90,7 @@ SvmParameters search_svm_parameters(SvmKernel kernel, const cv::Mat& samples, co
         svm->setType(cv::ml::SVM::C_SVC);
         svm->setCustomKernel(lookup);
         svm->setC(c);
-        svm->setTermCriteria({cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 2000, 1e-4});
+        svm->setTermCriteria(svm_termination());
         cv::Mat y_fold = y_train[f];
         double lo = 0, hi = 0;
         cv::minMaxLoc(y_fold, &lo, &hi);
@@ -100,6 +103,7 @@ SvmParameters search_svm_parameters(SvmKernel kernel, const cv::Mat& samples, co
         }
         for (int i = 0; i < predicted.rows; ++i) errors += std::lround(predicted.at<float>(i)) != y_held[f].at<int>(i);
       }
+      spdlog::debug("svm search: C {} gamma {:.4g}: {} errors on {} inner folds of {} rows", c, gamma, errors, folds, n);
       // Grids ascend, so a strict improvement keeps the smaller C and γ on ties.
       if (errors < best.errors) best = {c, gamma, errors};
     }

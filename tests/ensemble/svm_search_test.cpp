@@ -3,6 +3,7 @@
 #include <opencv2/ml.hpp>
 #include <random>
 
+#include "doorsim/ensemble/classifier.h"
 #include "doorsim/ensemble/cross_validation.h"
 #include "doorsim/ensemble/svm_search.h"
 
@@ -43,7 +44,7 @@ int direct_errors(SvmKernel kernel, const cv::Mat& X, const cv::Mat& y, double c
     svm->setKernel(kernel == SvmKernel::kRbf ? cv::ml::SVM::RBF : cv::ml::SVM::LINEAR);
     svm->setC(c);
     svm->setGamma(gamma);
-    svm->setTermCriteria({cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 2000, 1e-4});
+    svm->setTermCriteria(svm_termination());
     svm->train(cv::ml::TrainData::create(xt, cv::ml::ROW_SAMPLE, yt));
     cv::Mat p;
     svm->predict(xh, p);
@@ -88,4 +89,60 @@ TEST(SvmSearch, FindsAKernelThatSeparatesTheRing) {
   EXPECT_GT(lin.errors, 80);   // a line cannot separate a ring from its shell
   EXPECT_EQ(rbf.errors, search_svm_parameters(SvmKernel::kRbf, X, y, svm_c_values(SvmKernel::kRbf),
                                               svm_gamma_values(SvmKernel::kRbf, X.cols), 3, 4).errors);
+}
+
+namespace {
+// Two overlapping Gaussian classes: a third of the rows are inside the margin at a small C, so
+// the SMO solver has thousands of multipliers to move to their bound before it converges.
+void overlapping(int n, int dims, std::uint64_t seed, cv::Mat& X, cv::Mat& y) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<float> g(0.0f, 1.0f);
+  X.create(n, dims, CV_32F);
+  y.create(n, 1, CV_32S);
+  for (int i = 0; i < n; ++i) {
+    y.at<int>(i) = i % 2;
+    for (int j = 0; j < dims; ++j) X.at<float>(i, j) = g(rng) + (j < 3 ? 0.6f * static_cast<float>(i % 2) : 0.0f);
+  }
+}
+
+cv::Mat linear_svm_predictions(const cv::Mat& X, const cv::Mat& y, double c, const cv::TermCriteria& stop,
+                               const cv::Mat& held) {
+  auto svm = cv::ml::SVM::create();
+  svm->setType(cv::ml::SVM::C_SVC);
+  svm->setKernel(cv::ml::SVM::LINEAR);
+  svm->setC(c);
+  svm->setTermCriteria(stop);
+  svm->train(cv::ml::TrainData::create(X, cv::ml::ROW_SAMPLE, y));
+  cv::Mat p;
+  svm->predict(held, p);
+  return p;
+}
+
+double agreement(const cv::Mat& a, const cv::Mat& b) {
+  int same = 0;
+  for (int i = 0; i < a.rows; ++i) same += std::lround(a.at<float>(i)) == std::lround(b.at<float>(i));
+  return static_cast<double>(same) / a.rows;
+}
+}  // namespace
+
+// Until session 12 the SVMs stopped after 2,000 SMO iterations: on the default dataset's 10,744
+// training rows every linear C from 0.1 up gave the same held-out errors (the solver never got
+// near a bound), and T0-HOG-75-SVM-LIN's inner folds counted 1,085–1,126 errors where the
+// converged solver counts 653–665. The stopping rule now lets the solver finish.
+TEST(SvmSearch, TheSolverConvergesOnThousandsOfOverlappingRows) {
+  cv::Mat X, y, held, held_y;
+  overlapping(6000, 10, 3, X, y);
+  overlapping(2000, 10, 4, held, held_y);
+  const BinaryClassifier trained =
+      BinaryClassifier::train(*classifier_from_name("SVM-LIN"), X, y, 7);
+  const double c = trained.model().dynamicCast<cv::ml::SVM>()->getC();
+  const cv::TermCriteria converged{cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 1000000, 1e-6};
+  const cv::Mat reference = linear_svm_predictions(X, y, c, converged, held);
+  cv::Mat ours;
+  trained.model()->predict(held, ours);
+  EXPECT_GE(agreement(ours, reference), 0.995) << "C " << c;
+  // The control: the old stopping rule is far from the converged answer on the same rows.
+  const cv::Mat capped =
+      linear_svm_predictions(X, y, c, {cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 2000, 1e-4}, held);
+  EXPECT_LT(agreement(capped, reference), 0.98) << "C " << c;
 }

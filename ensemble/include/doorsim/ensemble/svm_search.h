@@ -22,6 +22,15 @@ struct SvmParameters {
   int errors = 0;      ///< misclassified held-out rows over all inner folds, for the chosen pair
 };
 
+/// The SMO solver's stopping rule, for the search's fits and the final model alike: 20,000
+/// iterations, KKT tolerance 1e-4. Until session 12 the cap was 2,000, where the solver stopped
+/// long before converging on the default dataset's 10,744 training rows (every linear C from 0.1
+/// up gave the same held-out errors, and T0-HOG-75-SVM-LIN's inner folds counted 1,085–1,126
+/// errors at the C chosen against 653–665 now). At 20,000 the linear fits at C = 0.01 match a
+/// solver run to 10^6 iterations (665 against 667 errors); those at C ≥ 0.1 still stop at the cap,
+/// so the search scores them as the final fit would be made: it compares procedures, not optima.
+cv::TermCriteria svm_termination();
+
 /// C values searched: 10^-2 … 10^3 (linear) or 10^-1 … 10^3 (RBF).
 std::vector<double> svm_c_values(SvmKernel kernel);
 /// γ values searched for `dims` features: 0.1/D, 1/D, 10/D. The features are z-scored (and rotated

@@ -105,7 +105,7 @@ DatasetConfig load_dataset_config(const fs::path& file) {
   const YamlNode root = YamlNode::load_file(file);
   if (!root.is_map()) root.fail("a dataset config must be a YAML map");
   root.allow_only({"seed", "sensor", "variants_per_scene", "views_per_variant", "envelope", "splits", "scenes", "generated",
-                   "head", "extrinsics_error", "max_type0_per_view", "type0_plausible_first"});
+                   "head", "extrinsics_error", "max_type0_per_view", "type0_plausible_first", "detector"});
   DatasetConfig c;
   c.source_file = file.string();
   c.seed = static_cast<std::uint64_t>(root.number_or("seed", static_cast<double>(c.seed), 0, 9.0e15));
@@ -160,6 +160,13 @@ DatasetConfig load_dataset_config(const fs::path& file) {
   }
   c.max_type0_per_view = root.integer_or("max_type0_per_view", 0, 0, 1000);
   c.type0_plausible_first = root.boolean_or("type0_plausible_first", false);
+  if (root.has("detector")) {
+    const std::string name = root.string_or("detector", "");
+    const fs::path params = file.parent_path() / name;
+    if (name.empty() || !fs::is_regular_file(params)) root["detector"].fail("no such detector parameters file: " + params.string());
+    perception::load_detector_params(params);  // bad parameters: an input error now, naming the file and key
+    c.detector_file = params.string();
+  }
   if (!root.has("splits") && !c.generated_seeds.empty()) return c;
   const YamlNode splits = root["splits"];
   splits.allow_only({"train", "val", "test"});
@@ -234,6 +241,7 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
       .file("sensor profile", sim::sensor_profile_path(config.sensor))
       .text("program", program)
       .number("executable", program_fingerprint());
+  if (!config.detector_file.empty()) common.file("detector parameters", config.detector_file);
   const std::string generator_file =
       config.generated_seeds.empty() ? std::string() : scenes::resolve_generator_config(config.generator).source_file;
   std::vector<std::string> task_keys;
@@ -263,7 +271,8 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
   auto robot = std::make_shared<robot_model::ReemModel>(robot_model::ReemModel::load_default());
   // Every candidate gets its images, those of no handle's size included (a run never classifies
   // them): the datasets and so the ensembles stay what they were before runs skipped them.
-  perception::DetectorParams params;
+  perception::DetectorParams params =
+      config.detector_file.empty() ? perception::DetectorParams{} : perception::load_detector_params(config.detector_file);
   params.images_for_unclassified = true;
   const perception::HandleDetector detector(params);
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::max(1, jobs));

@@ -174,6 +174,50 @@ generated:
   fs::remove_all(b);
 }
 
+// `detector: FILE`: the candidates come from the detector with those parameters (here without the
+// specular stage: no hole candidates at all), and editing the file redoes every view.
+TEST(Dataset, TheDetectorFileDecidesTheCandidates) {
+  const std::string base = R"(seed: 7
+variants_per_scene: 1
+views_per_variant: {train: 2, val: 1, test: 1}
+splits:
+  train: [oak_panel]
+  val: [hotel_room]
+  test: [narrow_pine]
+scenes: [oak_lever_matte, hotel_lever_chrome, pine_knob_matte]
+)";
+  const auto specular_rows = [](const fs::path& dir) {
+    std::ifstream manifest(dir / "manifest.csv");
+    std::string line;
+    std::getline(manifest, line);
+    int rows = 0, specular = 0;
+    while (std::getline(manifest, line)) {
+      ++rows;
+      specular += line.find(",specular,") != std::string::npos;
+    }
+    EXPECT_GT(rows, 0);
+    return specular;
+  };
+  const fs::path a = fs::temp_directory_path() / "doorsim_ds_det_default", b = fs::temp_directory_path() / "doorsim_ds_det_params";
+  fs::remove_all(a);
+  fs::remove_all(b);
+  generate_dataset(load_dataset_config(write_config("doorsim_ds_det_default.yaml", base)), a, 2);
+  const fs::path params = write_config("doorsim_ds_det_params.params.yaml", "detect_specular: false\n");
+  const fs::path config = write_config("doorsim_ds_det_params.yaml", base + "detector: " + params.filename().string() + "\n");
+  const DatasetConfig c = load_dataset_config(config);
+  EXPECT_EQ(fs::path(c.detector_file), params);
+  const DatasetSummary first = generate_dataset(c, b, 2);
+  EXPECT_GT(specular_rows(a), 0);  // the chrome lever's hole, with the defaults
+  EXPECT_EQ(specular_rows(b), 0);
+  EXPECT_EQ(generate_dataset(c, b, 2).views_resumed, first.views);
+  std::ofstream(params) << "detect_specular: true\n";
+  const DatasetSummary edited = generate_dataset(load_dataset_config(config), b, 2);
+  EXPECT_EQ(edited.views_redone, first.views);
+  EXPECT_EQ(read(a / "manifest.csv"), read(b / "manifest.csv"));  // the defaults' candidates again
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 TEST(Dataset, BadConfigsNameTheKey) {
   auto error_of = [](const std::string& text) {
     try {
@@ -190,6 +234,11 @@ TEST(Dataset, BadConfigsNameTheKey) {
   EXPECT_NE(error_of("splits: {train: [oak_panel]}\nviews: 3\n").find("views"), std::string::npos);
   EXPECT_NE(error_of("splits: {train: [oak_panel]}\nscenes: [no_such_scene]\n").find("no_such_scene"), std::string::npos);
   EXPECT_NE(error_of("splits: {train: [oak_panel]}\ntype0_plausible_first: maybe\n").find("type0_plausible_first"),
+            std::string::npos);
+  EXPECT_NE(error_of("splits: {train: [oak_panel]}\ndetector: doorsim_no_such_params.yaml\n").find("detector"),
+            std::string::npos);
+  write_config("doorsim_ds_bad.params.yaml", "hole_split_width_m: 7\n");
+  EXPECT_NE(error_of("splits: {train: [oak_panel]}\ndetector: doorsim_ds_bad.params.yaml\n").find("hole_split_width_m"),
             std::string::npos);
 }
 

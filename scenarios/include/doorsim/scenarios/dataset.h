@@ -48,6 +48,11 @@ struct DatasetConfig {
   /// size (those the handle-geometry check lets through as Type 1 or 2, which a run classifies),
   /// then the rest (which a run answers without the classifier), each group in seeded order.
   bool type0_plausible_first = false;
+  /// `detector: FILE` (a detector parameters file as for `detect --params` or a suite's
+  /// `detector:`, relative to the config): the candidates are found with those parameters instead
+  /// of the defaults, so an ensemble can be trained on what a run with them classifies. Its
+  /// contents are part of every view record's fingerprint. Empty: the defaults.
+  std::string detector_file;
 };
 
 /// Reads a dataset config; unknown keys, bad ranges, a family in two splits or a scene of no

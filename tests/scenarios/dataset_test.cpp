@@ -33,15 +33,19 @@ fs::path write_config(const std::string& name, const std::string& text) {
   return p;
 }
 
-const char* kSmall = R"(seed: 7
+// Three catalogue scenes, one family in each split: `val_scene` is of the hotel_room family.
+std::string small_config(const std::string& val_scene) {
+  return R"(seed: 7
 variants_per_scene: 2
 views_per_variant: {train: 2, val: 2, test: 1}
 splits:
   train: [oak_panel]
   val: [hotel_room]
   test: [narrow_pine]
-scenes: [oak_lever_matte, hotel_knob_brushed, pine_knob_matte]
-)";
+scenes: [oak_lever_matte, )" +
+         val_scene + ", pine_knob_matte]\n";
+}
+const std::string kSmall = small_config("hotel_knob_brushed");
 
 TEST(Dataset, LayoutLabelsDeterminismAndResume) {
   const DatasetConfig c = load_dataset_config(write_config("doorsim_ds_small.yaml", kSmall));
@@ -177,15 +181,7 @@ generated:
 // `detector: FILE`: the candidates come from the detector with those parameters (here without the
 // specular stage: no hole candidates at all), and editing the file redoes every view.
 TEST(Dataset, TheDetectorFileDecidesTheCandidates) {
-  const std::string base = R"(seed: 7
-variants_per_scene: 1
-views_per_variant: {train: 2, val: 1, test: 1}
-splits:
-  train: [oak_panel]
-  val: [hotel_room]
-  test: [narrow_pine]
-scenes: [oak_lever_matte, hotel_lever_chrome, pine_knob_matte]
-)";
+  const std::string base = small_config("hotel_lever_chrome");
   const auto specular_rows = [](const fs::path& dir) {
     std::ifstream manifest(dir / "manifest.csv");
     std::string line;

@@ -1,6 +1,9 @@
 #include "doorsim/ensemble/pca_reduction.h"
 
+#include "doorsim/ensemble/leading_components.h"
+
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -101,6 +104,23 @@ FeatureReduction FeatureReduction::truncated(double retained_variance) const {
 
 FeatureReduction FeatureReduction::fit(const cv::Mat& train, double retained_variance) {
   CV_Assert(train.type() == CV_32F && train.rows >= 2);
+  // Part of the variance of many features from many rows (HOG's 8,100 from 10,744 in the default
+  // ensemble): only the leading axes, by subspace iteration, not every eigenvector of the full
+  // covariance (4 of the build's 7 minutes, session 13). Smaller problems keep the exact solver.
+  if (retained_variance < 1.0 && std::min(train.rows, train.cols) > kExactEigenLimit) {
+    FeatureReduction r;
+    fit_normalization(train, r.mean_, r.inv_std_);
+    cv::Mat z(train.size(), CV_32F);
+    for (int i = 0; i < train.rows; ++i) z.row(i) = (train.row(i) - r.mean_).mul(r.inv_std_);
+    const LeadingComponents lc = leading_components(z, retained_variance);
+    r.pca_.mean = cv::Mat::zeros(1, train.cols, CV_32F);  // z is already centred
+    r.pca_.eigenvectors = lc.axes;
+    r.pca_.eigenvalues.create(lc.axes.rows, 1, CV_32F);
+    for (int i = 0; i < lc.axes.rows; ++i) r.pca_.eigenvalues.at<float>(i) = static_cast<float>(lc.variances[i]);
+    r.use_pca_ = true;
+    r.retained_ = retained_variance;
+    return r;
+  }
   if (retained_variance < 1.0 || train.cols > train.rows) return fit_all_components(train).truncated(retained_variance);
   FeatureReduction r;
   fit_normalization(train, r.mean_, r.inv_std_);

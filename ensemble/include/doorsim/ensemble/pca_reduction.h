@@ -12,6 +12,9 @@ int retained_components(const std::vector<double>& eigenvalues, double fraction)
 
 class FeatureReduction {
  public:
+  /// Above this many rows and features, `fit` below 100% finds only the leading axes
+  /// (leading_components.h); at or below it, every eigenvector exactly.
+  static constexpr int kExactEigenLimit = 2048;
   /// `train` is N×D CV_32F, one sample per row.
   static FeatureReduction fit(const cv::Mat& train, double retained_variance);
   /// Normalization and every principal component, to be truncated for several retained

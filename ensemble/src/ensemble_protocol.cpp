@@ -47,7 +47,7 @@ std::optional<MemberSpec> member_from_id(const std::string& id) {
 
 EnsembleConfig load_ensemble_config(const fs::path& file) {
   const YamlNode root = YamlNode::load_file(file);
-  root.allow_only({"members", "hidden_layers", "folds", "min_precision", "seed", "size_inputs", "nested_margins", "repeats", "note"});
+  root.allow_only({"members", "hidden_layers", "folds", "min_precision", "seed", "size_inputs", "nested_margins", "repeats", "pca_solver", "note"});
   EnsembleConfig c;
   const YamlNode members = root["members"];
   if (!members.is_sequence() || members.size() == 0) members.fail("expected a list of member ids like T1-HOG-75-SVM-RBF");
@@ -68,6 +68,7 @@ EnsembleConfig load_ensemble_config(const fs::path& file) {
   c.size_inputs = root.boolean_or("size_inputs", c.size_inputs);
   c.nested_margins = root.boolean_or("nested_margins", c.nested_margins);
   c.repeats = root.integer_or("repeats", c.repeats, 1, 10);
+  c.pca_solver = root.choice_or("pca_solver", "exact", {"exact", "leading"}) == "leading" ? PcaSolver::kLeading : PcaSolver::kExact;
   c.note = root.string_or("note", "");
   return c;
 }
@@ -86,6 +87,7 @@ std::string ensemble_config_yaml(const EnsembleConfig& config) {
   if (config.size_inputs) y << YAML::Key << "size_inputs" << YAML::Value << true;
   if (config.nested_margins) y << YAML::Key << "nested_margins" << YAML::Value << true;
   if (config.repeats > 1) y << YAML::Key << "repeats" << YAML::Value << config.repeats;
+  if (config.pca_solver == PcaSolver::kLeading) y << YAML::Key << "pca_solver" << YAML::Value << "leading";
   y << YAML::EndMap;
   return std::string(y.c_str()) + "\n";
 }
@@ -257,7 +259,10 @@ StackedEnsemble build_ensemble(const DatasetSplits& splits, const EnsembleConfig
                                const MemberBank* trained) {
   require_stack_groups(splits, config.folds);
   if (trained && trained->specs() != config.members) throw std::invalid_argument("the trained members are not the configuration's");
-  MemberBank bank = trained ? *trained : MemberBank::train(config.members, splits.train, config.seed);
+  if (trained && trained->pca_solver() != config.pca_solver) {
+    throw std::invalid_argument("the trained members' PCAs were fitted by another pca_solver than the configuration's");
+  }
+  MemberBank bank = trained ? *trained : MemberBank::train(config.members, splits.train, config.seed, config.pca_solver);
   const cv::Mat stack_scores = bank.scores(splits.stack.images);
   StackedEnsemble::Options o;
   o.hidden_layers = config.hidden_layers;

@@ -102,12 +102,12 @@ FeatureReduction FeatureReduction::truncated(double retained_variance) const {
   return r;
 }
 
-FeatureReduction FeatureReduction::fit(const cv::Mat& train, double retained_variance) {
+FeatureReduction FeatureReduction::fit(const cv::Mat& train, double retained_variance, PcaSolver solver) {
   CV_Assert(train.type() == CV_32F && train.rows >= 2);
   // Part of the variance of many features from many rows (HOG's 8,100 from 10,744 in the default
   // ensemble): only the leading axes, by subspace iteration, not every eigenvector of the full
   // covariance (4 of the build's 7 minutes, session 13). Smaller problems keep the exact solver.
-  if (retained_variance < 1.0 && std::min(train.rows, train.cols) > kExactEigenLimit) {
+  if (solver == PcaSolver::kLeading && retained_variance < 1.0 && std::min(train.rows, train.cols) > kExactEigenLimit) {
     FeatureReduction r;
     fit_normalization(train, r.mean_, r.inv_std_);
     cv::Mat z(train.size(), CV_32F);

@@ -32,9 +32,11 @@ bool MemberSpec::operator==(const MemberSpec& o) const {
          classifier.name() == o.classifier.name();
 }
 
-MemberBank MemberBank::train(const std::vector<MemberSpec>& specs, const LabelledSet& train, std::uint64_t seed) {
+MemberBank MemberBank::train(const std::vector<MemberSpec>& specs, const LabelledSet& train, std::uint64_t seed,
+                             PcaSolver pca_solver) {
   MemberBank bank;
   bank.specs_ = specs;
+  bank.pca_solver_ = pca_solver;
   std::map<FeatureKind, cv::Mat> features;
   std::map<std::pair<FeatureKind, double>, int> reduction_index;
   for (const auto& s : specs) {
@@ -47,7 +49,7 @@ MemberBank MemberBank::train(const std::vector<MemberSpec>& specs, const Labelle
     bank.reduction_of_.push_back(reduction_index[key]);
   }
   for (const auto& [key, index] : reduction_index) {
-    bank.reductions_[index] = FeatureReduction::fit(features.at(key.first), key.second);
+    bank.reductions_[index] = FeatureReduction::fit(features.at(key.first), key.second, pca_solver);
   }
   std::vector<cv::Mat> reduced(bank.reductions_.size());
   for (const auto& [key, index] : reduction_index) reduced[index] = bank.reductions_[index].apply(features.at(key.first));
@@ -82,6 +84,7 @@ cv::Mat MemberBank::scores(const std::vector<cv::Mat>& images) const {
 
 MemberBank MemberBank::subset(const std::vector<int>& which) const {
   MemberBank b;
+  b.pca_solver_ = pca_solver_;
   std::map<int, int> remap;
   for (int m : which) {
     b.specs_.push_back(specs_.at(m));
@@ -109,6 +112,8 @@ std::size_t MemberBank::memory_bytes() const {
 }
 
 void MemberBank::write(cv::FileStorage& fs) const {
+  // Only when not exact: the files of exact fits are what they were before the key existed.
+  if (pca_solver_ == PcaSolver::kLeading) fs << "pca_solver" << "leading";
   fs << "reductions" << "[";
   for (const auto& r : reductions_) {
     fs << "{";
@@ -131,6 +136,11 @@ MemberBank MemberBank::read(const cv::FileNode& root) {
   MemberBank b;
   const cv::FileNode reductions = root["reductions"], members = root["members"];
   if (!reductions.isSeq() || !members.isSeq() || members.size() == 0) throw std::runtime_error("members: missing");
+  if (!root["pca_solver"].empty()) {
+    const std::string solver = root["pca_solver"].isString() ? static_cast<std::string>(root["pca_solver"]) : "";
+    if (solver != "leading") throw std::runtime_error("pca_solver: '" + solver + "', expected leading (or no key: exact)");
+    b.pca_solver_ = PcaSolver::kLeading;
+  }
   for (const auto& r : reductions) b.reductions_.push_back(FeatureReduction::read(r["reduction"]));
   int index = 0;
   for (const auto& n : members) {

@@ -80,7 +80,7 @@ TEST(LeadingComponents, TheSameAxesWhateverTheThreadCount) {
   EXPECT_EQ(one.variances, two.variances);
 }
 
-TEST(LeadingComponents, FeatureReductionUsesThemAboveTheExactLimit) {
+TEST(LeadingComponents, FeatureReductionUsesThemWhenAskedAboveTheExactLimit) {
   // More rows and features than the exact solver is kept for: a rank-40 signal plus faint noise.
   const int n = FeatureReduction::kExactEigenLimit + 60, d = FeatureReduction::kExactEigenLimit + 40;
   std::mt19937 rng(6);
@@ -92,7 +92,7 @@ TEST(LeadingComponents, FeatureReductionUsesThemAboveTheExactLimit) {
   for (int i = 0; i < X.size(); ++i) X.data()[i] += 0.01f * g(rng);
   cv::Mat rows(n, d, CV_32F);
   Eigen::Map<RowMajor>(rows.ptr<float>(), n, d) = X;
-  const FeatureReduction r = FeatureReduction::fit(rows, 0.9);
+  const FeatureReduction r = FeatureReduction::fit(rows, 0.9, PcaSolver::kLeading);
   EXPECT_TRUE(r.uses_pca());
   EXPECT_GT(r.output_dim(), 1);
   EXPECT_LE(r.output_dim(), 40);  // the signal's rank holds far more than 90%

@@ -77,6 +77,13 @@ TEST(EnsembleEndToEnd, ProtocolThenReproducibleRebuild) {
   // same file bit for bit; other members than the configuration's are refused.
   ensemble::build_ensemble(splits, c, nullptr, &loaded.members()).save(dir / "c.yml.gz");
   EXPECT_TRUE(testing::file_bytes(dir / "c.yml.gz") == testing::file_bytes(dir / "a.yml.gz"));
+  // pca_solver is the members': stored with them, and members fitted by another refused.
+  EXPECT_EQ(loaded.members().pca_solver(), ensemble::PcaSolver::kExact);
+  ensemble::EnsembleConfig leading = c;
+  leading.pca_solver = ensemble::PcaSolver::kLeading;
+  EXPECT_THROW(ensemble::build_ensemble(splits, leading, nullptr, &loaded.members()), std::invalid_argument);
+  ensemble::build_ensemble(splits, leading, nullptr).save(dir / "d.yml.gz");
+  EXPECT_EQ(ensemble::StackedEnsemble::load(dir / "d.yml.gz").members().pca_solver(), ensemble::PcaSolver::kLeading);
   ensemble::EnsembleConfig fewer = c;
   fewer.members.pop_back();
   EXPECT_THROW(ensemble::build_ensemble(splits, fewer, nullptr, &loaded.members()), std::invalid_argument);
@@ -102,6 +109,14 @@ TEST(EnsembleConfig, BadConfigsNameTheKey) {
             std::string::npos);
   EXPECT_NE(error_of("members: [T1-HOG-75-SVM-RBF, T0-HOG-75-KNN-3, T2-COV-85-KNN-3]\nrepeats: 0\n").find("repeats"),
             std::string::npos);
+  EXPECT_NE(error_of("members: [T1-HOG-75-SVM-RBF, T0-HOG-75-KNN-3, T2-COV-85-KNN-3]\npca_solver: fast\n").find("pca_solver"),
+            std::string::npos);
+  {
+    std::ofstream(p) << "members: [T1-HOG-75-SVM-RBF, T0-HOG-75-KNN-3, T2-COV-85-KNN-3]\npca_solver: leading\n";
+    const ensemble::EnsembleConfig c = ensemble::load_ensemble_config(p);
+    EXPECT_EQ(c.pca_solver, ensemble::PcaSolver::kLeading);
+    EXPECT_NE(ensemble::ensemble_config_yaml(c).find("pca_solver: leading"), std::string::npos);
+  }
   {
     std::ofstream(p) << "members: [T1-HOG-75-SVM-RBF, T0-HOG-75-KNN-3, T2-COV-85-KNN-3]\nrepeats: 3\n";
     const ensemble::EnsembleConfig c = ensemble::load_ensemble_config(p);

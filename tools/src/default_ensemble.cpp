@@ -37,6 +37,11 @@ ensemble::EnsembleEvaluation build_ensemble_file(const fs::path& config, const f
       throw InputError(members_from.string(), "seed", std::to_string(source->seed()),
                        fmt::format("not the seed of {} ({}): its members would be others", config.string(), c.seed));
     }
+    if (source->members().pca_solver() != c.pca_solver) {
+      const auto name = [](ensemble::PcaSolver s) { return s == ensemble::PcaSolver::kLeading ? "leading" : "exact"; };
+      throw InputError(members_from.string(), "pca_solver", name(source->members().pca_solver()),
+                       fmt::format("not the pca_solver of {} ({}): its members would be others", config.string(), name(c.pca_solver)));
+    }
   }
   const auto t0 = std::chrono::steady_clock::now();
   if (source) spdlog::info("ensemble: the stacking MLPs from {}, on the members of {}", config.string(), members_from.string());

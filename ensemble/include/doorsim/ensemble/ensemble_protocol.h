@@ -36,6 +36,9 @@ struct EnsembleConfig {
   bool size_inputs = false;  ///< the stacking MLPs also take the candidates' sizes (size_inputs_row)
   bool nested_margins = false;  ///< StackedEnsemble::Options::nested_margins
   int repeats = 1;              ///< StackedEnsemble::Options::repeats (1–10)
+  /// `pca_solver: leading` (default `exact`): the members' PCAs by subspace iteration
+  /// (PcaSolver; about 4 minutes less per build of the default configuration).
+  PcaSolver pca_solver = PcaSolver::kExact;
   std::string note;  ///< where the choice came from
 };
 EnsembleConfig load_ensemble_config(const std::filesystem::path& file);

@@ -10,13 +10,18 @@ namespace doorsim::ensemble {
 /// their sum; all of them for fraction >= 1.
 int retained_components(const std::vector<double>& eigenvalues, double fraction);
 
+/// How a PCA below 100% finds its axes: every eigenvector of the covariance (exact), or only the
+/// leading ones by subspace iteration (leading_components.h; much faster on HOG's 8,100 features,
+/// the axes the same up to the iteration's accuracy).
+enum class PcaSolver { kExact, kLeading };
+
 class FeatureReduction {
  public:
-  /// Above this many rows and features, `fit` below 100% finds only the leading axes
-  /// (leading_components.h); at or below it, every eigenvector exactly.
+  /// With kLeading, above this many rows and features `fit` below 100% finds only the leading
+  /// axes; at or below it, every eigenvector exactly whatever the solver.
   static constexpr int kExactEigenLimit = 2048;
   /// `train` is N×D CV_32F, one sample per row.
-  static FeatureReduction fit(const cv::Mat& train, double retained_variance);
+  static FeatureReduction fit(const cv::Mat& train, double retained_variance, PcaSolver solver = PcaSolver::kExact);
   /// Normalization and every principal component, to be truncated for several retained
   /// variances without fitting again (PCA dominates the training time).
   static FeatureReduction fit_all_components(const cv::Mat& train);

@@ -60,12 +60,15 @@ void size_inputs_row(bool specular, double width_m, double height_m, double dept
 class MemberBank {
  public:
   /// Trains every member on all of `train`; parallel over members, deterministic from `seed`.
-  static MemberBank train(const std::vector<MemberSpec>& specs, const LabelledSet& train, std::uint64_t seed);
+  static MemberBank train(const std::vector<MemberSpec>& specs, const LabelledSet& train, std::uint64_t seed,
+                          PcaSolver pca_solver = PcaSolver::kExact);
   /// N×M CV_32F scores in [−1, 1] (positive: the member's type), one column per member.
   cv::Mat scores(const std::vector<cv::Mat>& images) const;
   /// The members at `which`, in that order (sharing the trained models).
   MemberBank subset(const std::vector<int>& which) const;
   const std::vector<MemberSpec>& specs() const { return specs_; }
+  /// How the members' PCAs were fitted (stored in the file only when not exact).
+  PcaSolver pca_solver() const { return pca_solver_; }
   std::size_t memory_bytes() const;
 
   void write(cv::FileStorage& fs) const;
@@ -78,6 +81,7 @@ class MemberBank {
   std::vector<int> reduction_of_;  ///< per member, an index into reductions_
   std::vector<cv::Ptr<cv::ml::StatModel>> models_;
   std::vector<int> training_rows_;
+  PcaSolver pca_solver_ = PcaSolver::kExact;
 };
 
 struct Decision {

@@ -440,6 +440,14 @@ TEST(EnsembleFile, BadFilesAreRejectedWithTheirReason) {
             std::string::npos);
   EXPECT_NE(error_of(variant("doorsim_ens_clf.yml", "classifier: KNN-3", "classifier: NB-1")).find("unknown classifier"),
             std::string::npos);
+  EXPECT_NE(error_of(variant("doorsim_ens_solver.yml", "reductions:", "pca_solver: fast\nreductions:")).find("pca_solver: 'fast'"),
+            std::string::npos);
+  EXPECT_EQ(StackedEnsemble::load(variant("doorsim_ens_leading.yml", "reductions:", "pca_solver: leading\nreductions:"))
+                .members()
+                .pca_solver(),
+            PcaSolver::kLeading);
+  EXPECT_EQ(e.members().pca_solver(), PcaSolver::kExact);
+  EXPECT_EQ(text.find("pca_solver"), std::string::npos);  // exact fits: the file as before the key
   {
     const fs::path p = fs::temp_directory_path() / "doorsim_ens_truncated.yml";
     std::ofstream(p) << text.substr(0, text.size() / 2);

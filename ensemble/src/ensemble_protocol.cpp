@@ -68,7 +68,7 @@ EnsembleConfig load_ensemble_config(const fs::path& file) {
   c.size_inputs = root.boolean_or("size_inputs", c.size_inputs);
   c.nested_margins = root.boolean_or("nested_margins", c.nested_margins);
   c.repeats = root.integer_or("repeats", c.repeats, 1, 10);
-  c.pca_solver = root.choice_or("pca_solver", "exact", {"exact", "leading"}) == "leading" ? PcaSolver::kLeading : PcaSolver::kExact;
+  c.pca_solver = *pca_solver_from_string(root.choice_or("pca_solver", to_string(c.pca_solver), {"exact", "leading"}));
   c.note = root.string_or("note", "");
   return c;
 }
@@ -87,7 +87,7 @@ std::string ensemble_config_yaml(const EnsembleConfig& config) {
   if (config.size_inputs) y << YAML::Key << "size_inputs" << YAML::Value << true;
   if (config.nested_margins) y << YAML::Key << "nested_margins" << YAML::Value << true;
   if (config.repeats > 1) y << YAML::Key << "repeats" << YAML::Value << config.repeats;
-  if (config.pca_solver == PcaSolver::kLeading) y << YAML::Key << "pca_solver" << YAML::Value << "leading";
+  if (config.pca_solver == PcaSolver::kLeading) y << YAML::Key << "pca_solver" << YAML::Value << to_string(config.pca_solver);
   y << YAML::EndMap;
   return std::string(y.c_str()) + "\n";
 }

@@ -76,7 +76,6 @@ LeadingComponents leading_components(const cv::Mat& centred, double fraction, st
       out.axes.create(static_cast<int>(k), static_cast<int>(d), CV_32F);
       Eigen::Map<RowMajor>(out.axes.ptr<float>(), k, d) = axes.transpose();
       for (Eigen::Index i = 0; i < k; ++i) out.variances.push_back(std::max(0.0f, ritz[i]));
-      out.block = static_cast<int>(block);
       spdlog::debug("pca: {} axes of {} features hold {:.1f}% of the variance of {} rows (subspace of {})", k, d,
                     100.0 * kept / out.total_variance, n, block);
       return out;

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
+#include <string>
 #include <stdexcept>
 
 namespace doorsim::ensemble {
@@ -36,14 +38,28 @@ void fit_normalization(const cv::Mat& train, cv::Mat& mean_out, cv::Mat& inv_std
     inv_std_out.at<float>(j) = s > 1e-9 ? static_cast<float>(1.0 / s) : 1.0f;
   }
 }
+
+// The training rows z-scored by the normalization fitted on them (into mean_out, inv_std_out).
+cv::Mat z_scored(const cv::Mat& train, cv::Mat& mean_out, cv::Mat& inv_std_out) {
+  fit_normalization(train, mean_out, inv_std_out);
+  cv::Mat z(train.size(), CV_32F);
+  for (int i = 0; i < train.rows; ++i) z.row(i) = (train.row(i) - mean_out).mul(inv_std_out);
+  return z;
+}
 }  // namespace
+
+std::string to_string(PcaSolver solver) { return solver == PcaSolver::kLeading ? "leading" : "exact"; }
+
+std::optional<PcaSolver> pca_solver_from_string(const std::string& name) {
+  if (name == "exact") return PcaSolver::kExact;
+  if (name == "leading") return PcaSolver::kLeading;
+  return std::nullopt;
+}
 
 FeatureReduction FeatureReduction::fit_all_components(const cv::Mat& train) {
   CV_Assert(train.type() == CV_32F && train.rows >= 2);
   FeatureReduction r;
-  fit_normalization(train, r.mean_, r.inv_std_);
-  cv::Mat z(train.size(), CV_32F);
-  for (int i = 0; i < train.rows; ++i) z.row(i) = (train.row(i) - r.mean_).mul(r.inv_std_);
+  const cv::Mat z = z_scored(train, r.mean_, r.inv_std_);
   // The principal axes come from Eigen's symmetric eigensolver on the smaller of the two Gram
   // matrices (D×D covariance, or N×N when there are fewer samples than features); cv::PCA holds
   // and applies them. Measured on 2,100 HOG vectors (8,100 values): cv::PCA's own fit 46 s, this
@@ -109,10 +125,7 @@ FeatureReduction FeatureReduction::fit(const cv::Mat& train, double retained_var
   // covariance (4 of the build's 7 minutes, session 13). Smaller problems keep the exact solver.
   if (solver == PcaSolver::kLeading && retained_variance < 1.0 && std::min(train.rows, train.cols) > kExactEigenLimit) {
     FeatureReduction r;
-    fit_normalization(train, r.mean_, r.inv_std_);
-    cv::Mat z(train.size(), CV_32F);
-    for (int i = 0; i < train.rows; ++i) z.row(i) = (train.row(i) - r.mean_).mul(r.inv_std_);
-    const LeadingComponents lc = leading_components(z, retained_variance);
+    const LeadingComponents lc = leading_components(z_scored(train, r.mean_, r.inv_std_), retained_variance);
     r.pca_.mean = cv::Mat::zeros(1, train.cols, CV_32F);  // z is already centred
     r.pca_.eigenvectors = lc.axes;
     r.pca_.eigenvalues.create(lc.axes.rows, 1, CV_32F);

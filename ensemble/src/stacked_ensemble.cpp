@@ -113,7 +113,7 @@ std::size_t MemberBank::memory_bytes() const {
 
 void MemberBank::write(cv::FileStorage& fs) const {
   // Only when not exact: the files of exact fits are what they were before the key existed.
-  if (pca_solver_ == PcaSolver::kLeading) fs << "pca_solver" << "leading";
+  if (pca_solver_ != PcaSolver::kExact) fs << "pca_solver" << to_string(pca_solver_);
   fs << "reductions" << "[";
   for (const auto& r : reductions_) {
     fs << "{";
@@ -138,8 +138,10 @@ MemberBank MemberBank::read(const cv::FileNode& root) {
   if (!reductions.isSeq() || !members.isSeq() || members.size() == 0) throw std::runtime_error("members: missing");
   if (!root["pca_solver"].empty()) {
     const std::string solver = root["pca_solver"].isString() ? static_cast<std::string>(root["pca_solver"]) : "";
-    if (solver != "leading") throw std::runtime_error("pca_solver: '" + solver + "', expected leading (or no key: exact)");
-    b.pca_solver_ = PcaSolver::kLeading;
+    const auto parsed = pca_solver_from_string(solver);
+    // Written only when not exact: "exact" in a file is not what doorsim writes either.
+    if (parsed != PcaSolver::kLeading) throw std::runtime_error("pca_solver: '" + solver + "', expected leading (or no key: exact)");
+    b.pca_solver_ = *parsed;
   }
   for (const auto& r : reductions) b.reductions_.push_back(FeatureReduction::read(r["reduction"]));
   int index = 0;

@@ -38,9 +38,9 @@ ensemble::EnsembleEvaluation build_ensemble_file(const fs::path& config, const f
                        fmt::format("not the seed of {} ({}): its members would be others", config.string(), c.seed));
     }
     if (source->members().pca_solver() != c.pca_solver) {
-      const auto name = [](ensemble::PcaSolver s) { return s == ensemble::PcaSolver::kLeading ? "leading" : "exact"; };
-      throw InputError(members_from.string(), "pca_solver", name(source->members().pca_solver()),
-                       fmt::format("not the pca_solver of {} ({}): its members would be others", config.string(), name(c.pca_solver)));
+      throw InputError(members_from.string(), "pca_solver", to_string(source->members().pca_solver()),
+                       fmt::format("not the pca_solver of {} ({}): its members would be others", config.string(),
+                                   to_string(c.pca_solver)));
     }
   }
   const auto t0 = std::chrono::steady_clock::now();

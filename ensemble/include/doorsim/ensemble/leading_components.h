@@ -13,7 +13,6 @@ struct LeadingComponents {
   cv::Mat axes;                   // k×D CV_32F, orthonormal rows, by decreasing variance
   std::vector<double> variances;  // the variance of the rows along each axis
   double total_variance = 0;      // of the rows, over every direction (the trace of their covariance)
-  int block = 0;                  // the subspace's width in the last iteration
 };
 
 /// The fewest axes that hold at least `fraction` (0 < fraction < 1) of the total variance of the

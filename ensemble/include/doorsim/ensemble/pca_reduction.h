@@ -2,6 +2,8 @@
 // Feature reduction, fitted on training rows only: z-score normalization per feature, then PCA
 // (cv::PCA) keeping a fraction of the variance (thesis 6.2.2: 75%, 85%, 99%; 100% = no PCA).
 #include <opencv2/core.hpp>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace doorsim::ensemble {
@@ -14,6 +16,9 @@ int retained_components(const std::vector<double>& eigenvalues, double fraction)
 /// leading ones by subspace iteration (leading_components.h; much faster on HOG's 8,100 features,
 /// the axes the same up to the iteration's accuracy).
 enum class PcaSolver { kExact, kLeading };
+/// "exact" / "leading", as configurations and ensemble files spell them.
+std::string to_string(PcaSolver solver);
+std::optional<PcaSolver> pca_solver_from_string(const std::string& name);
 
 class FeatureReduction {
  public:

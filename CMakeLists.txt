@@ -44,6 +44,14 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(SQLite3 REQUIRED)
 # Model and ensemble files are gzipped YAML, read through zlib before OpenCV parses them.
 find_package(ZLIB REQUIRED)
+# The PCA's eigensolver (ensemble/src/symmetric_eigen.h): LAPACK's C interface (liblapacke-dev)
+# over OpenBLAS (libopenblas-dev), linked explicitly so it never falls back to the reference BLAS.
+find_path(LAPACKE_INCLUDE_DIR lapacke.h REQUIRED)
+find_library(LAPACKE_LIBRARY lapacke REQUIRED)
+find_library(OPENBLAS_LIBRARY openblas REQUIRED)
+add_library(doorsim_lapack INTERFACE)
+target_include_directories(doorsim_lapack INTERFACE ${LAPACKE_INCLUDE_DIR})
+target_link_libraries(doorsim_lapack INTERFACE ${LAPACKE_LIBRARY} ${OPENBLAS_LIBRARY})
 # base64 for the HTML report's inline images (Boost.Serialization's header-only iterators).
 find_package(Boost REQUIRED)
 

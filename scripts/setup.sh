@@ -10,7 +10,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config
   libmujoco-dev libosmesa6-dev libpcl-dev libopencv-dev liburdfdom-dev libeigen3-dev
   libgtest-dev libbenchmark-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
-  libtbb-dev libsqlite3-dev
+  libtbb-dev libsqlite3-dev libopenblas-dev liblapacke-dev
   chromium
   clang libclang-rt-14-dev
 )

@@ -113,9 +113,15 @@ std::vector<std::vector<ReducedFold>> reduce_folds(const cv::Mat& features, cons
     for (std::size_t i = 0; i < tr.size(); ++i) features.row(tr[i]).copyTo(Xtr.row(static_cast<int>(i)));
     for (std::size_t i = 0; i < va.size(); ++i) features.row(va[i]).copyTo(Xva.row(static_cast<int>(i)));
     // Normalization and PCA see the training folds only; one PCA serves every retained variance.
+    // The components needed are those of the largest variance below 100%, or all of them when
+    // 100% is asked with more features than rows (every component the rows span).
     bool any_pca = false;
-    for (double r : retained_variances) any_pca = any_pca || r < 1.0;
-    const FeatureReduction full = any_pca ? FeatureReduction::fit_all_components(Xtr) : FeatureReduction::fit(Xtr, 1.0);
+    double needed = 0.0;
+    for (double r : retained_variances) {
+      any_pca = any_pca || r < 1.0;
+      needed = std::max(needed, r < 1.0 || Xtr.cols > Xtr.rows ? std::min(r, 1.0) : 0.0);
+    }
+    const FeatureReduction full = any_pca ? FeatureReduction::fit_components(Xtr, needed) : FeatureReduction::fit(Xtr, 1.0);
     // Each retained variance keeps the leading components: project once onto all of them, then
     // take the leading columns.
     cv::Mat all_train, all_validation;

@@ -1,6 +1,7 @@
 #include "doorsim/ensemble/pca_reduction.h"
 
 #include "doorsim/ensemble/leading_components.h"
+#include "doorsim/ensemble/symmetric_eigen.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -56,41 +57,50 @@ std::optional<PcaSolver> pca_solver_from_string(const std::string& name) {
   return std::nullopt;
 }
 
-FeatureReduction FeatureReduction::fit_all_components(const cv::Mat& train) {
+FeatureReduction FeatureReduction::fit_all_components(const cv::Mat& train) { return fit_components(train, 1.0); }
+
+FeatureReduction FeatureReduction::fit_components(const cv::Mat& train, double max_retained_variance) {
   CV_Assert(train.type() == CV_32F && train.rows >= 2);
   FeatureReduction r;
   const cv::Mat z = z_scored(train, r.mean_, r.inv_std_);
-  // The principal axes come from Eigen's symmetric eigensolver on the smaller of the two Gram
-  // matrices (D×D covariance, or N×N when there are fewer samples than features); cv::PCA holds
-  // and applies them. Measured on 2,100 HOG vectors (8,100 values): cv::PCA's own fit 46 s, this
-  // 5 s (docs/PERFORMANCE.md).
+  // The principal axes come from LAPACK's symmetric eigensolver (symmetric_eigen.h) on the smaller
+  // of the two Gram matrices (D×D covariance, or N×N when there are fewer samples than features),
+  // with only the eigenvectors the largest retained variance needs; cv::PCA holds and applies
+  // them. Measured on 2,100 HOG vectors (8,100 values): cv::PCA's own fit 46 s, Eigen's solver
+  // 5 s; on 10,744 (the default ensemble), Eigen's 3 min 44 s, this ~40 s (docs/PERFORMANCE.md).
   Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> Z(
       z.ptr<float>(), z.rows, z.cols);
   const int n = z.rows, d = z.cols;
+  const auto wanted = [max_retained_variance](const Eigen::VectorXf& descending, int with_variance) {
+    if (max_retained_variance >= 1.0) return with_variance;
+    std::vector<double> head(descending.data(), descending.data() + with_variance);
+    for (double& v : head) v = std::max(0.0, v);  // as truncated() will count them
+    return std::min(with_variance, std::max(1, retained_components(head, max_retained_variance)));
+  };
   Eigen::MatrixXf axes;  // columns: unit principal axes in feature space, by decreasing variance
-  Eigen::VectorXf variances;
   if (d <= n) {
-    const Eigen::MatrixXf C = (Z.transpose() * Z) / static_cast<float>(n);
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXf> es(C);
-    axes = es.eigenvectors().rowwise().reverse();
-    variances = es.eigenvalues().reverse();
+    Eigen::MatrixXf C = (Z.transpose() * Z) / static_cast<float>(n);
+    const SymmetricEigen es = symmetric_eigen(C, [&](const Eigen::VectorXf& v) { return wanted(v, d); });
+    axes = es.vectors;
+    r.spectrum_.assign(es.values.data(), es.values.data() + d);
   } else {
-    const Eigen::MatrixXf G = (Z * Z.transpose()) / static_cast<float>(n);
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXf> es(G);
-    const Eigen::VectorXf lambda = es.eigenvalues().reverse();
-    const Eigen::MatrixXf U = es.eigenvectors().rowwise().reverse();
-    int k = 0;
-    while (k < lambda.size() && lambda[k] > 1e-6f * std::max(lambda[0], 1e-30f)) ++k;
-    axes = Z.transpose() * U.leftCols(k);
-    for (int i = 0; i < k; ++i) axes.col(i).normalize();
-    variances = lambda.head(k);
+    Eigen::MatrixXf G = (Z * Z.transpose()) / static_cast<float>(n);
+    int with_variance = 0;  // the Gram matrix's rank: at most N − 1 after centring
+    const SymmetricEigen es = symmetric_eigen(G, [&](const Eigen::VectorXf& lambda) {
+      while (with_variance < lambda.size() && lambda[with_variance] > 1e-6f * std::max(lambda[0], 1e-30f)) ++with_variance;
+      return wanted(lambda, with_variance);
+    });
+    axes = Z.transpose() * es.vectors;
+    for (int i = 0; i < axes.cols(); ++i) axes.col(i).normalize();
+    r.spectrum_.assign(es.values.data(), es.values.data() + with_variance);
   }
-  const int k = static_cast<int>(variances.size());
+  for (double& v : r.spectrum_) v = std::max(0.0, v);
+  const int k = static_cast<int>(axes.cols());
   r.pca_.mean = cv::Mat::zeros(1, d, CV_32F);  // z is already centred
   r.pca_.eigenvectors.create(k, d, CV_32F);
   r.pca_.eigenvalues.create(k, 1, CV_32F);
   for (int i = 0; i < k; ++i) {
-    r.pca_.eigenvalues.at<float>(i) = std::max(0.0f, variances[i]);
+    r.pca_.eigenvalues.at<float>(i) = static_cast<float>(r.spectrum_[i]);
     for (int j = 0; j < d; ++j) r.pca_.eigenvectors.at<float>(i, j) = axes(j, i);
   }
   r.use_pca_ = true;
@@ -103,15 +113,27 @@ FeatureReduction FeatureReduction::truncated(double retained_variance) const {
   // 100% of the variance: with more features than training rows (HOG, PIX) that is the at most
   // N − 1 components the training rows span — lossless for them and 4–5× fewer values for the
   // classifiers; with fewer features (COV) it is the identity, so no PCA at all.
-  if (use_pca_ && retained_variance >= 1.0 && pca_.eigenvectors.rows < pca_.eigenvectors.cols) return r;
+  // (Wide: the fit's spectrum, or the components of a reduction read from a file, are fewer than
+  // the features.)
+  const std::size_t features = static_cast<std::size_t>(pca_.eigenvectors.cols);
+  const std::size_t rows = static_cast<std::size_t>(pca_.eigenvectors.rows);
+  if (use_pca_ && retained_variance >= 1.0 && (spectrum_.empty() ? rows : spectrum_.size()) < features) {
+    if (rows < spectrum_.size()) throw std::logic_error("FeatureReduction::truncated: fitted for less than 100% of the variance");
+    return r;
+  }
   if (retained_variance >= 1.0 || !use_pca_) {
     r.use_pca_ = false;
     r.pca_ = cv::PCA();
+    r.spectrum_.clear();
     return r;
   }
-  std::vector<double> eig(pca_.eigenvalues.rows);
-  for (int i = 0; i < pca_.eigenvalues.rows; ++i) eig[i] = pca_.eigenvalues.at<float>(i);
+  // The fraction is of the whole spectrum the fit saw (of the components kept, for a reduction
+  // read from a file).
+  std::vector<double> eig = spectrum_;
+  if (eig.empty())
+    for (int i = 0; i < pca_.eigenvalues.rows; ++i) eig.push_back(pca_.eigenvalues.at<float>(i));
   const int k = std::max(1, retained_components(eig, retained_variance));
+  if (k > pca_.eigenvectors.rows) throw std::logic_error("FeatureReduction::truncated: fitted for a smaller retained variance");
   r.pca_.mean = pca_.mean;
   r.pca_.eigenvectors = pca_.eigenvectors.rowRange(0, k).clone();
   r.pca_.eigenvalues = pca_.eigenvalues.rowRange(0, k).clone();
@@ -134,7 +156,7 @@ FeatureReduction FeatureReduction::fit(const cv::Mat& train, double retained_var
     r.retained_ = retained_variance;
     return r;
   }
-  if (retained_variance < 1.0 || train.cols > train.rows) return fit_all_components(train).truncated(retained_variance);
+  if (retained_variance < 1.0 || train.cols > train.rows) return fit_components(train, retained_variance).truncated(retained_variance);
   FeatureReduction r;
   fit_normalization(train, r.mean_, r.inv_std_);
   return r;

@@ -13,6 +13,8 @@ doorsim_bench(sensor_bench SOURCES sensor_bench.cpp LIBS doorsim::sim)
 doorsim_bench(detector_bench SOURCES detector_bench.cpp LIBS doorsim::perception doorsim::sim opencv_imgcodecs)
 doorsim_bench(classify_bench SOURCES classify_bench.cpp LIBS doorsim::ensemble doorsim::perception doorsim::sim TBB::tbb)
 doorsim_bench(run_bench SOURCES run_bench.cpp LIBS doorsim::scenarios)
+# The HOG PCA fit by each solver (synthetic rows; DOORSIM_PCA_BENCH_FEATURES sets their width).
+doorsim_bench(pca_bench SOURCES pca_bench.cpp LIBS doorsim::ensemble)
 doorsim_bench(generator_bench SOURCES generator_bench.cpp LIBS doorsim::scenes)
 set_tests_properties(classify_bench_smoke run_bench_smoke PROPERTIES FIXTURES_REQUIRED default_ensemble)
 # The thesis grid's per-fold cost; its data (the thesis-sized dataset) is not built by the tests,

@@ -30,6 +30,9 @@ class FeatureReduction {
   /// Normalization and every principal component, to be truncated for several retained
   /// variances without fitting again (PCA dominates the training time).
   static FeatureReduction fit_all_components(const cv::Mat& train);
+  /// The same, with only the components that hold `max_retained_variance` (all for 1.0): enough
+  /// for truncated() at that variance or below, at a fraction of the cost on many features.
+  static FeatureReduction fit_components(const cv::Mat& train, double max_retained_variance);
   /// A copy keeping the leading components that hold `retained_variance`. 1.0 keeps every
   /// component with variance: no PCA at all when there are at most as many features as training
   /// rows, otherwise the N − 1 or fewer components the rows span.
@@ -50,6 +53,7 @@ class FeatureReduction {
   cv::PCA pca_;
   bool use_pca_ = false;
   double retained_ = 1.0;
+  std::vector<double> spectrum_;  // every variance the fit found, descending (not stored in files)
 };
 
 }  // namespace doorsim::ensemble

@@ -46,15 +46,18 @@ const cv::Mat& rows() {
 }
 
 void BM_PcaFitLapack(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(FeatureReduction::fit(rows(), 0.75).output_dim());
-  state.counters["axes"] = FeatureReduction::fit(rows(), 0.75).output_dim();
+  const cv::Mat& x = rows();  // made once, outside the timing
+  int axes = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(axes = FeatureReduction::fit(x, 0.75).output_dim());
+  state.counters["axes"] = axes;
 }
 
 void BM_PcaFitEigenFull(benchmark::State& state) {
   // Session 13's exact fit: the covariance of the z-scored rows, then every eigenpair by Eigen.
+  const cv::Mat& x = rows();
   cv::Mat mean, stddev;
   for (auto _ : state) {
-    cv::Mat z = rows().clone();
+    cv::Mat z = x.clone();
     for (int j = 0; j < z.cols; ++j) {
       cv::meanStdDev(z.col(j), mean, stddev);
       z.col(j) = (z.col(j) - mean.at<double>(0)) / std::max(stddev.at<double>(0), 1e-9);
@@ -67,7 +70,10 @@ void BM_PcaFitEigenFull(benchmark::State& state) {
 }
 
 void BM_PcaFitLeading(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(FeatureReduction::fit(rows(), 0.75, PcaSolver::kLeading).output_dim());
+  const cv::Mat& x = rows();
+  int axes = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(axes = FeatureReduction::fit(x, 0.75, PcaSolver::kLeading).output_dim());
+  state.counters["axes"] = axes;
 }
 
 BENCHMARK(BM_PcaFitLapack)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -22,7 +22,8 @@ std::vector<std::string> catalog_names() {
 
 SceneSpec load_catalog_scene(const std::string& name) {
   const auto file = catalog_dir() / (name + ".yaml");
-  if (name.empty() || name.find('/') != std::string::npos || !std::filesystem::exists(file)) {
+  std::error_code ec;  // a name too long for a file name is no such scene, not a filesystem_error
+  if (name.empty() || name.find('/') != std::string::npos || !std::filesystem::exists(file, ec)) {
     throw InputError(catalog_dir().string(), "scene", "'" + name + "'",
                      "no such catalog scene (see `doorsim scenes list`)");
   }

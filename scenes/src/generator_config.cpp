@@ -138,7 +138,8 @@ GeneratorConfig resolve_generator_config(const std::string& name_or_file) {
       p.extension() == ".yaml" || p.extension() == ".yml" || name_or_file.find('/') != std::string::npos;
   if (looks_like_file) return load_generator_config(p);
   const std::filesystem::path file = generators_dir() / (name_or_file + ".yaml");
-  if (name_or_file.empty() || !std::filesystem::exists(file)) {
+  std::error_code ec;  // a name too long for a file name is no such config, not a filesystem_error
+  if (name_or_file.empty() || !std::filesystem::exists(file, ec)) {
     throw InputError(generators_dir().string(), "config", "'" + name_or_file + "'",
                      "no such generator config (a name in scenes/generators/, or a path to a .yaml file)");
   }

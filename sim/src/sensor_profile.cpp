@@ -138,7 +138,8 @@ std::filesystem::path sensor_profile_path(const std::string& name_or_file) {
   const std::filesystem::path p(name_or_file);
   if (p.extension() == ".yaml" || p.extension() == ".yml" || name_or_file.find('/') != std::string::npos) return p;
   const auto file = data_dir() / "sim" / "profiles" / (name_or_file + ".yaml");
-  if (name_or_file.empty() || !std::filesystem::exists(file)) {
+  std::error_code ec;  // a name too long for a file name is no such profile, not a filesystem_error
+  if (name_or_file.empty() || !std::filesystem::exists(file, ec)) {
     throw InputError("--sensor", "profile", "'" + name_or_file + "'",
                      "unknown sensor profile (shipped: xtion, kinect_v1, realsense_d435, ideal; or a path to a profile YAML)");
   }

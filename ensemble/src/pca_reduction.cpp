@@ -71,18 +71,22 @@ FeatureReduction FeatureReduction::fit_components(const cv::Mat& train, double m
   Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> Z(
       z.ptr<float>(), z.rows, z.cols);
   const int n = z.rows, d = z.cols;
-  const auto wanted = [max_retained_variance](const Eigen::VectorXf& descending, int with_variance) {
+  // The first `count` eigenvalues as the variances truncated() counts: rounding's negatives as 0.
+  const auto variances = [](const Eigen::VectorXf& descending, int count) {
+    std::vector<double> v(descending.data(), descending.data() + count);
+    for (double& x : v) x = std::max(0.0, x);
+    return v;
+  };
+  const auto wanted = [&](const Eigen::VectorXf& descending, int with_variance) {
     if (max_retained_variance >= 1.0) return with_variance;
-    std::vector<double> head(descending.data(), descending.data() + with_variance);
-    for (double& v : head) v = std::max(0.0, v);  // as truncated() will count them
-    return std::min(with_variance, std::max(1, retained_components(head, max_retained_variance)));
+    return std::min(with_variance, std::max(1, retained_components(variances(descending, with_variance), max_retained_variance)));
   };
   Eigen::MatrixXf axes;  // columns: unit principal axes in feature space, by decreasing variance
   if (d <= n) {
     Eigen::MatrixXf C = (Z.transpose() * Z) / static_cast<float>(n);
     const SymmetricEigen es = symmetric_eigen(C, [&](const Eigen::VectorXf& v) { return wanted(v, d); });
     axes = es.vectors;
-    r.spectrum_.assign(es.values.data(), es.values.data() + d);
+    r.spectrum_ = variances(es.values, d);
   } else {
     Eigen::MatrixXf G = (Z * Z.transpose()) / static_cast<float>(n);
     int with_variance = 0;  // the Gram matrix's rank: at most N − 1 after centring
@@ -92,9 +96,8 @@ FeatureReduction FeatureReduction::fit_components(const cv::Mat& train, double m
     });
     axes = Z.transpose() * es.vectors;
     for (int i = 0; i < axes.cols(); ++i) axes.col(i).normalize();
-    r.spectrum_.assign(es.values.data(), es.values.data() + with_variance);
+    r.spectrum_ = variances(es.values, with_variance);
   }
-  for (double& v : r.spectrum_) v = std::max(0.0, v);
   const int k = static_cast<int>(axes.cols());
   r.pca_.mean = cv::Mat::zeros(1, d, CV_32F);  // z is already centred
   r.pca_.eigenvectors.create(k, d, CV_32F);

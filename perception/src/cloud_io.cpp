@@ -130,6 +130,37 @@ void check_claimed_size(const std::string& name, std::uintmax_t file_bytes) {
   check(points, step);
 }
 
+// PCL's body readers write each value at point * point_step + offset + k * (its type's size),
+// into the data its readHeader sized at the POINTS line, and trust that the header's lines agree:
+// SIZE 1 with no TYPE line leaves 4-byte floats one byte apart, a SIZE line after POINTS makes the
+// points larger than the data, TYPE F with SIZE 2 is no type at all. Any of these has PCL write
+// past its buffer before it returns (heap corruption in code no sanitizer sees; found by
+// fuzzing). So the layout PCL parsed is checked before it reads a point: every field's values of
+// a type PCL knows, the fields tiling the point with no gap or overlap, the data exactly the
+// points. With that, every write of PCL's ASCII, binary and compressed readers stays inside.
+void check_layout(const std::string& name, const pcl::PCLPointCloud2& header) {
+  std::uint64_t offset = 0;
+  for (const auto& f : header.fields) {
+    const std::uint64_t type_bytes = pcl::getFieldSize(f.datatype);
+    if (type_bytes == 0) {
+      throw InputError(name, "TYPE", f.name, "no type PCL can read (TYPE F with SIZE 4 or 8, I or U with 1, 2, 4 or 8)");
+    }
+    if (f.offset != offset) {
+      throw InputError(name, "SIZE", f.name, "the field's SIZE disagrees with its TYPE (or SIZE or COUNT come after POINTS)");
+    }
+    offset += type_bytes * f.count;
+  }
+  if (offset != header.point_step) {
+    throw InputError(name, "SIZE", std::to_string(header.point_step) + " bytes per point",
+                     "disagrees with the fields' TYPE and COUNT (" + std::to_string(offset) + " bytes)");
+  }
+  const std::uint64_t points = static_cast<std::uint64_t>(header.width) * header.height;
+  if (points >= (std::uint64_t{1} << 31) || points * header.point_step != header.data.size()) {
+    throw InputError(name, "POINTS", std::to_string(points),
+                     "WIDTH x HEIGHT disagrees with the points the header sized (POINTS before SIZE or COUNT)");
+  }
+}
+
 }  // namespace
 
 LoadedCloud load_pcd(const std::filesystem::path& file) {
@@ -167,6 +198,7 @@ LoadedCloud load_pcd(const std::filesystem::path& file) {
   if (!(x && y && z)) throw InputError(name, "FIELDS", "", "the cloud has no x y z fields");
   // PCL's conversion of a cloud of no points indexes its empty vector (undefined behaviour).
   if (static_cast<std::uint64_t>(header.width) * header.height == 0) throw InputError(name, "POINTS", "0", "the cloud has no points");
+  check_layout(name, header);
   if (data_type == 2) {
     // binary_compressed: PCL allocates the uncompressed size the data's first 8 bytes state
     // (compressed, uncompressed: two uint32) whatever the header said, up to 4 GB. They must

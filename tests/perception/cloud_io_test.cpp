@@ -77,6 +77,37 @@ TEST(LoadPcd, BadFilesAreInputErrorsNamingTheFile) {
   for (const char* f : {"junk.pcd", "full.pcd", "cut.pcd", "noxyz.pcd", "short.pcd", "empty.pcd"}) fs::remove(tmp(f));
 }
 
+// Headers whose lines disagree about the layout: PCL's readers would write each value by its
+// type's size at the offsets the SIZE lines gave, past the data it sized at POINTS. Each is refused
+// before a point is read, naming the key and the field; the same points with a consistent header read.
+TEST(LoadPcd, HeadersWhoseLayoutDisagreesAreRefusedBeforeAnyPointIsRead) {
+  const std::string body = "DATA ascii\n0 1 0\n1 0 1\n";
+  const auto error_for = [&](const std::string& name, const std::string& header) {
+    std::ofstream(tmp(name)) << "VERSION .7\nFIELDS x y z\n" << header << body;
+    const std::string e = error_of(tmp(name));
+    fs::remove(tmp(name));
+    return e;
+  };
+  // SIZE 1 and no TYPE line: 4-byte floats one byte apart.
+  const std::string no_type = error_for("notype.pcd", "SIZE 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\n");
+  EXPECT_NE(no_type.find("notype.pcd"), std::string::npos) << no_type;
+  EXPECT_NE(no_type.find("SIZE = y: the field's SIZE disagrees with its TYPE"), std::string::npos) << no_type;
+  // SIZE, TYPE and COUNT after POINTS: 8-byte doubles in data sized for 4-byte floats.
+  const std::string late = error_for("late.pcd", "WIDTH 2\nHEIGHT 1\nPOINTS 2\nSIZE 8 8 8\nTYPE F F F\nCOUNT 1 1 1\n");
+  EXPECT_NE(late.find("POINTS = 2: WIDTH x HEIGHT disagrees"), std::string::npos) << late;
+  // TYPE F with SIZE 2: no type PCL reads.
+  const std::string half = error_for("half.pcd", "SIZE 2 2 2\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\n");
+  EXPECT_NE(half.find("TYPE = x: no type PCL can read"), std::string::npos) << half;
+  // The same points with every line in order.
+  std::ofstream(tmp("good.pcd")) << "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
+                                     "POINTS 2\n" << body;
+  const LoadedCloud good = load_pcd(tmp("good.pcd"));
+  fs::remove(tmp("good.pcd"));
+  ASSERT_EQ(good.cloud_C->size(), 2u);
+  EXPECT_EQ(good.cloud_C->points[1].x, 1.0f);
+  EXPECT_EQ(good.cloud_C->points[1].z, 1.0f);
+}
+
 TEST(RealKinect, FloorLaptopBoxHasNoHandle) {
   ASSERT_TRUE(fs::exists(kKinect)) << kKinect;
   const LoadedCloud c = load_pcd(kKinect);

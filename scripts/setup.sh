@@ -12,7 +12,7 @@ packages=(
   libgtest-dev libbenchmark-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   libtbb-dev libsqlite3-dev libopenblas-dev liblapacke-dev
   chromium
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev valgrind
 )
 
 missing=()

@@ -5,6 +5,13 @@
 # - otherwise (the normal build): fuzz_replay_NAME, the same source with replay_main.cpp, and a
 #   `quick` ctest test that replays every file of corpus/NAME/ (seeds and kept findings).
 set(DOORSIM_FUZZ_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+if(NOT DOORSIM_FUZZ)
+  # The asan preset sets it OFF (valgrind cannot run ASan programs).
+  find_program(DOORSIM_VALGRIND valgrind)
+  if(DOORSIM_VALGRIND MATCHES "NOTFOUND")
+    message(WARNING "valgrind not found: the fuzz corpora replay without the memcheck tests (scripts/setup.sh installs it)")
+  endif()
+endif()
 
 function(doorsim_fuzz_target name)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
@@ -19,6 +26,14 @@ function(doorsim_fuzz_target name)
     add_test(NAME ${exe} COMMAND ${exe} ${DOORSIM_FUZZ_CORPUS}/${name})
     set_tests_properties(${exe} PROPERTIES LABELS quick TIMEOUT 300)
     set_property(GLOBAL APPEND PROPERTY DOORSIM_QUICK_TESTS ${exe})
+    # The same replay under valgrind: PCL, OpenCV and yaml-cpp are Debian's builds, which ASan
+    # does not instrument, so a write past a buffer inside them is invisible to the fuzz preset
+    # until it corrupts the allocator (session 15: PCL's ASCII reader, docs/TESTING.md).
+    if(DOORSIM_VALGRIND)
+      add_test(NAME ${exe}_memcheck COMMAND ${DOORSIM_VALGRIND} -q --error-exitcode=1 --leak-check=no
+               $<TARGET_FILE:${exe}> ${DOORSIM_FUZZ_CORPUS}/${name})
+      set_tests_properties(${exe}_memcheck PROPERTIES LABELS quick TIMEOUT 600)
+    endif()
   endif()
   target_link_libraries(${exe} PRIVATE ${ARG_LIBS})
   target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -8,20 +8,31 @@
 namespace doorsim::fuzz {
 namespace fs = std::filesystem;
 
-const fs::path& scratch_dir() {
-  static const fs::path dir = [] {
+namespace {
+// The folder removes itself when the program ends. (An atexit handler registered while the static
+// path was being made ran after the path's destructor: valgrind saw remove_all read freed memory.)
+struct ScratchDir {
+  fs::path path;
+  ScratchDir() {
     std::string tmpl = (fs::temp_directory_path() / "doorsim-fuzz-XXXXXX").string();
     if (mkdtemp(tmpl.data()) == nullptr) {
       std::perror("doorsim fuzz: mkdtemp");
       std::abort();
     }
-    std::atexit([] {
-      std::error_code ec;
-      fs::remove_all(scratch_dir(), ec);
-    });
-    return fs::path(tmpl);
-  }();
-  return dir;
+    path = tmpl;
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+};
+}  // namespace
+
+const fs::path& scratch_dir() {
+  static const ScratchDir dir;
+  return dir.path;
 }
 
 fs::path write_input(const std::uint8_t* data, std::size_t size, const std::string& name) {

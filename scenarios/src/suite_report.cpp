@@ -425,7 +425,7 @@ std::string write_reports(const SuiteReport& report, const SuiteSpec& suite, con
   // views.csv
   std::ostringstream csv;
   csv << "view,scenario,provenance,pose,repeat,distance_m,lateral_m,yaw_deg,pan_deg,tilt_deg,sensor_seed,handles_in_view,"
-         "candidates,accepted,tp,fp,wrong_type,misses,unsure,out_of_envelope,handles_beyond_envelope,grasp_error_max_m,side_checked,side_correct,fp_hits,handles\n";
+         "candidates,accepted,tp,fp,wrong_type,misses,unsure,out_of_envelope,handles_beyond_envelope,grasp_error_max_m,side_checked,side_correct,fp_hits,handles,miss_details\n";
   for (const auto& v : views) {
     double emax = 0;
     for (double e : v.grasp_errors_m) emax = std::max(emax, e);
@@ -434,10 +434,24 @@ std::string write_reports(const SuiteReport& report, const SuiteSpec& suite, con
     // kind/finish:found or kind/finish:<miss cause>, per handle in view
     for (const auto& h : v.handles)
       handles += fmt::format("{}{}/{}:{}", handles.empty() ? "" : ";", h.kind, h.finish, h.found ? "found" : h.miss_cause);
-    csv << fmt::format("{},{},{},{},{},{:.4f},{:.4f},{:.3f},{:.3f},{:.3f},{},{},{},{},{},{},{},{},{},{},{},{:.4f},{},{},{},{}\n",
+    // What the nearest candidate said of each miss, in the order of `handles` ("" where nothing
+    // did): free text, so one RFC 4180 quoted field, entries separated by " | ".
+    std::string details;
+    bool any_detail = false, first = true;
+    for (const auto& h : v.handles) {
+      if (h.found) continue;
+      details += (first ? "" : " | ") + h.miss_detail;
+      first = false;
+      any_detail = any_detail || !h.miss_detail.empty();
+    }
+    std::string quoted = "\"";
+    for (char ch : details) quoted += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+    quoted += "\"";
+    csv << fmt::format("{},{},{},{},{},{:.4f},{:.4f},{:.3f},{:.3f},{:.3f},{},{},{},{},{},{},{},{},{},{},{},{:.4f},{},{},{},{},{}\n",
                        v.view, v.scenario, scenario_of(v.scenario).provenance, v.pose, v.repeat, v.distance_m, v.lateral_m,
                        v.yaw_deg, v.pan_deg, v.tilt_deg, v.sensor_seed, v.handles_in_view, v.candidates, v.accepted, v.tp,
-                       v.fp, v.wrong_type, v.misses, v.unsure, v.out_of_envelope, v.handles_beyond_envelope, emax, v.side_checked, v.side_correct, hits, handles);
+                       v.fp, v.wrong_type, v.misses, v.unsure, v.out_of_envelope, v.handles_beyond_envelope, emax, v.side_checked, v.side_correct, hits, handles,
+                       any_detail ? quoted : std::string());
   }
   write_text_atomically(out / "views.csv", csv.str());
 

@@ -5,11 +5,14 @@
 #include "doorsim/perception/operating_envelope.h"
 #include "doorsim/scenarios/truth_match.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace doorsim::scenarios {
 namespace {
@@ -72,7 +75,8 @@ void read(const nlohmann::json& j, const char* key, T& out) {
 nlohmann::json ViewResult::to_json() const {
   nlohmann::json hs = nlohmann::json::array();
   for (const auto& h : handles)
-    hs.push_back({{"name", h.name}, {"kind", h.kind}, {"finish", h.finish}, {"found", h.found}, {"miss_cause", h.miss_cause}});
+    hs.push_back({{"name", h.name}, {"kind", h.kind}, {"finish", h.finish}, {"found", h.found}, {"miss_cause", h.miss_cause},
+                  {"miss_detail", h.miss_detail}});
   return {{"view", view},
           {"scenario", scenario},
           {"pose", pose},
@@ -146,6 +150,7 @@ ViewResult ViewResult::from_json(const nlohmann::json& j) {
     read(h, "finish", o.finish);
     read(h, "found", o.found);
     read(h, "miss_cause", o.miss_cause);
+    if (h.contains("miss_detail")) read(h, "miss_detail", o.miss_detail);  // absent in records before session 15
     r.handles.push_back(std::move(o));
   }
   read(j, "triage", r.triage);
@@ -170,14 +175,29 @@ bool handle_in_view(const sim::Frame& frame, std::size_t h) {
 
 namespace {
 
-// Why a handle in view was not found (miss_cause.h).
-const char* miss_cause(const std::vector<ensemble::Decision>& decisions, const TruthMatch& match, std::size_t h) {
+// Why a handle in view was not found (miss_cause.h), and what the candidate nearest to being
+// accepted says about it.
+std::pair<const char*, std::string> miss_cause(const std::vector<ensemble::Decision>& decisions, const TruthMatch& match,
+                                               std::size_t h) {
   int nearest = 0;
+  std::string detail;
   for (std::size_t c = 0; c < decisions.size() && c < match.candidates.size(); ++c) {
     if (match.candidates[c].handle != static_cast<int>(h)) continue;
-    nearest = std::max(nearest, miss_cause_rank(decisions[c]));
+    const ensemble::Decision& d = decisions[c];
+    const int rank = miss_cause_rank(d);
+    if (rank <= nearest) continue;
+    nearest = rank;
+    if (!d.out_of_envelope.empty()) {
+      detail = d.out_of_envelope;
+    } else if (!d.veto.empty()) {
+      detail = d.veto;
+    } else if (d.type != 0) {
+      detail = fmt::format("type {} margin {:.3f}", d.type, d.margin);
+    } else {
+      detail.clear();
+    }
   }
-  return miss_cause_name(nearest);
+  return {miss_cause_name(nearest), detail};
 }
 
 }  // namespace
@@ -227,8 +247,10 @@ ViewResult score_view(const perception::Detection& det, const std::vector<ensemb
     HandleOutcome outcome{handles[h].name, handles[h].kind, scenes::to_string(handles[h].material), best_tp[h] >= 0, ""};
     if (best_tp[h] < 0) {
       ++r.misses;
-      r.miss_causes.emplace_back(miss_cause(decisions, match, h));
-      outcome.miss_cause = r.miss_causes.back();
+      auto [cause, detail] = miss_cause(decisions, match, h);
+      r.miss_causes.emplace_back(cause);
+      outcome.miss_cause = cause;
+      outcome.miss_detail = std::move(detail);
       r.handles.push_back(std::move(outcome));
       continue;
     }

@@ -236,8 +236,13 @@ TEST(Scoring, HandMadeDetections) {
   vetoed.veto = "lever/bar: too small";
   EXPECT_EQ(score_view(both, {decision(0, true), decision(2, false), decision(0, true)}, f).miss_causes,
             (std::vector<std::string>{"below margin", "type 0"}));
-  EXPECT_EQ(score_view(both, {vetoed, decision(2, false), decision(1, false)}, f).miss_causes,
-            (std::vector<std::string>{"geometry", "below margin"}));
+  const ViewResult rv = score_view(both, {vetoed, decision(2, false), decision(1, false)}, f);
+  EXPECT_EQ(rv.miss_causes, (std::vector<std::string>{"geometry", "below margin"}));
+  // With the reason of the candidate nearest to a find: the check's words, or the answer's margin.
+  ASSERT_EQ(rv.handles.size(), 2u);
+  EXPECT_EQ(rv.handles[0].miss_detail, "lever/bar: too small");
+  EXPECT_EQ(rv.handles[1].miss_detail.rfind("type 1 margin ", 0), 0u) << rv.handles[1].miss_detail;
+  EXPECT_EQ(ViewResult::from_json(rv.to_json()).handles[0].miss_detail, "lever/bar: too small");
   // Out of envelope: never accepted, neither an answer nor a false positive, but counted; a handle
   // whose only candidate was judged out of envelope is missed for that reason.
   ensemble::Decision far = decision(2, true);
@@ -252,6 +257,8 @@ TEST(Scoring, HandMadeDetections) {
   EXPECT_EQ(rf.accepted, 0);
   EXPECT_EQ(rf.unsure, 0);
   EXPECT_EQ(rf.miss_causes, (std::vector<std::string>{"out of envelope", "not detected"}));
+  EXPECT_EQ(rf.handles[0].miss_detail, far.out_of_envelope);
+  EXPECT_EQ(rf.handles[1].miss_detail, "");
   EXPECT_EQ(ViewResult::from_json(rf.to_json()).out_of_envelope, 2);
   // A record from before the envelope (no such keys) reads as none, so old runs still compare.
   nlohmann::json pre_envelope = rf.to_json();
@@ -607,9 +614,12 @@ TEST(Report, SplitsByProvenanceKindAndFinish) {
   b.provenance = "train";
   c.name = "blank_wall";  // no handle: unseen by default
   s.scenarios = {a, b, c};
+  HandleOutcome vetoed = outcome("lever", "chrome", false);
+  vetoed.miss_cause = "geometry";
+  vetoed.miss_detail = "lever/bar: 1.0 cm wide < 6.0 cm and 2.0 cm tall < 12.0 cm; a \"bar\"";
   std::vector<ViewResult> views = {
       view_with(0, "doors_test", {outcome("lever", "chrome", true), outcome("knob", "matte", false)}),
-      view_with(1, "doors_test", {outcome("lever", "chrome", false)}, 1),
+      view_with(1, "doors_test", {vetoed}, 1),
       view_with(2, "doors_train", {outcome("knob", "chrome", true)}),
       view_with(3, "blank_wall", {}),
       view_with(4, "blank_wall", {}, 2),
@@ -661,7 +671,11 @@ TEST(Report, SplitsByProvenanceKindAndFinish) {
   const std::string csv = read_text(out / "views.csv");
   EXPECT_EQ(csv.rfind("view,scenario,provenance,pose,", 0), 0u) << csv;
   EXPECT_NE(csv.find("\n0,doors_test,test,"), std::string::npos) << csv;
-  EXPECT_NE(csv.find(",lever/chrome:found;knob/matte:not detected\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",lever/chrome:found;knob/matte:not detected,\n"), std::string::npos) << csv;
+  // A miss's reason: one quoted field, its quotes doubled, so the ";" and "," stay inside it.
+  EXPECT_NE(csv.find(",lever/chrome:geometry,\"lever/bar: 1.0 cm wide < 6.0 cm and 2.0 cm tall < 12.0 cm; a \"\"bar\"\"\"\n"),
+            std::string::npos)
+      << csv;
   EXPECT_NE(csv.find("\n3,blank_wall,unseen,"), std::string::npos) << csv;
   const std::string junit = read_text(out / "junit.xml");
   EXPECT_NE(junit.find("tests=\"7\""), std::string::npos) << junit;  // 3 scenarios + suite + 3 provenances

@@ -31,6 +31,10 @@ struct HandleOutcome {
   std::string finish;      ///< its material: "matte", "painted", "brushed", "chrome"
   bool found = false;      ///< a true positive sits on it
   std::string miss_cause;  ///< one of ViewResult::miss_causes' strings when not found, else ""
+  /// Of a miss, what the candidate that came nearest says: the geometry or door-context check's
+  /// reason ("knob: 7.9 cm wide > 7.5 cm"), the operating envelope's, or "type T margin M" of an
+  /// answer below its margin; "" when not found by the detector or answered Type 0.
+  std::string miss_detail;
 };
 
 struct ViewResult {

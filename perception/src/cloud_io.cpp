@@ -220,16 +220,10 @@ LoadedCloud load_pcd(const std::filesystem::path& file) {
     throw InputError(name, "DATA", "", std::string("cannot read the points: ") + e.what());
   }
   if (status != 0) throw InputError(name, "DATA", "", "cannot read the points (truncated or corrupted file)");
-  // PCL sizes the data by the header's first FIELDS/SIZE/COUNT lines but lays the points out by its
-  // last ones, and its conversion trusts that they agree: a header that redefines its fields made
-  // it read past the data (heap overflow). Check the layout first, then convert.
-  const std::uint64_t step = blob.point_step;
-  for (const auto& f : blob.fields) {
-    const std::uint64_t bytes = static_cast<std::uint64_t>(pcl::getFieldSize(f.datatype)) * f.count;
-    if (bytes == 0 || f.offset + bytes > step) throw InputError(name, "FIELDS", f.name, "a field that does not fit in the point (SIZE, COUNT or TYPE)");
-  }
-  if (step == 0 || static_cast<std::uint64_t>(blob.width) * blob.height * step > blob.data.size() ||
-      static_cast<std::uint64_t>(blob.row_step) * blob.height > blob.data.size()) {
+  // The layout was checked before the read (check_layout: PCL read the same header again). What it
+  // does not cover is the row step, which PCL set at the WIDTH line with the point size of that
+  // moment, and which its conversion walks the rows by.
+  if (static_cast<std::uint64_t>(blob.row_step) * blob.height > blob.data.size()) {
     throw InputError(name, "DATA", std::to_string(blob.data.size()) + " bytes", "fewer bytes than the header's points need");
   }
   try {

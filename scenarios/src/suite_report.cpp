@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "doorsim/core/atomic_write.h"
+#include "doorsim/core/csv_field.h"
 #include "doorsim/core/image_write.h"
 #include "doorsim/core/xml_escape.h"
 #include "doorsim/scenarios/rate_stats.h"
@@ -435,23 +436,16 @@ std::string write_reports(const SuiteReport& report, const SuiteSpec& suite, con
     for (const auto& h : v.handles)
       handles += fmt::format("{}{}/{}:{}", handles.empty() ? "" : ";", h.kind, h.finish, h.found ? "found" : h.miss_cause);
     // What the nearest candidate said of each miss, in the order of `handles` ("" where nothing
-    // did): free text, so one RFC 4180 quoted field, entries separated by " | ".
-    std::string details;
-    bool any_detail = false, first = true;
-    for (const auto& h : v.handles) {
-      if (h.found) continue;
-      details += (first ? "" : " | ") + h.miss_detail;
-      first = false;
-      any_detail = any_detail || !h.miss_detail.empty();
-    }
-    std::string quoted = "\"";
-    for (char ch : details) quoted += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-    quoted += "\"";
+    // did), " | " between them; empty when nothing said anything.
+    std::vector<std::string> details;
+    for (const auto& h : v.handles)
+      if (!h.found) details.push_back(h.miss_detail);
+    const bool any_detail = std::any_of(details.begin(), details.end(), [](const std::string& d) { return !d.empty(); });
     csv << fmt::format("{},{},{},{},{},{:.4f},{:.4f},{:.3f},{:.3f},{:.3f},{},{},{},{},{},{},{},{},{},{},{},{:.4f},{},{},{},{},{}\n",
                        v.view, v.scenario, scenario_of(v.scenario).provenance, v.pose, v.repeat, v.distance_m, v.lateral_m,
                        v.yaw_deg, v.pan_deg, v.tilt_deg, v.sensor_seed, v.handles_in_view, v.candidates, v.accepted, v.tp,
                        v.fp, v.wrong_type, v.misses, v.unsure, v.out_of_envelope, v.handles_beyond_envelope, emax, v.side_checked, v.side_correct, hits, handles,
-                       any_detail ? quoted : std::string());
+                       any_detail ? csv_field(fmt::format("{}", fmt::join(details, " | "))) : std::string());
   }
   write_text_atomically(out / "views.csv", csv.str());
 

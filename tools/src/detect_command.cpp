@@ -11,6 +11,7 @@
 
 #include "cli_values.h"
 #include "commands.h"
+#include "doorsim/core/csv_field.h"
 #include "doorsim/core/input_error.h"
 #include "doorsim/perception/cloud_io.h"
 #include "doorsim/perception/depth_image_io.h"
@@ -98,13 +99,6 @@ struct FrameRow {
   std::optional<int> accepted;
   std::vector<std::string> notes;
 };
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
 
 // --frames DIR: every frame through the depth-image path, one output folder each, summary.csv.
 // A frame that cannot be read (or levelled) is a row with its error; the run then exits 2.

@@ -61,6 +61,40 @@ void check_matrices(const YAML::Node& node, const std::string& name, const std::
   }
 }
 
+// OpenCV 4.6's parser reads the root collection at the column its first line starts in and ends
+// it at the first line left of that column; it then takes the next three characters for a `---`
+// or `...` and, when the line after them starts with a `-` that is not `---`, loops forever
+// without reading on (YAMLParser::parse). yaml-cpp reads such texts as a map and drops the rest
+// (the fuzzer's finding-opencv-root-indented-hang.yml: `%YAML:1.\n   -{e:  -{e:0}\n-}\n-\n`).
+// OpenCV writes one document: a `%YAML` line and a `---` line, then the root map's keys at column
+// 0 with everything else indented under them. Any other line at column 0, or a first key that is
+// indented, is refused: the root map then ends only at the end of the text, so OpenCV's outer
+// loop never looks for a second document.
+void check_one_root_map(const std::string& text, const std::string& name, const std::string& what) {
+  bool header = true;
+  bool key_seen = false;
+  std::size_t line = 0;
+  for (std::size_t begin = 0; begin < text.size();) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    const std::string row = text.substr(begin, end - begin);
+    begin = end + 1;
+    ++line;
+    const std::size_t first = row.find_first_not_of(" \t\r");
+    if (first == std::string::npos || row[first] == '#') continue;  // blank, or a comment
+    if (header && (row.rfind("%YAML", 0) == 0 || row.rfind("---", 0) == 0)) continue;
+    header = false;
+    const auto c = static_cast<unsigned char>(row[0]);
+    const bool key = std::isalnum(c) || c == '_';
+    if (key) {
+      key_seen = true;
+    } else if (c != ' ' || !key_seen) {
+      throw InputError(name, fmt::format("line {}", line), row.substr(0, 16),
+                       "corrupted " + what + " file: a line at column 0 (or the first one) that is not a top-level key");
+    }
+  }
+}
+
 }  // namespace
 
 std::string read_storage_text(const std::filesystem::path& file, const std::string& what) {
@@ -95,6 +129,7 @@ std::string read_storage_text(const std::filesystem::path& file, const std::stri
     // as one indented multi-line scalar (the fuzzer's finding-opencv-top-level-scalar-hang.yml).
     if (!root.IsMap()) throw InputError(name, "", "", "corrupted " + what + " file: not a map of keys");
     check_matrices(root, name, what, text.size());
+    check_one_root_map(text, name, what);
   } catch (const YAML::Exception& e) {
     throw InputError(name, "", "", "corrupted " + what + " file: not YAML (line " + std::to_string(e.mark.line + 1) + ": " + e.msg + ")");
   }

@@ -112,8 +112,11 @@ TEST(ModelFile, DamagedFilesFromTheFuzzerAreInputErrors) {
   const fs::path corpus = fs::path(DOORSIM_TEST_DATA_DIR) / ".." / "fuzz" / "corpus" / "model_file";
   const auto findings = testing::fuzz_findings(corpus);
   for (const auto& f : findings) EXPECT_NE(error_of(f), "") << f;
-  EXPECT_GE(findings.size(), 2u);
+  EXPECT_GE(findings.size(), 3u);
   EXPECT_NE(error_of(corpus / "finding-opencv-top-level-scalar-hang.yml").find("not a map"), std::string::npos);
+  // yaml-cpp reads this one as a map; OpenCV's root ends at the `-}` line and the `-` after it hangs.
+  EXPECT_NE(error_of(corpus / "finding-opencv-root-indented-hang.yml").find("line 2"), std::string::npos)
+      << error_of(corpus / "finding-opencv-root-indented-hang.yml");
 }
 
 }  // namespace

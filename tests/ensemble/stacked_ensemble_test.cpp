@@ -476,7 +476,10 @@ TEST(StackedEnsemble, DamagedFilesFromTheFuzzerAreInputErrors) {
   // Every finding kept in the corpus (OpenCV hangs among them) is an input error.
   const auto findings = testing::fuzz_findings(corpus);
   for (const auto& f : findings) EXPECT_NE(message(f), "") << f;
-  EXPECT_GE(findings.size(), 8u);
+  EXPECT_GE(findings.size(), 9u);
+  // yaml-cpp reads this one as a map; OpenCV's root ends at the `-}` line and the `-` after it hangs.
+  EXPECT_NE(message(corpus / "finding-opencv-root-indented-hang.yml").find("line 2 =    -{e:"), std::string::npos)
+      << message(corpus / "finding-opencv-root-indented-hang.yml");
   EXPECT_NE(message(corpus / "finding-opencv-base64-count-only-hang.yml").find("names no element type"), std::string::npos)
       << message(corpus / "finding-opencv-base64-count-only-hang.yml");
   EXPECT_NE(message(corpus / "finding-opencv-top-level-scalar-hang.yml").find("not a map"), std::string::npos)

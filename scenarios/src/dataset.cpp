@@ -69,6 +69,7 @@ std::string config_text(const DatasetConfig& c) {
                               c.lateral_max_m, c.yaw_min_deg, c.yaw_max_deg, c.head_jitter_deg, c.generator,
                               c.head_door_prior, c.extrinsics_angle_deg, c.extrinsics_offset_m, c.max_type0_per_view);
   if (c.type0_plausible_first) t += " type0_plausible_first";  // absent: the fingerprints of older configs
+  if (!c.train_generator.empty()) t += " train_generator " + c.train_generator;  // absent: as before
   for (const auto& [k, v] : c.views_per_variant) t += fmt::format(" views {} {}", k, v);
   for (const auto& [k, v] : c.split_of_family) t += fmt::format(" family {} {}", k, v);
   for (const auto& n : c.scenes) t += " scene " + n;
@@ -127,7 +128,7 @@ DatasetConfig load_dataset_config(const fs::path& file) {
   if (root.has("generated")) {
     const YamlNode g = root["generated"];
     if (!g.is_map()) g.fail("expected {config: NAME, train: [first, last], val: [...], test: [...]}");
-    g.allow_only({"config", "train", "val", "test", "views"});
+    g.allow_only({"config", "train_config", "train", "val", "test", "views"});
     if (g.has("views")) {
       const YamlNode v = g["views"];
       v.allow_only({"train", "val", "test"});
@@ -139,6 +140,14 @@ DatasetConfig load_dataset_config(const fs::path& file) {
       scenes::resolve_generator_config(c.generator);
     } catch (const InputError& e) {
       g.fail_key("config", e.what());
+    }
+    if (g.has("train_config")) {
+      c.train_generator = g.string_or("train_config", "");
+      try {
+        scenes::resolve_generator_config(c.train_generator);
+      } catch (const InputError& e) {
+        g.fail_key("train_config", e.what());
+      }
     }
     for (const char* split : {"train", "val", "test"}) {
       if (!g.has(split)) continue;
@@ -218,11 +227,13 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
   }
   if (!config.generated_seeds.empty()) {
     const scenes::GeneratorConfig generator = scenes::resolve_generator_config(config.generator);
+    const scenes::GeneratorConfig train_generator =
+        config.train_generator.empty() ? generator : scenes::resolve_generator_config(config.train_generator);
     for (const char* split : {"train", "val", "test"}) {
       const auto it = config.generated_seeds.find(split);
       if (it == config.generated_seeds.end()) continue;
       for (std::uint64_t seed = it->second.first; seed <= it->second.second; ++seed) {
-        specs.push_back(scenes::generate_scene(generator, seed).spec);
+        specs.push_back(scenes::generate_scene(std::string(split) == "train" ? train_generator : generator, seed).spec);
         const auto views = config.generated_views.find(split);
         Task t{specs.back().name, specs.back().family, split, static_cast<int>(specs.size() - 1), 0, view,
                views != config.generated_views.end() ? views->second : config.views_per_variant.at(split)};
@@ -244,6 +255,9 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
   if (!config.detector_file.empty()) common.file("detector parameters", config.detector_file);
   const std::string generator_file =
       config.generated_seeds.empty() ? std::string() : scenes::resolve_generator_config(config.generator).source_file;
+  const std::string train_generator_file = config.generated_seeds.empty() || config.train_generator.empty()
+                                               ? generator_file
+                                               : scenes::resolve_generator_config(config.train_generator).source_file;
   std::vector<std::string> task_keys;
   for (const Task& t : tasks) {
     Fingerprint f = common;
@@ -252,7 +266,7 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
     if (!src.empty() && fs::is_regular_file(src)) {
       f.file("scene file", src);
     } else {
-      f.file("generator", generator_file);
+      f.file("generator", t.split == "train" ? train_generator_file : generator_file);
     }
     task_keys.push_back(f.hex());
   }

@@ -214,6 +214,46 @@ TEST(Dataset, TheDetectorFileDecidesTheCandidates) {
   fs::remove_all(b);
 }
 
+// `generated.train_config`: the train split's designs come from that generator config, val's and
+// test's from `config` as before; editing the train config redoes the train views alone.
+TEST(Dataset, TheTrainConfigDrawsTheTrainSplitAlone) {
+  const std::string base = R"(seed: 5
+head: door_prior
+generated:
+  config: default
+  train: [100000, 100003]
+  val: [200000, 200002]
+  views: {train: 1, val: 1}
+)";
+  const fs::path hard = write_config("doorsim_ds_hard.generator.yaml", "look_alikes: {count: [4, 4], p_near_handle: 1, kinds: {towel_bar: 1}}\n");
+  std::string with_hard = base;
+  with_hard.insert(with_hard.find("  train:"), "  train_config: " + hard.string() + "\n");
+  const auto rows_of = [](const fs::path& dir, const std::string& split) {
+    std::ifstream manifest(dir / "manifest.csv");
+    std::string line, out;
+    while (std::getline(manifest, line))
+      if (line.find("," + split + ",") != std::string::npos) out += line + "\n";
+    return out;
+  };
+  const fs::path a = fs::temp_directory_path() / "doorsim_ds_plain", b = fs::temp_directory_path() / "doorsim_ds_hard";
+  fs::remove_all(a);
+  fs::remove_all(b);
+  generate_dataset(load_dataset_config(write_config("doorsim_ds_plain.yaml", base)), a, 2);
+  const fs::path config = write_config("doorsim_ds_hard.yaml", with_hard);
+  const DatasetConfig c = load_dataset_config(config);
+  EXPECT_EQ(c.train_generator, hard.string());
+  const DatasetSummary first = generate_dataset(c, b, 2);
+  EXPECT_FALSE(rows_of(a, "val").empty());
+  EXPECT_EQ(rows_of(a, "val"), rows_of(b, "val"));    // val: the default's designs, image for image
+  EXPECT_NE(rows_of(a, "train"), rows_of(b, "train"));  // train: four towel bars by each handle
+  write_config("doorsim_ds_hard.generator.yaml", "look_alikes: {count: [3, 3], p_near_handle: 1, kinds: {towel_bar: 1}}\n");
+  const DatasetSummary edited = generate_dataset(load_dataset_config(config), b, 2);
+  EXPECT_EQ(edited.views_redone, 4);  // the four train views
+  EXPECT_EQ(edited.views_resumed, first.views - 4);
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 TEST(Dataset, BadConfigsNameTheKey) {
   auto error_of = [](const std::string& text) {
     try {
@@ -232,6 +272,9 @@ TEST(Dataset, BadConfigsNameTheKey) {
   EXPECT_NE(error_of("splits: {train: [oak_panel]}\ntype0_plausible_first: maybe\n").find("type0_plausible_first"),
             std::string::npos);
   EXPECT_NE(error_of("splits: {train: [oak_panel]}\ndetector: doorsim_no_such_params.yaml\n").find("detector"),
+            std::string::npos);
+  EXPECT_NE(error_of("generated: {config: default, train_config: no_such_generator, train: [100000, 100001]}\n")
+                .find("generated.train_config"),
             std::string::npos);
   write_config("doorsim_ds_bad.params.yaml", "hole_split_width_m: 7\n");
   EXPECT_NE(error_of("splits: {train: [oak_panel]}\ndetector: doorsim_ds_bad.params.yaml\n").find("hole_split_width_m"),

@@ -33,6 +33,10 @@ struct DatasetConfig {
   /// seeds inclusive, scenes/generators/README.md): each seed is one design, rendered as it is
   /// (one variant), with the views per variant of its split. The ranges never overlap.
   std::string generator = "default";
+  /// `generated.train_config: NAME`: the generator config the train split's seeds are drawn with
+  /// instead of `config` (hard negatives: more look-alikes for the members to learn from, while
+  /// val, which sets the margins, and test keep the design space runs see). Empty: `config`.
+  std::string train_generator;
   std::map<std::string, std::pair<std::uint64_t, std::uint64_t>> generated_seeds;  ///< split → [first, last]
   std::map<std::string, int> generated_views;  ///< split → views per generated scene (default: views_per_variant)
   /// `head: look_at_handle` (default: the handle, or the door centre, with ±head_jitter_deg) or

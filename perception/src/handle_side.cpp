@@ -13,6 +13,16 @@ namespace doorsim::perception {
 
 namespace {
 constexpr double kSelfClearance_m = 0.03;  ///< past a candidate's half width, where its door edge may begin
+/// A door edge's other surface (a jamb, a casing, the wall a leaf is recessed from) runs the height
+/// of the door: in a 1 cm column, at least kEdgeMinCells of the 1 cm cells within ±kEdgeHalfSpan
+/// of the candidate's height hold voxels off the plane. The fringe of the candidate's own posts
+/// (mixed depths at a post's outline, seen obliquely, land a few cm past its end) or a small
+/// fixture beside it spans a few cells; session 16 found a 39 cm towel bar centred on a leaf
+/// accepted with "an edge" 24 cm away that was its post's fringe (dev gen_0300001).
+constexpr int kEdgeHalfSpan = 10;
+constexpr int kEdgeMinCells = 10;
+/// Smaller patches of no return in the residual image are speckle, not a door's gap or shadow.
+constexpr int kMinGapPixels = 40;
 }  // namespace
 
 SideEstimator::SideEstimator(const ImageView* view_ptr, const CloudB& voxels, const std::vector<int>& plane_inliers,
@@ -64,6 +74,23 @@ void SideEstimator::find_lines() const {
       r[u] = static_cast<unsigned char>(std::clamp(128.0 + d / 0.05 * 127.0, 1.0, 255.0));
     }
   }
+  // Isolated dropouts (a dark or glossy leaf's speckle) are not edges: Canny outlines each, and the
+  // Hough transform, bridging 4 px gaps, chains them into "lines" (session 16: a towel bar in the
+  // middle of a dark leaf was given an edge 20 cm away that way, dev gen_0300199). Patches of no
+  // return smaller than kMinGapPixels (4-connected) are taken as on the plane; the gap around a
+  // leaf and a jamb's shadow, however thin, run the door's height and stay.
+  {
+    cv::Mat none = residual == 0, labels, stats, centroids;
+    const int n = cv::connectedComponentsWithStats(none, labels, stats, centroids, 4, CV_32S);
+    std::vector<char> small(static_cast<std::size_t>(n), 0);
+    for (int i = 1; i < n; ++i) small[static_cast<std::size_t>(i)] = stats.at<int>(i, cv::CC_STAT_AREA) < kMinGapPixels;
+    for (int v = 0; v < h; ++v) {
+      const int* l = labels.ptr<int>(v);
+      unsigned char* r = residual.ptr<unsigned char>(v);
+      for (int u = 0; u < w; ++u)
+        if (l[u] > 0 && small[static_cast<std::size_t>(l[u])]) r[u] = 128;
+    }
+  }
   cv::Mat edges;
   cv::Canny(residual, edges, params.side_canny_low, params.side_canny_high);
   // Minimum segment length in pixels at the plane's distance along the optical axis.
@@ -92,8 +119,8 @@ bool SideEstimator::other_structure(int hc, int vc) const {
 
 SideEstimate SideEstimator::side_of(const Eigen::Vector3d& p_BG, double half_width_m) const {
   const double s = p_BG.dot(right_B_);
-  // 1. The nearest other surface along the plane, at the candidate's height (±4 cm), beyond the
-  //    candidate itself: three or more such cells in a 1 cm column make an edge. The scan starts
+  // 1. The nearest other surface along the plane, at the candidate's height (±10 cm), beyond the
+  //    candidate itself: ten or more such cells in a 1 cm column make an edge. The scan starts
   //    kSelfClearance_m past the candidate's half width: its own ends (a bar's posts, a voxel's
   //    worth of noise) are not an edge, and a jamb, casing or wall beyond the door is wider than that.
   if (!grid_.empty()) {
@@ -106,8 +133,8 @@ SideEstimate SideEstimator::side_of(const Eigen::Vector3d& p_BG, double half_wid
     for (int dir : {+1, -1}) {
       for (int step = start; step < best; ++step) {
         int hits = 0;
-        for (int dv = -4; dv <= 4; ++dv) hits += other_structure(hs + dir * step, vs + dv) ? 1 : 0;
-        if (hits >= 3) {
+        for (int dv = -kEdgeHalfSpan; dv <= kEdgeHalfSpan; ++dv) hits += other_structure(hs + dir * step, vs + dv) ? 1 : 0;
+        if (hits >= kEdgeMinCells) {
           best = step;
           side = dir > 0 ? HandleSide::kRight : HandleSide::kLeft;
           break;

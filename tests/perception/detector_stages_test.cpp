@@ -1,6 +1,7 @@
 // The detector's stages on synthetic clouds (no simulator): each stage alone, then the whole.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -249,6 +250,49 @@ TEST(Detector, ACandidateCutByTheImageBorderHasNoKnownSize) {
   ASSERT_EQ(e.candidates.size(), 2u);
   EXPECT_TRUE(e.candidates[rail].cut_by_image_border);
   EXPECT_TRUE(e.candidates[rail].implausible.empty()) << e.candidates[rail].implausible;
+}
+
+// A 30 cm bar in the middle of a leaf, no door edge within 40 cm: neither a small fixture 4 cm past
+// its end (a post's fringe is as small) nor a column of speckle dropouts 22 cm from its centre (a
+// dark leaf's, which Canny outlines and the Hough transform chains) is a door edge, so the bar gets
+// no side and the door-context check would make it "unsure" (session 16: dev's towel bars).
+TEST(Detector, SmallThingsBesideABarAreNoDoorEdge) {
+  const auto bar_of = [](const Detection& d) -> const Candidate* {
+    const Candidate* widest = nullptr;
+    for (const Candidate& c : d.candidates)
+      if (c.kind == CandidateKind::kSolid && (!widest || c.extent_m.x() > widest->extent_m.x())) widest = &c;
+    return widest;
+  };
+  SyntheticScene s;
+  s.boxes.push_back({{0.94, -0.15, 0.99}, {1.0, 0.15, 1.01}});
+  {
+    const Detection d = HandleDetector().detect(s.cloud(), s.X_BC, s.k);
+    ASSERT_NE(bar_of(d), nullptr);
+    EXPECT_NEAR(bar_of(d)->extent_m.x(), 0.30, 0.02);
+    EXPECT_EQ(bar_of(d)->side, HandleSide::kUnknown);
+  }
+  SyntheticScene fixture = s;
+  fixture.boxes.push_back({{0.975, 0.19, 0.985}, {1.0, 0.22, 1.015}});  // 3 × 3 cm, 2.5 cm off the door
+  {
+    const Detection d = HandleDetector().detect(fixture.cloud(), fixture.X_BC, fixture.k);
+    ASSERT_NE(bar_of(d), nullptr);
+    EXPECT_EQ(bar_of(d)->side, HandleSide::kUnknown) << bar_of(d)->edge_distance_m;
+    EXPECT_TRUE(std::isnan(bar_of(d)->edge_distance_m));
+  }
+  SyntheticScene speckle = s;
+  for (double z = 0.80; z < 1.20; z += 0.01) speckle.holes.push_back({{-1, 0.22, z}, {2, 0.225, z + 0.005}});
+  {
+    const Detection d = HandleDetector().detect(speckle.cloud(), speckle.X_BC, speckle.k);
+    ASSERT_NE(bar_of(d), nullptr);
+    EXPECT_EQ(bar_of(d)->side, HandleSide::kUnknown) << bar_of(d)->edge_distance_m;
+  }
+  // A real edge is still found: the wall 2 cm nearer from 25 cm right of the bar's centre.
+  SyntheticScene edge = s;
+  edge.edge_y = -0.25;
+  const Detection d = HandleDetector().detect(edge.cloud(), edge.X_BC, edge.k);
+  ASSERT_NE(bar_of(d), nullptr);
+  EXPECT_EQ(bar_of(d)->side, HandleSide::kRight);
+  EXPECT_NEAR(bar_of(d)->edge_distance_m, 0.25, 0.011);
 }
 
 TEST(Detector, MirroredDoorGivesTheOtherSide) {

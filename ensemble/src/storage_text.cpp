@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <memory>
 #include <regex>
+#include <string_view>
 #include <vector>
 
 #include "doorsim/core/input_error.h"
@@ -77,19 +78,19 @@ void check_one_root_map(const std::string& text, const std::string& name, const 
   for (std::size_t begin = 0; begin < text.size();) {
     std::size_t end = text.find('\n', begin);
     if (end == std::string::npos) end = text.size();
-    const std::string row = text.substr(begin, end - begin);
+    const std::string_view row(text.data() + begin, end - begin);
     begin = end + 1;
     ++line;
     const std::size_t first = row.find_first_not_of(" \t\r");
     if (first == std::string::npos || row[first] == '#') continue;  // blank, or a comment
-    if (header && (row.rfind("%YAML", 0) == 0 || row.rfind("---", 0) == 0)) continue;
+    if (header && (row.substr(0, 5) == "%YAML" || row.substr(0, 3) == "---")) continue;
     header = false;
     const auto c = static_cast<unsigned char>(row[0]);
     const bool key = std::isalnum(c) || c == '_';
     if (key) {
       key_seen = true;
     } else if (c != ' ' || !key_seen) {
-      throw InputError(name, fmt::format("line {}", line), row.substr(0, 16),
+      throw InputError(name, fmt::format("line {}", line), std::string(row.substr(0, 16)),
                        "corrupted " + what + " file: a line at column 0 (or the first one) that is not a top-level key");
     }
   }

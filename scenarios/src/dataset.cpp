@@ -225,10 +225,14 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
       if (t.views > 0) tasks.push_back(t);
     }
   }
+  // The generator configs, read once: their scenes here, their files in the fingerprints below.
+  std::string generator_file, train_generator_file;
   if (!config.generated_seeds.empty()) {
     const scenes::GeneratorConfig generator = scenes::resolve_generator_config(config.generator);
     const scenes::GeneratorConfig train_generator =
         config.train_generator.empty() ? generator : scenes::resolve_generator_config(config.train_generator);
+    generator_file = generator.source_file;
+    train_generator_file = train_generator.source_file;
     for (const char* split : {"train", "val", "test"}) {
       const auto it = config.generated_seeds.find(split);
       if (it == config.generated_seeds.end()) continue;
@@ -253,11 +257,6 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
       .text("program", program)
       .number("executable", program_fingerprint());
   if (!config.detector_file.empty()) common.file("detector parameters", config.detector_file);
-  const std::string generator_file =
-      config.generated_seeds.empty() ? std::string() : scenes::resolve_generator_config(config.generator).source_file;
-  const std::string train_generator_file = config.generated_seeds.empty() || config.train_generator.empty()
-                                               ? generator_file
-                                               : scenes::resolve_generator_config(config.train_generator).source_file;
   std::vector<std::string> task_keys;
   for (const Task& t : tasks) {
     Fingerprint f = common;

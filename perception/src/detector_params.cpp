@@ -32,6 +32,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"cluster_max_vertical_m", &p.cluster_max_vertical_m, 0.01, 3.0, 1.0},
       {"grip_band_m", &p.grip_band_m, 0.001, 0.1, 1.0},
       {"grip_radius_m", &p.grip_radius_m, 0.0, 0.05, 1.0},
+      {"grip_top_quantile", &p.grip_top_quantile, 0.5, 1.0, 1.0},
       {"hole_min_extent_m", &p.hole_min_extent_m, 0.0, 1.0, 1.0},
       {"hole_max_extent_m", &p.hole_max_extent_m, 0.01, 2.0, 1.0},
       {"hole_ring_plane_fraction", &p.hole_ring_plane_fraction, 0.0, 1.0, 1.0},
@@ -46,6 +47,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"side_max_line_tilt_deg", &p.side_max_line_tilt_rad, 0.5, 45.0, kDeg},
       {"side_max_edge_distance_m", &p.side_max_edge_distance_m, 0.02, 2.0, 1.0},
       {"door_edge_max_distance_m", &p.door_edge_max_distance_m, 0.02, 2.0, 1.0},
+      {"door_opening_tolerance_m", &p.door_opening_tolerance_m, 0.0, 2.0, 1.0},
       {"side_min_step_m", &p.side_min_step_m, 0.002, 0.2, 1.0},
       {"image_scale_m_per_px", &p.image_scale_m_per_px, 0.0005, 0.01, 1.0},
       {"image_plane_band_m", &p.image_plane_band_m, 0.001, 0.1, 1.0},
@@ -79,7 +81,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"side_hough_threshold", &p.side_hough_threshold, 1, 1000},
       {"image_size_px", &p.image_size_px, 16, 1024},
   };
-  std::vector<std::string> keys = {"border_gate", "detect_specular", "extra_images", "geometry_gate", "images_for_unclassified",
+  std::vector<std::string> keys = {"border_gate", "detect_specular", "door_opening_gate", "extra_images", "geometry_gate", "images_for_unclassified",
                                    "one_handle_per_door", "operating_envelope", "require_door_edge"};
   for (const auto& n : numbers) keys.push_back(n.key);
   for (const auto& n : integers) keys.push_back(n.key);
@@ -96,6 +98,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
   p.require_door_edge = root.boolean_or("require_door_edge", p.require_door_edge);
   p.border_gate = root.boolean_or("border_gate", p.border_gate);
   p.one_handle_per_door = root.boolean_or("one_handle_per_door", p.one_handle_per_door);
+  p.door_opening_gate = root.boolean_or("door_opening_gate", p.door_opening_gate);
   if (p.envelope_max_height_m <= p.envelope_min_height_m) root.fail_key("envelope_max_height_m", "must exceed envelope_min_height_m");
   if (p.knob_max_width_m <= p.knob_min_width_m) root.fail_key("knob_max_width_m", "must exceed knob_min_width_m");
   if (p.knob_max_height_m <= p.knob_min_width_m) root.fail_key("knob_max_height_m", "must exceed knob_min_width_m");

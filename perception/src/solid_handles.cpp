@@ -1,4 +1,5 @@
 // Stage 5: non-specular handles — points standing on the door plane (thesis 5.2.4).
+#include <algorithm>
 #include <pcl/filters/extract_indices.h>
 #include <pcl/search/kdtree.h>
 #include <pcl/segmentation/extract_clusters.h>
@@ -108,14 +109,21 @@ std::vector<SolidCluster> find_solid_handles(const CloudB& voxels, const std::ve
     if (size < params.cluster_min_extent_m || size > params.cluster_max_extent_m) continue;
     if (sc.extent_m.y() > params.cluster_max_vertical_m) continue;
     // The grip: the cluster's outermost points (a lever's bar, a knob's ball, a bar's rail),
-    // set back by about a bar radius towards the door.
+    // set back by about a bar radius towards the door. Outermost by a quantile of the heights, not
+    // the highest point: a few mixed-depth pixels at an outline stand centimetres past the part.
+    std::vector<double> heights;
+    heights.reserve(c.indices.size());
+    for (int i : c.indices) heights.push_back(plane.signed_distance((*above)[i].getVector3fMap().cast<double>()));
+    const std::size_t q = static_cast<std::size_t>(params.grip_top_quantile * static_cast<double>(heights.size() - 1));
+    std::nth_element(heights.begin(), heights.begin() + static_cast<std::ptrdiff_t>(q), heights.end());
+    const double grip_top = heights[q];
     Eigen::Vector3d grip = Eigen::Vector3d::Zero();
     double grip_h = 0.0;
     int count = 0;
     for (int i : c.indices) {
       const Eigen::Vector3d p = (*above)[i].getVector3fMap().cast<double>();
       const double h = plane.signed_distance(p);
-      if (h < top - params.grip_band_m) continue;
+      if (h < grip_top - params.grip_band_m || h > grip_top + params.grip_band_m / 2) continue;
       grip += p - h * n;
       grip_h += h;
       ++count;

@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 
+#include "doorsim/perception/door_opening.h"
 #include "doorsim/perception/handle_geometry.h"
 
 namespace doorsim::scenarios {
@@ -24,7 +25,25 @@ bool door_edge_near(double edge_m, const perception::DetectorParams& params) {
   return std::isfinite(edge_m) && edge_m <= params.door_edge_max_distance_m;
 }
 
+// The door-opening check's test: the grasp point no farther than the tolerance beyond the opening
+// (NaN, no opening known: passes).
+bool inside_opening(double beyond_m, const perception::DetectorParams& params) {
+  return !params.door_opening_gate || !(beyond_m > params.door_opening_tolerance_m);
+}
+
 }  // namespace
+
+void apply_door_opening(const perception::Detection& detection, const perception::DetectorParams& params,
+                        const perception::DoorOpening& opening, std::vector<ensemble::Decision>& decisions) {
+  for (std::size_t i = 0; i < decisions.size() && i < detection.candidates.size(); ++i) {
+    ensemble::Decision& d = decisions[i];
+    if (!d.is_handle()) continue;
+    const double beyond_m = perception::beyond_opening_m(opening, detection.candidates[i].p_BG);
+    if (inside_opening(beyond_m, params)) continue;
+    door_context_veto(d, fmt::format("{:.0f} cm beyond the map's door opening > door_opening_tolerance_m {:.0f} cm",
+                                     beyond_m * 100.0, params.door_opening_tolerance_m * 100.0));
+  }
+}
 
 void apply_handle_geometry(const perception::Detection& detection, const perception::DetectorParams& params,
                            std::vector<ensemble::Decision>& decisions) {
@@ -99,13 +118,16 @@ ensemble::HandleVeto handle_geometry_veto(const perception::DetectorParams& para
     c.extent_m = Eigen::Vector3d(g.extent_x_m, g.extent_y_m, g.extent_z_m);
     if (!perception::implausible_handle_geometry(c, type, params).empty()) return true;
     // The door-context check, where the manifest records the edge distance (since session 10).
-    return params.require_door_edge && g.edge_recorded && !door_edge_near(g.edge_distance_m, params);
+    if (params.require_door_edge && g.edge_recorded && !door_edge_near(g.edge_distance_m, params)) return true;
+    // The door-opening check, where the manifest records the opening (since session 17).
+    return !inside_opening(g.beyond_opening_m, params);
   };
 }
 
 std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsemble& model,
                                                     const perception::Detection& detection,
-                                                    const perception::DetectorParams& params) {
+                                                    const perception::DetectorParams& params,
+                                                    const perception::DoorOpening* opening) {
   // Only candidates inside the operating envelope and of a handle's size go to the ensemble (the
   // detector made no images for the others): an answer for them could never be accepted. Out of
   // the envelope: never accepted (a far view has dozens; a 3 m view of a door, 59). Of no
@@ -136,6 +158,7 @@ std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsem
   for (std::size_t k = 0; k < classified.size(); ++k) decisions[classified[k]] = std::move(answered[k]);
   apply_handle_geometry(detection, params, decisions);
   apply_door_edge(detection, params, decisions);
+  if (opening) apply_door_opening(detection, params, *opening, decisions);
   apply_operating_envelope(detection, decisions);
   // Last: only answers that survive every other check compete for their door.
   apply_one_handle_per_door(detection, params, decisions);

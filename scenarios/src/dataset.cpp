@@ -96,7 +96,7 @@ std::string record_fingerprint(const std::string& file, std::vector<std::string>
 
 const char* kManifestHeader =
     "image,split,label,scene,family,variant,view,candidate,kind,distance_m,lateral_m,yaw_deg,sensor_seed,"
-    "nearest_handle_m,extent_x_m,extent_y_m,extent_z_m,off_grasp,hit,edge_distance_m";
+    "nearest_handle_m,extent_x_m,extent_y_m,extent_z_m,off_grasp,hit,edge_distance_m,beyond_opening_m";
 
 }  // namespace
 
@@ -330,9 +330,11 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
       req.X_WB = robot_model::base_pose({d, l, yaw * M_PI / 180.0});
       req.aim = sim::HeadAim::kLookAtHandle;
       robot_model::JointValues q;
+      std::optional<std::uint64_t> prior_seed;  // the map's error of the door, when the head is aimed from it
       if (config.head_door_prior) {
         // As a suite aims by default: the door from its map, with the prior's error.
-        q = robot_model::look_at(*robot, req.X_WB, door_prior_point(build.truth, HeadPrior{}, rng()), req.joints).joints;
+        prior_seed = rng();
+        q = robot_model::look_at(*robot, req.X_WB, door_prior_point(build.truth, HeadPrior{}, *prior_seed), req.joints).joints;
       } else {
         q = sim::resolve_joints(*robot, build.truth, req);
         const double jitter = config.head_jitter_deg * M_PI / 180.0;
@@ -350,6 +352,10 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
       std::ostringstream rows;
       rows << kFingerprintPrefix << task_keys[ti] << "\n";
       const TruthMatch match = match_to_truth(det, f);
+      // The map's door opening, as a suite run gives it to the door-opening check.
+      const std::optional<perception::DoorOpening> opening =
+          prior_seed ? door_opening_prior(build.truth, HeadPrior{}, *prior_seed, req.X_WB) : std::nullopt;
+      const std::optional<perception::DoorOpening> checked = opening ? std::optional(perception::via_text(*opening)) : std::nullopt;
       // A seeded subset of the view's Type 0 candidates when the config bounds them.
       std::vector<char> keep(det.candidates.size(), 1);
       if (config.max_type0_per_view > 0) {
@@ -381,11 +387,13 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
         write_image_atomically(out / rel, det.candidates[c].shadow_image);
         const Eigen::Vector3d& e = det.candidates[c].extent_m;
         const double edge_m = det.candidates[c].edge_distance_m;
-        rows << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{}\n", rel.string(),
+        const std::string beyond =
+            checked ? fmt::format("{:.4f}", perception::beyond_opening_m(*checked, det.candidates[c].p_BG)) : std::string();
+        rows << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{}\n", rel.string(),
                             t.split, label, t.scene, t.family, t.variant, view_index, c,
                             perception::to_string(det.candidates[c].kind), d, l, yaw, req.sensor_seed, nearest, e.x(), e.y(),
                             e.z(), off_grasp ? 1 : 0, match.candidates[c].hit,
-                            std::isfinite(edge_m) ? fmt::format("{:.4f}", edge_m) : std::string());
+                            std::isfinite(edge_m) ? fmt::format("{:.4f}", edge_m) : std::string(), beyond);
       }
       // The view's record, written last: its presence means the view is complete.
       write_text_atomically(view_record(out, view_index), rows.str());

@@ -349,6 +349,7 @@ std::string reproduce_command(const SuiteSpec& suite, const ScenarioSpec& sc, co
   const CalibrationError calibration = draw_calibration_error(suite.extrinsics_error, v.sensor_seed);
   if (!calibration.is_zero()) cmd += " --extrinsics-error " + shell_quote(calibration.text());
   if (!suite.detector_file.empty()) cmd += " --params " + shell_quote(suite.detector_file);
+  if (!v.door_opening.empty()) cmd += " --door-opening " + shell_quote(v.door_opening);
   cmd += fmt::format(" --sensor {} --seed {} --model {} --out {}", shell_quote(suite.sensor), v.sensor_seed,
                      shell_quote(model), shell_quote(out_dir + "/reproduced"));
   return cmd;

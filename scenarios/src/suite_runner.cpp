@@ -207,7 +207,17 @@ ShardOutput run_suite(const SuiteSpec& suite, const ensemble::StackedEnsemble& m
       const Eigen::Isometry3d X_BC_nominal =
           frame.X_BC * draw_calibration_error(suite.extrinsics_error, vs.sensor_seed).X_err();
       const perception::Detection det = detector.detect(*frame.cloud_C, X_BC_nominal, frame.intrinsics);
-      const std::vector<ensemble::Decision> decisions = classify_candidates(model, det, detector.params());
+      // The map's door opening, whatever aimed the head: the robot knows its doors. It goes through
+      // the text `detect --door-opening` takes, as the joints go through degrees, so the reproduce
+      // command checks the same opening.
+      std::optional<perception::DoorOpening> opening;
+      std::string opening_text;
+      if (const auto o = door_opening_prior(source.scene().truth(), suite.head_prior, vs.sensor_seed, req.X_WB)) {
+        opening_text = perception::door_opening_text(*o);
+        opening = perception::via_text(*o);
+      }
+      const std::vector<ensemble::Decision> decisions =
+          classify_candidates(model, det, detector.params(), opening ? &*opening : nullptr);
       ViewResult r = score_view(det, decisions, frame, &detector.params());
       r.view = vs.index;
       r.scenario = sc.name;
@@ -220,6 +230,7 @@ ShardOutput run_suite(const SuiteSpec& suite, const ensemble::StackedEnsemble& m
       r.tilt_deg = frame.joints.head_2 * 180.0 / M_PI;
       if (sc.head.mode == HeadSpec::Mode::kDoorPrior) r.pan_deg = prior_pan_deg, r.tilt_deg = prior_tilt_deg;
       r.sensor_seed = vs.sensor_seed;
+      r.door_opening = opening_text;
       if ((r.fp > 0 || r.misses > 0) && o.triage) {
         r.triage = fmt::format("triage/{}_v{:06d}", sc.name, vs.index);
         remove_orphan_temporaries(out / r.triage);  // a killed run's half-written triage files

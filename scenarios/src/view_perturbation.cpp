@@ -17,18 +17,44 @@ double uniform(std::mt19937_64& rng, double half) {
   return half == 0 ? 0.0 : half * u;  // never -0: the reproduce command prints these
 }
 
+// The prior's errors along the door's face and in height, drawn from the view's seed.
+struct PriorError {
+  double along = 0, height = 0;
+};
+PriorError draw_prior_error(const HeadPrior& prior, std::uint64_t seed) {
+  std::mt19937_64 rng(hash_of(seed, 0xa1));
+  PriorError e;
+  e.along = uniform(rng, prior.along_m);
+  e.height = uniform(rng, prior.height_m);
+  return e;
+}
+
 }  // namespace
 
 Eigen::Vector3d door_prior_point(const scenes::SceneTruth& truth, const HeadPrior& prior, std::uint64_t seed) {
   constexpr double kPriorHeightM = 1.0;  // the map knows the door, not its handle: aim at handle height
-  std::mt19937_64 rng(hash_of(seed, 0xa1));
-  const double along = uniform(rng, prior.along_m);
-  const double height = uniform(rng, prior.height_m);
+  const auto [along, height] = draw_prior_error(prior, seed);
   if (!truth.door.present) return {0.0, along, kPriorHeightM + height};
   // D: origin at the hinge edge on the leaf's face, y along the leaf towards the latch for a left
   // hinge (aim_point in sim/ uses the same centre).
   const double s = truth.door.hinge_side == scenes::HingeSide::kLeft ? 1.0 : -1.0;
   return truth.door.X_WD * Eigen::Vector3d(0.0, s * truth.door.width_m / 2 + along, kPriorHeightM + height);
+}
+
+std::optional<perception::DoorOpening> door_opening_prior(const scenes::SceneTruth& truth, const HeadPrior& prior,
+                                                          std::uint64_t seed, const Eigen::Isometry3d& X_WB) {
+  if (!truth.door.present) return std::nullopt;
+  const double s = truth.door.hinge_side == scenes::HingeSide::kLeft ? 1.0 : -1.0;
+  // The frame's opening: D with the leaf's swing (s · ajar_rad about z at the hinge) undone.
+  Eigen::Isometry3d X_WO = truth.door.X_WD;
+  X_WO.rotate(Eigen::AngleAxisd(-s * truth.door.ajar_rad, Eigen::Vector3d::UnitZ()));
+  const double along = draw_prior_error(prior, seed).along;
+  const Eigen::Isometry3d X_BW = X_WB.inverse();
+  perception::DoorOpening o;
+  o.p_BO = X_BW * (X_WO * Eigen::Vector3d(0.0, s * truth.door.width_m / 2 + along, 0.0));
+  o.along_B = X_BW.linear() * (X_WO.linear() * Eigen::Vector3d::UnitY());
+  o.width_m = truth.door.width_m;
+  return o;
 }
 
 Eigen::Isometry3d CalibrationError::X_err() const {

@@ -77,7 +77,7 @@ nlohmann::json ViewResult::to_json() const {
   for (const auto& h : handles)
     hs.push_back({{"name", h.name}, {"kind", h.kind}, {"finish", h.finish}, {"found", h.found}, {"miss_cause", h.miss_cause},
                   {"miss_detail", h.miss_detail}});
-  return {{"view", view},
+  nlohmann::json j = {{"view", view},
           {"scenario", scenario},
           {"pose", pose},
           {"repeat", repeat},
@@ -105,6 +105,8 @@ nlohmann::json ViewResult::to_json() const {
           {"miss_causes", miss_causes},
           {"handles", hs},
           {"triage", triage}};
+  if (!door_opening.empty()) j["door_opening"] = door_opening;
+  return j;
 }
 
 ViewResult ViewResult::from_json(const nlohmann::json& j) {
@@ -120,6 +122,7 @@ ViewResult ViewResult::from_json(const nlohmann::json& j) {
   read(j, "pan_deg", r.pan_deg);
   read(j, "tilt_deg", r.tilt_deg);
   read(j, "sensor_seed", r.sensor_seed);
+  if (j.contains("door_opening")) read(j, "door_opening", r.door_opening);
   read(j, "handles_in_view", r.handles_in_view);
   read(j, "candidates", r.candidates);
   read(j, "accepted", r.accepted);

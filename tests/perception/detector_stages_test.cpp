@@ -84,6 +84,29 @@ TEST(SolidHandles, ClusterOnThePlaneWithItsGraspPoint) {
   EXPECT_GT(c.support, 20);
 }
 
+// A few mixed-depth points at the free end of the lever stand 1–4 cm past its front (as a
+// sensor's outline pixels do): the grip band from the highest point would sit on them, 5.5 cm
+// along the lever from its middle; from the 90th percentile of the heights it stays on the bar.
+TEST(SolidHandles, AFewPointsPastTheGripDoNotMoveTheGraspPoint) {
+  const SyntheticScene s = lever_scene();
+  const auto band = height_band(s.cloud(), s.X_BC, 0.7, 1.1);
+  auto voxels = voxel_downsample(*band.points_B, 0.01);
+  for (float x : {0.93f, 0.92f, 0.91f, 0.90f}) voxels->push_back(PointB(x, -0.195f, 1.0f));
+  std::vector<std::vector<int>> inliers;
+  DetectorParams p;
+  const auto planes = find_door_planes(*voxels, s.X_BC.translation(), p, inliers);
+  ASSERT_GE(planes.size(), 1u);
+  const auto highest = find_solid_handles(*voxels, inliers[0], planes[0], s.X_BC.translation(), p);
+  ASSERT_EQ(highest.size(), 1u);
+  EXPECT_LT(highest[0].p_BG.y(), -0.18);  // on the stray points
+  p.grip_top_quantile = 0.9;
+  const auto robust = find_solid_handles(*voxels, inliers[0], planes[0], s.X_BC.translation(), p);
+  ASSERT_EQ(robust.size(), 1u);
+  EXPECT_NEAR(robust[0].p_BG.y(), -0.135, 0.01);
+  EXPECT_NEAR(robust[0].p_BG.x(), 0.95, 0.01);  // the bar's front, set back by its radius
+  EXPECT_NEAR(robust[0].top_m, 0.10, 0.006);    // the extent still reaches the highest point
+}
+
 TEST(SolidHandles, SizeFilterRejectsSpecksAndTallStrips) {
   SyntheticScene s;
   s.boxes.push_back({{0.95, 0.10, 1.00}, {1.0, 0.108, 1.008}});  // a speck, under 1 cm

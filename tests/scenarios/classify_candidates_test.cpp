@@ -91,6 +91,54 @@ TEST(DoorEdgeCheck, AHandleAnswerWithNoDoorEdgeNearBecomesUnsure) {
   EXPECT_TRUE(kept[2].is_handle());
 }
 
+// The map's door opening, 90 cm wide, 1 m ahead across B's y: a lever 5 cm inside its latch edge
+// stays a handle; a towel bar on the wall 17 cm past it, and a thermostat 60 cm past the other
+// side, become "unsure" with the reason; a Type 0 answer is left alone; with the check off, all stay.
+TEST(DoorOpeningCheck, AHandleAnswerBeyondTheMapsOpeningBecomesUnsure) {
+  const perception::DoorOpening opening = perception::door_opening_from(1.0, 0.0, 0.9, 90.0);
+  EXPECT_NEAR(perception::beyond_opening_m(opening, Eigen::Vector3d(0.98, 0.40, 1.0)), -0.05, 1e-12);
+  EXPECT_NEAR(perception::beyond_opening_m(opening, Eigen::Vector3d(1.2, -0.45, 0.2)), 0.0, 1e-12);  // height, depth: no matter
+  perception::Detection det;
+  det.candidates = {candidate(0.12, 0.03, 0.06), candidate(0.4, 0.03, 0.08), candidate(0.08, 0.08, 0.02),
+                    candidate(0.4, 0.03, 0.08)};
+  det.candidates[0].p_BG = Eigen::Vector3d(0.98, 0.40, 1.0);
+  det.candidates[1].p_BG = Eigen::Vector3d(1.0, 0.62, 1.0);
+  det.candidates[2].p_BG = Eigen::Vector3d(1.0, -1.05, 1.5);
+  det.candidates[3].p_BG = Eigen::Vector3d(1.0, 0.62, 1.0);
+  std::vector<ensemble::Decision> d = {decision(2, true), decision(2, true), decision(1, true), decision(0, true)};
+  const std::vector<ensemble::Decision> base = d;
+  scenarios::apply_door_opening(det, perception::DetectorParams{}, opening, d);
+  EXPECT_TRUE(d[0].is_handle());
+  EXPECT_FALSE(d[1].is_handle());
+  EXPECT_TRUE(d[1].door_context);
+  EXPECT_NE(d[1].veto.find("17 cm beyond the map's door opening > door_opening_tolerance_m 10 cm"), std::string::npos) << d[1].veto;
+  EXPECT_EQ(scenarios::miss_cause_name(scenarios::miss_cause_rank(d[1])), std::string("door context"));
+  EXPECT_FALSE(d[2].is_handle());
+  EXPECT_NE(d[2].veto.find("60 cm beyond"), std::string::npos) << d[2].veto;
+  EXPECT_EQ(d[3].label(), "type0");
+  EXPECT_FALSE(d[3].door_context);
+
+  perception::DetectorParams wide;
+  wide.door_opening_tolerance_m = 0.20;
+  std::vector<ensemble::Decision> w = base;
+  scenarios::apply_door_opening(det, wide, opening, w);
+  EXPECT_TRUE(w[1].is_handle());
+  EXPECT_FALSE(w[2].is_handle());
+
+  perception::DetectorParams off;
+  off.door_opening_gate = false;
+  std::vector<ensemble::Decision> kept = base;
+  scenarios::apply_door_opening(det, off, opening, kept);
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(kept[static_cast<std::size_t>(i)].is_handle()) << i;
+
+  // The opening as its text gives it back, for a reproduce command: the same doubles.
+  const perception::DoorOpening odd = perception::door_opening_from(1.2345678901, -0.3, 0.8123, 97.3);
+  const perception::DoorOpening back = perception::via_text(odd);
+  EXPECT_EQ(perception::door_opening_text(back), perception::door_opening_text(odd));
+  EXPECT_EQ(back.p_BO, odd.p_BO);
+  EXPECT_EQ(back.width_m, odd.width_m);
+}
+
 // A knob at the latch edge and a towel bar 20 cm further in, both answered handles, on one door;
 // a lever on another plane (a second door), and a Type 0 answer that does not compete.
 TEST(OneHandlePerDoor, OnlyTheAnswerNearestItsDoorEdgeStaysAccepted) {
@@ -210,6 +258,38 @@ TEST(HandleGeometryVeto, TheDoorContextCheckOnARecordedEdgeDistance) {
   EXPECT_FALSE(veto(old, 1));
   // A bad edge distance names the row.
   std::ofstream(dir / "manifest.csv") << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,near\n";
+  EXPECT_THROW(ensemble::read_split(dir, "val"), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+// Since session 17 the manifest records how far each candidate lies beyond the map's door opening:
+// a knob's size 14 cm beyond it is vetoed, 4 cm inside or with no door known (empty) it is not.
+TEST(HandleGeometryVeto, TheDoorOpeningCheckOnARecordedDistance) {
+  const auto dir = std::filesystem::temp_directory_path() / "doorsim_manifest_opening";
+  std::filesystem::create_directories(dir);
+  const std::string header =
+      "image,split,label,scene,family,variant,view,candidate,kind,distance_m,lateral_m,yaw_deg,sensor_seed,"
+      "nearest_handle_m,extent_x_m,extent_y_m,extent_z_m,off_grasp,hit,edge_distance_m,beyond_opening_m\n";
+  std::ofstream(dir / "manifest.csv")
+      << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400\n"
+      << "b.png,val,type0,s,f,0,0,1,solid,1.0,0,0,1,0.40,0.0560,0.0550,0.0700,0,thermostat,0.0600,0.1400\n"
+      << "c.png,val,type0,s,f,0,0,2,solid,1.0,0,0,1,0.40,0.0560,0.0550,0.0700,0,thermostat,0.0600,\n";
+  const ensemble::LabelledImages val = ensemble::read_split(dir, "val");
+  ASSERT_EQ(val.geometry.size(), 3u);
+  EXPECT_DOUBLE_EQ(val.geometry[0].beyond_opening_m, -0.04);
+  EXPECT_TRUE(std::isnan(val.geometry[2].beyond_opening_m));
+  perception::DetectorParams params;
+  const ensemble::HandleVeto veto = scenarios::handle_geometry_veto(params);
+  EXPECT_FALSE(veto(val.geometry[0], 1));
+  EXPECT_TRUE(veto(val.geometry[1], 1));
+  EXPECT_FALSE(veto(val.geometry[2], 1));
+  params.door_opening_tolerance_m = 0.15;
+  EXPECT_FALSE(scenarios::handle_geometry_veto(params)(val.geometry[1], 1));
+  params.door_opening_tolerance_m = 0.10;
+  params.door_opening_gate = false;
+  EXPECT_FALSE(scenarios::handle_geometry_veto(params)(val.geometry[1], 1));
+  std::ofstream(dir / "manifest.csv") << header
+                                      << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,far\n";
   EXPECT_THROW(ensemble::read_split(dir, "val"), InputError);
   std::filesystem::remove_all(dir);
 }

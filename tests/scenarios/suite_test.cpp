@@ -15,6 +15,8 @@
 #include "doorsim/scenarios/suite_report.h"
 #include "doorsim/scenarios/view_perturbation.h"
 #include "doorsim/scenarios/view_result.h"
+#include "doorsim/perception/detector_params.h"
+#include "doorsim/robot_model/base_pose.h"
 #include "doorsim/scenes/catalog.h"
 #include "doorsim/scenes/scene_builder.h"
 
@@ -427,6 +429,41 @@ TEST(DoorPrior, AimsAtTheDoorWithinItsBoxNeverAtTheHandle) {
     EXPECT_LE(std::abs(p.z() - 1.0), 0.05);
   }
   EXPECT_EQ(door_prior_point(wall, {0.0, 0.0}, 9), Eigen::Vector3d(0, 0, 1.0));
+}
+
+// The map's door opening (what the door-opening check is given): its centre moves across the wall
+// by the aim's own `along` error, it is the frame's opening for an ajar leaf too, and every handle
+// lies at least 5 cm inside it less that error, from any base pose; a wall has none.
+TEST(DoorPrior, TheMapsOpeningHoldsEveryHandle) {
+  const HeadPrior prior;
+  for (const char* name : {"oak_lever_matte", "office_knob_chrome", "oak_ajar_lever"}) {
+    const scenes::SceneTruth truth = scenes::build_scene(scenes::resolve_scene(name)).truth;
+    ASSERT_FALSE(truth.handles.empty()) << name;
+    const double s = truth.door.hinge_side == scenes::HingeSide::kLeft ? 1.0 : -1.0;
+    const Eigen::Vector3d hinge_W = truth.door.X_WD.translation();
+    for (std::uint64_t seed = 0; seed < 100; ++seed) {
+      const Eigen::Isometry3d X_WB = robot_model::base_pose({0.7 + 0.008 * seed, 0.3 - 0.006 * seed, 0.007 * seed - 0.35});
+      const auto opening = door_opening_prior(truth, prior, seed, X_WB);
+      ASSERT_TRUE(opening) << name;
+      EXPECT_DOUBLE_EQ(opening->width_m, truth.door.width_m);
+      EXPECT_NEAR(opening->along_B.z(), 0.0, 1e-12);
+      EXPECT_NEAR(std::abs((X_WB.linear() * opening->along_B).y()), 1.0, 1e-12) << name;  // along the wall, not the ajar leaf
+      // The closed leaf's centre across W y, moved by the aim point's error (the same seed).
+      const Eigen::Vector3d c_W = X_WB * opening->p_BO;
+      const double aim_error = door_prior_point(truth, prior, seed).y() - (truth.door.X_WD * Eigen::Vector3d(0, s * truth.door.width_m / 2, 0)).y();
+      if (truth.door.ajar_rad == 0.0) {
+        EXPECT_NEAR(c_W.y() - (hinge_W.y() + s * truth.door.width_m / 2), aim_error, 1e-9) << name;
+      }
+      EXPECT_NEAR(std::abs(c_W.y() - hinge_W.y()), truth.door.width_m / 2, prior.along_m + 1e-9) << name;
+      for (const auto& h : truth.handles) {
+        const double beyond = perception::beyond_opening_m(*opening, X_WB.inverse() * h.p_WG);
+        EXPECT_LT(beyond, prior.along_m - 0.05) << name << " " << seed;
+        EXPECT_LT(beyond, perception::DetectorParams{}.door_opening_tolerance_m - 0.05) << name << " " << seed;
+      }
+    }
+  }
+  const scenes::SceneTruth wall = scenes::build_scene(scenes::resolve_scene("wall_plain")).truth;
+  EXPECT_FALSE(door_opening_prior(wall, prior, 3, Eigen::Isometry3d::Identity()));
 }
 
 TEST(CalibrationError, DeterministicWithinBoundsAndZeroIsIdentity) {

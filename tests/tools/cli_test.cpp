@@ -368,6 +368,36 @@ TEST(Cli, DefaultEnsembleClassifiesCandidatesInDetect) {
     lever = lever || (c["handle"].get<bool>() && c["type"].get<int>() == 2);
   }
   EXPECT_TRUE(lever) << r.out;  // the matte lever, head on, a metre away
+  // The map's door opening: where it is (ahead, across B's y), the lever stays a handle; put 2 m
+  // to the left, the lever lies beyond it and becomes "unsure", with the reason.
+  const auto lever_answers = [&](const std::string& opening) {
+    const Result o = run("detect --scene oak_lever_matte --approach \"1.0 0.05 5\" --seed 2 --model default --door-opening \"" +
+                         opening + "\" --out " + out.string());
+    EXPECT_EQ(o.status, 0) << o.out;
+    const nlohmann::json k = nlohmann::json::parse(std::ifstream(out / "candidates.json"));
+    std::vector<nlohmann::json> levers;
+    for (const auto& c : k["classification"])
+      if (c["type"].get<int>() == 2) levers.push_back(c);
+    return levers;
+  };
+  bool kept = false;
+  for (const auto& c : lever_answers("1.0 0 0.9 90")) kept = kept || c["handle"].get<bool>();
+  EXPECT_TRUE(kept);
+  const auto beyond = lever_answers("1.0 2.0 0.9 90");
+  ASSERT_FALSE(beyond.empty());
+  for (const auto& c : beyond) {
+    EXPECT_FALSE(c["handle"].get<bool>()) << c.dump();
+    EXPECT_NE(c.value("veto", std::string()).find("beyond the map's door opening"), std::string::npos) << c.dump();
+  }
+  for (const char* bad : {"1.0 0 0 90", "1.0 0 0.9", "1.0 0 wide 90"}) {
+    const Result b = run("detect --scene oak_lever_matte --model default --door-opening \"" + std::string(bad) +
+                         "\" --out " + out.string());
+    EXPECT_EQ(b.status, 2) << bad << ": " << b.out;
+    EXPECT_NE(b.out.find("--door-opening"), std::string::npos) << b.out;
+  }
+  const Result no_model = run("detect --scene oak_lever_matte --door-opening \"1.0 0 0.9 90\" --out " + out.string());
+  EXPECT_EQ(no_model.status, 2) << no_model.out;
+  EXPECT_NE(no_model.out.find("only with --model"), std::string::npos) << no_model.out;
   const Result c = run("classify " + (out / "shadow_00.png").string());
   ASSERT_EQ(c.status, 0) << c.out;
   EXPECT_NE(c.out.find("shadow_00.png: "), std::string::npos) << c.out;

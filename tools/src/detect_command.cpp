@@ -33,7 +33,7 @@ struct DetectArgs {
   std::string depth, intrinsics, rgb, frames;
   double depth_scale = 0.001;
   std::string cloud, joints, camera_pose, scene, approach, base, head, sensor = "xtion", params, band, out, extrinsics_error;
-  std::string model;
+  std::string model, door_opening;
   bool auto_level = false, look_at_door = false, extra_images = false;
   std::uint64_t seed = 0;
 };
@@ -46,9 +46,9 @@ struct Classified {
 };
 
 Classified classify(const ensemble::StackedEnsemble& e, const perception::Detection& det,
-                    const perception::DetectorParams& params) {
+                    const perception::DetectorParams& params, const std::optional<perception::DoorOpening>& opening) {
   Classified c;
-  c.decisions = scenarios::classify_candidates(e, det, params);
+  c.decisions = scenarios::classify_candidates(e, det, params, opening ? &*opening : nullptr);
   c.json = nlohmann::json::array();
   for (std::size_t i = 0; i < c.decisions.size(); ++i) {
     const auto& d = c.decisions[i];
@@ -193,6 +193,10 @@ void add_detect_command(CLI::App& app, Runner& run) {
   cmd->add_option("--model", a->model,
                   "Classify every candidate with this ensemble file (\"default\": the default ensemble): type, "
                   "outputs and decision in candidates.json, the overlay coloured by decision");
+  cmd->add_option("--door-opening", a->door_opening,
+                  "With --model: the door opening from the map, in the base frame, \"x_m y_m width_m across_yaw_deg\" "
+                  "(its centre, its width, the direction across it: 90 for a door straight ahead); handle answers "
+                  "more than door_opening_tolerance_m beyond it become \"unsure\", as `doorsim run` checks each view");
   cmd->add_option("--out", a->out, "Output folder")->required();
   cmd->callback([&run, a] {
     run = [a] {
@@ -215,11 +219,20 @@ void add_detect_command(CLI::App& app, Runner& run) {
       }
       params.extra_images = params.extra_images || a->extra_images;
       const perception::HandleDetector detector(params);
+      std::optional<perception::DoorOpening> opening;
+      if (!a->door_opening.empty()) {
+        if (a->model.empty()) throw InputError("command line", "--door-opening", "'" + a->door_opening + "'", "only with --model");
+        const auto o = parse_numbers("--door-opening", a->door_opening, 4);
+        if (!(o[2] > 0.0 && o[2] <= 5.0)) {
+          throw InputError("command line", "--door-opening", "'" + a->door_opening + "'", "the width must be in (0, 5] m");
+        }
+        opening = perception::door_opening_from(o[0], o[1], o[2], o[3]);
+      }
       std::optional<ensemble::StackedEnsemble> model;
       if (!a->model.empty()) model = load_model_or_default(a->model == "default" ? "" : a->model, false, 2);
       const auto classified = [&](const perception::Detection& det) -> std::optional<Classified> {
         if (!model) return std::nullopt;
-        return classify(*model, det, params);
+        return classify(*model, det, params, opening);
       };
 
       const bool real = !a->cloud.empty() || !a->depth.empty() || !a->frames.empty();

@@ -37,6 +37,10 @@ struct CandidateGeometry {
   /// edge_recorded false, and the door-context check is not applied to them.
   double edge_distance_m = std::numeric_limits<double>::quiet_NaN();
   bool edge_recorded = false;
+  /// How far the grasp point lies beyond the map's door opening, across the wall (negative
+  /// inside; NaN: no door, or a view not aimed from the map). Recorded since session 17; NaN in
+  /// older manifests, where the door-opening check is not applied.
+  double beyond_opening_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct LabelledImages {

@@ -31,6 +31,9 @@ struct DetectorParams {
   double cluster_max_vertical_m = 0.30;  ///< taller clusters are door casings and jambs
   double grip_band_m = 0.02;  ///< grasp point from the points within this of the cluster's top
   double grip_radius_m = 0.01;  ///< … set this far back from their mean height (bar radius)
+  /// The cluster's outermost height for the grip band: this quantile of its points' heights (1:
+  /// the highest point, as before session 17); points more than half a band above it are left out.
+  double grip_top_quantile = 1.0;
 
   // Specular handles (thesis 5.2.5): holes in the door plane's image.
   bool detect_specular = true;
@@ -77,6 +80,14 @@ struct DetectorParams {
   /// length, a knob's or lever's grasp point at most about 20 cm). Turn off for double doors,
   /// whose two handles can share a plane.
   bool one_handle_per_door = true;
+  /// The door opening from the map (door_opening.h), where the caller gives one (`run` always,
+  /// for a scene with a door; `detect --door-opening`): a Type 1/2 answer whose grasp point lies
+  /// more than door_opening_tolerance_m beyond either side of the opening becomes "unsure" (miss
+  /// cause "door context"). The tolerance covers the map's error of the door's place across the
+  /// wall (the suites' head prior: ±10 cm) and the grasp point's; a handle lies 5.5 cm or more
+  /// inside the opening.
+  bool door_opening_gate = true;
+  double door_opening_tolerance_m = 0.10;
 
   // Shadow image (thesis 5.2.7, final solution).
   int image_size_px = 150;

@@ -5,9 +5,11 @@
 // the view's sensor seed, so a view is reproduced from its record alone.
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "doorsim/core/yaml_node.h"
+#include "doorsim/perception/door_opening.h"
 #include "doorsim/scenarios/suite.h"
 #include "doorsim/scenes/scene_truth.h"
 
@@ -18,6 +20,13 @@ namespace doorsim::scenarios {
 /// (W y for a closed door) and height ∈ U(±prior.height_m); without a door, W (0, along, 1.0 +
 /// height). Drawn from std::mt19937_64 seeded by hash_of(seed, 0xa1).
 Eigen::Vector3d door_prior_point(const scenes::SceneTruth& truth, const HeadPrior& prior, std::uint64_t seed);
+
+/// The door opening the map gives, in B for the base pose X_WB: the opening's true width, its
+/// centre moved across the wall by the same `along` error as door_prior_point's (same seed), and
+/// the wall's direction; the opening of the frame, not the leaf's place (an ajar leaf swings out
+/// of it). nullopt without a door.
+std::optional<perception::DoorOpening> door_opening_prior(const scenes::SceneTruth& truth, const HeadPrior& prior,
+                                                          std::uint64_t seed, const Eigen::Isometry3d& X_WB);
 
 /// A camera calibration error: rotation about C's x, y, z (deg) and translation in C (m).
 struct CalibrationError {

@@ -44,6 +44,9 @@ struct ViewResult {
   double distance_m = 0, lateral_m = 0, yaw_deg = 0;  ///< the approach
   double pan_deg = 0, tilt_deg = 0;                   ///< head joints used
   std::uint64_t sensor_seed = 0;
+  /// The map's door opening the view was checked against, in B, "x_m y_m width_m across_yaw_deg"
+  /// (perception/door_opening.h); "" without a door.
+  std::string door_opening;
   int handles_in_view = 0;
   int candidates = 0;
   int accepted = 0;  ///< accepted Type 1/2 detections

@@ -60,15 +60,16 @@ TEST(Dataset, LayoutLabelsDeterminismAndResume) {
   std::string line;
   std::getline(manifest, line);
   EXPECT_EQ(line.substr(0, 12), "image,split,");
-  EXPECT_EQ(line.substr(line.rfind(',') + 1), "edge_distance_m");
+  EXPECT_EQ(line.substr(line.rfind(',') + 1), "beyond_opening_m");
   int rows = 0, handles = 0;
   while (std::getline(manifest, line)) {
     ++rows;
     std::vector<std::string> cell;
     std::stringstream ss(line);
     for (std::string x; std::getline(ss, x, ',');) cell.push_back(x);
-    if (!line.empty() && line.back() == ',') cell.emplace_back();  // no door edge in reach
-    ASSERT_EQ(cell.size(), 20u) << line;
+    if (!line.empty() && line.back() == ',') cell.emplace_back();  // no opening: the head is not aimed from the map
+    ASSERT_EQ(cell.size(), 21u) << line;
+    EXPECT_EQ(cell[20], "") << line;
     // The door-edge distance: empty (none within side_max_edge_distance_m) or 0 … 0.40 m.
     if (!cell[19].empty()) {
       EXPECT_GE(std::stod(cell[19]), 0.0) << line;
@@ -151,6 +152,14 @@ generated:
       std::vector<std::string> cell;
       std::stringstream ss(line);
       for (std::string x; std::getline(ss, x, ',');) cell.push_back(x);
+      if (!line.empty() && line.back() == ',') cell.emplace_back();  // a wall without a door: no opening
+      // Aimed from the map: a row of a door's scene records how far it lies beyond the map's
+      // opening, and no handle lies beyond the check's tolerance.
+      EXPECT_EQ(cell.size(), 21u) << line;
+      if (cell.size() == 21u && cell[2] != "type0") {
+        EXPECT_FALSE(cell[20].empty()) << line;
+        if (!cell[20].empty()) EXPECT_LT(std::stod(cell[20]), perception::DetectorParams{}.door_opening_tolerance_m) << line;
+      }
       if (cell[2] != "type0") continue;
       ++*type0;
       perception::Candidate c;

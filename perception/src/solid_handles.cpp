@@ -95,6 +95,8 @@ std::vector<SolidCluster> find_solid_handles(const CloudB& voxels, const std::ve
     sc.points_B = std::make_shared<CloudB>();
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
     double top = 0.0;
+    std::vector<double> heights;  // off the plane, per point
+    heights.reserve(c.indices.size());
     for (int i : c.indices) {
       sc.points_B->push_back((*above)[i]);
       sc.voxel_indices.push_back(above_index[i]);
@@ -102,7 +104,8 @@ std::vector<SolidCluster> find_solid_handles(const CloudB& voxels, const std::ve
       const Eigen::Vector3d f = X_FB * p;
       lo = lo.cwiseMin(f);
       hi = hi.cwiseMax(f);
-      top = std::max(top, plane.signed_distance(p));
+      heights.push_back(plane.signed_distance(p));
+      top = std::max(top, heights.back());
     }
     sc.extent_m = Eigen::Vector3d(hi.x() - lo.x(), hi.y() - lo.y(), top);
     const double size = std::max(sc.extent_m.x(), sc.extent_m.y());
@@ -111,18 +114,19 @@ std::vector<SolidCluster> find_solid_handles(const CloudB& voxels, const std::ve
     // The grip: the cluster's outermost points (a lever's bar, a knob's ball, a bar's rail),
     // set back by about a bar radius towards the door. Outermost by a quantile of the heights, not
     // the highest point: a few mixed-depth pixels at an outline stand centimetres past the part.
-    std::vector<double> heights;
-    heights.reserve(c.indices.size());
-    for (int i : c.indices) heights.push_back(plane.signed_distance((*above)[i].getVector3fMap().cast<double>()));
-    const std::size_t q = static_cast<std::size_t>(params.grip_top_quantile * static_cast<double>(heights.size() - 1));
-    std::nth_element(heights.begin(), heights.begin() + static_cast<std::ptrdiff_t>(q), heights.end());
-    const double grip_top = heights[q];
+    double grip_top = top;
+    if (params.grip_top_quantile < 1.0) {
+      std::vector<double> sorted = heights;
+      const auto q = static_cast<std::ptrdiff_t>(params.grip_top_quantile * static_cast<double>(sorted.size() - 1));
+      std::nth_element(sorted.begin(), sorted.begin() + q, sorted.end());
+      grip_top = sorted[static_cast<std::size_t>(q)];
+    }
     Eigen::Vector3d grip = Eigen::Vector3d::Zero();
     double grip_h = 0.0;
     int count = 0;
-    for (int i : c.indices) {
-      const Eigen::Vector3d p = (*above)[i].getVector3fMap().cast<double>();
-      const double h = plane.signed_distance(p);
+    for (std::size_t k = 0; k < c.indices.size(); ++k) {
+      const Eigen::Vector3d p = (*above)[c.indices[k]].getVector3fMap().cast<double>();
+      const double h = heights[k];
       if (h < grip_top - params.grip_band_m || h > grip_top + params.grip_band_m / 2) continue;
       grip += p - h * n;
       grip_h += h;

@@ -32,6 +32,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"cluster_max_vertical_m", &p.cluster_max_vertical_m, 0.01, 3.0, 1.0},
       {"grip_band_m", &p.grip_band_m, 0.001, 0.1, 1.0},
       {"grip_radius_m", &p.grip_radius_m, 0.0, 0.05, 1.0},
+      {"solid_overlap_fraction", &p.solid_overlap_fraction, 0.0, 1.0, 1.0},
       {"grip_top_quantile", &p.grip_top_quantile, 0.5, 1.0, 1.0},
       {"hole_min_extent_m", &p.hole_min_extent_m, 0.0, 1.0, 1.0},
       {"hole_max_extent_m", &p.hole_max_extent_m, 0.01, 2.0, 1.0},

@@ -1,5 +1,6 @@
 #include "doorsim/perception/handle_detector.h"
 
+#include <Eigen/Geometry>
 #include <chrono>
 
 #include "doorsim/perception/handle_geometry.h"
@@ -27,6 +28,25 @@ class Stopwatch {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_ = start_;
 };
+
+// A cluster's box on a plane, in the plane's frame F (x, y in the plane).
+Eigen::AlignedBox2d footprint_F(const SolidCluster& c, const Eigen::Isometry3d& X_FB) {
+  Eigen::AlignedBox2d box;
+  for (const auto& q : *c.points_B) box.extend((X_FB * q.getVector3fMap().cast<double>()).head<2>());
+  return box;
+}
+
+// The pixels a cluster covers, as a box inside the image.
+cv::Rect pixel_box_of(const ImageView& view, const CloudB& points_B) {
+  cv::Rect box;
+  for (const auto& q : points_B) {
+    const auto px = view.pixel_of(q.getVector3fMap().cast<double>());
+    if (!px) continue;
+    const cv::Rect one(static_cast<int>(px->x()), static_cast<int>(px->y()), 1, 1);
+    box = box.empty() ? one : (box | one);
+  }
+  return box & cv::Rect(0, 0, view.intrinsics.width, view.intrinsics.height);
+}
 
 }  // namespace
 
@@ -67,6 +87,19 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
   }
   det.plane = det.planes.front();
 
+  std::optional<ImageView> view;
+  if (det.organized) {
+    std::optional<robot_model::CameraIntrinsics> k = intrinsics;
+    if (!k) k = estimate_intrinsics(cloud_C);
+    if (k && k->width == static_cast<int>(cloud_C.width) && k->height == static_cast<int>(cloud_C.height)) {
+      view = ImageView{&cloud_C, *k, X_BC};
+    } else {
+      det.notes.push_back("organized cloud without a pinhole image geometry: specular detection and side estimation skipped");
+    }
+  } else {
+    det.notes.push_back("unorganized cloud: specular detection and side estimation need an organized cloud, skipped");
+  }
+
   // Solid candidates over each plane. A cluster found over two planes (a handle over both the
   // door and a wall whose hull spans the door) is kept once, with the plane that is actually
   // behind it: the one with the most inliers around its foot.
@@ -90,22 +123,35 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
     for (int i : s.voxel_indices) claimed[i] = true;
     solids.emplace_back(std::move(s), k);
   }
+  // One object in two clusters: a knob's ball and, behind it along the camera's rays, its neck
+  // and rose (the ball hides what joins them), or one knob over two planes. Their footprints on
+  // the door (the clusters projected onto the plane of the one standing farther off) overlap; that
+  // one is the handle as the hand meets it, the other a grasp point 5–7 cm behind it (dev2: 4 of
+  // 25 false-positive views, session 18).
+  if (p.solid_overlap_fraction > 0.0 && solids.size() > 1) {
+    std::vector<bool> behind(solids.size(), false);
+    for (std::size_t a = 0; a < solids.size(); ++a) {
+      for (std::size_t b = 0; b < solids.size(); ++b) {
+        const SolidCluster &lower = solids[a].first, &upper = solids[b].first;
+        if (a == b || lower.top_m > upper.top_m || (lower.top_m == upper.top_m && a < b)) continue;
+        const Eigen::Isometry3d X_FB = plane_frame(det.planes[solids[b].second], upper.p_BG).inverse();
+        const Eigen::AlignedBox2d fa = footprint_F(lower, X_FB), fb = footprint_F(upper, X_FB);
+        const Eigen::AlignedBox2d shared = fa.intersection(fb);  // empty: volume() is not 0
+        const double smaller = std::min(fa.volume(), fb.volume());
+        if (smaller > 0.0 && !shared.isEmpty() && shared.volume() >= p.solid_overlap_fraction * smaller) behind[a] = true;
+      }
+    }
+    std::vector<std::pair<SolidCluster, int>> front;
+    for (std::size_t a = 0; a < solids.size(); ++a)
+      if (!behind[a]) front.push_back(std::move(solids[a]));
+    solids = std::move(front);
+  }
+  std::vector<cv::Rect> boxes;
+  for (const auto& sp : solids) boxes.push_back(view ? pixel_box_of(*view, *sp.first.points_B) : cv::Rect());
   det.times.solid = clock.lap_ms();
 
-  std::optional<ImageView> view;
-  if (det.organized) {
-    std::optional<robot_model::CameraIntrinsics> k = intrinsics;
-    if (!k) k = estimate_intrinsics(cloud_C);
-    if (k && k->width == static_cast<int>(cloud_C.width) && k->height == static_cast<int>(cloud_C.height)) {
-      view = ImageView{&cloud_C, *k, X_BC};
-    } else {
-      det.notes.push_back("organized cloud without a pinhole image geometry: specular detection and side estimation skipped");
-    }
-  } else {
-    det.notes.push_back("unorganized cloud: specular detection and side estimation need an organized cloud, skipped");
-  }
-
-  for (const auto& [s, plane_index] : solids) {
+  for (const auto& sp : solids) {
+    const auto& [s, plane_index] = sp;
     Candidate c;
     c.kind = CandidateKind::kSolid;
     c.p_BG = s.p_BG;
@@ -115,14 +161,7 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
     c.plane = det.planes[plane_index];
     c.plane_index = plane_index;
     if (view) {
-      cv::Rect box;
-      for (const auto& q : *s.points_B) {
-        const auto px = view->pixel_of(q.getVector3fMap().cast<double>());
-        if (!px) continue;
-        const cv::Rect one(static_cast<int>(px->x()), static_cast<int>(px->y()), 1, 1);
-        box = box.empty() ? one : (box | one);
-      }
-      c.pixel_box = box & cv::Rect(0, 0, view->intrinsics.width, view->intrinsics.height);
+      c.pixel_box = boxes[static_cast<std::size_t>(&sp - solids.data())];
       const int m = p.border_margin_px;
       c.cut_by_image_border = !c.pixel_box.empty() && (c.pixel_box.x <= m || c.pixel_box.y <= m ||
                                                        c.pixel_box.br().x >= view->intrinsics.width - m ||
@@ -136,16 +175,21 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
     for (HoleCluster& h : find_specular_handles(*view, det.planes, p, plane_labels)) {
       // A hole next to a solid candidate is that handle's own shadow or dropout — unless the hole
       // is bigger than the solid part: then the solid part is the highlight of a specular handle,
-      // and the hole describes the handle better.
+      // and the hole describes the handle better. Bigger, but only touching the solid part's box
+      // margin, with its centroid farther than merge_distance_m: another object beside it (a mail
+      // slot under a knob), which keeps its own candidate and does not take the knob's place.
       bool near_solid = false;
       Candidate* replace = nullptr;
       for (Candidate& s : det.candidates) {
         if (s.kind != CandidateKind::kSolid) continue;
         const cv::Rect grown = s.pixel_box + cv::Size(2 * p.merge_margin_px, 2 * p.merge_margin_px) -
                                cv::Point(p.merge_margin_px, p.merge_margin_px);
-        if ((s.p_BG - h.p_BG_centroid).norm() >= p.merge_distance_m && (grown & h.box).empty()) continue;
+        const bool close = (s.p_BG - h.p_BG_centroid).norm() < p.merge_distance_m;
+        if (!close && (grown & h.box).empty()) continue;
+        const bool bigger = static_cast<int>(h.pixels.size()) > s.pixel_box.area();
+        if (bigger && !close && (s.pixel_box & h.box).empty()) continue;
         near_solid = true;
-        if (static_cast<int>(h.pixels.size()) > s.pixel_box.area()) replace = &s;
+        if (bigger) replace = &s;
       }
       if (near_solid && replace == nullptr) continue;
       Candidate c;

@@ -7,6 +7,7 @@
 
 #include "doorsim/core/input_error.h"
 #include "doorsim/perception/handle_detector.h"
+#include "doorsim/perception/handle_geometry.h"
 #include "doorsim/perception/stages.h"
 #include "synthetic_cloud.h"
 
@@ -105,6 +106,44 @@ TEST(SolidHandles, AFewPointsPastTheGripDoNotMoveTheGraspPoint) {
   EXPECT_NEAR(robust[0].p_BG.y(), -0.135, 0.01);
   EXPECT_NEAR(robust[0].p_BG.x(), 0.95, 0.01);  // the bar's front, set back by its radius
   EXPECT_NEAR(robust[0].top_m, 0.10, 0.006);    // the extent still reaches the highest point
+}
+
+// Handle centres go up to 1.10 m (DESIGN.md; the generator draws them there): a 6 cm knob centred
+// at 1.10 m reaches 1.13 m. The default band keeps all of it, so the knob is measured 6 cm across;
+// the thesis's 1.10 m ceiling cut it in half (dev2, session 18: a fifth of the handles centred at
+// 1.05–1.10 m were refused as "knob: 2.7 cm across < 3.0 cm").
+TEST(SolidHandles, TheBandKeepsAKnobAtTheTopOfTheHandleRange) {
+  SyntheticScene s;
+  s.boxes.push_back({{0.94, 0.10, 1.07}, {1.0, 0.16, 1.13}});
+  const DetectorParams p;
+  const Detection d = HandleDetector(p).detect(s.cloud(), s.X_BC, s.k);
+  ASSERT_EQ(d.candidates.size(), 1u);
+  EXPECT_NEAR(d.candidates[0].extent_m.y(), 0.06, 0.011);
+  EXPECT_TRUE(implausible_handle_geometry(d.candidates[0], 1, p).empty());
+  DetectorParams thesis = p;
+  thesis.max_height_m = 1.10;
+  const Detection cut = HandleDetector(thesis).detect(s.cloud(), s.X_BC, s.k);
+  ASSERT_EQ(cut.candidates.size(), 1u);
+  EXPECT_LT(cut.candidates[0].extent_m.y(), 0.035);
+}
+
+// A knob seen from the side: its ball (10 cm off the door) hides the middle of the neck behind it
+// (4 cm off), so the two are separate clusters, the neck's grasp point 6 cm behind the ball's
+// (dev2's off-grasp knob false positives, session 18). Their footprints on the door overlap: one
+// object, and the ball is kept. With the rule off, both are candidates.
+TEST(SolidHandles, AKnobsBallAndTheNeckItHidesAreOneCandidate) {
+  SyntheticScene s;
+  s.boxes.push_back({{0.90, 0.38, 0.99}, {1.0, 0.44, 1.05}});  // the ball
+  s.boxes.push_back({{0.96, 0.36, 1.00}, {1.0, 0.42, 1.04}});  // the neck, half hidden
+  const auto cloud = s.cloud();
+  const Detection d = HandleDetector().detect(cloud, s.X_BC, s.k);
+  ASSERT_EQ(d.candidates.size(), 1u);
+  EXPECT_NEAR(d.candidates[0].p_BG.x(), 0.91, 0.01);
+  DetectorParams off;
+  off.solid_overlap_fraction = 0.0;
+  const Detection both = HandleDetector(off).detect(cloud, s.X_BC, s.k);
+  ASSERT_EQ(both.candidates.size(), 2u);
+  EXPECT_NEAR(std::max(both.candidates[0].p_BG.x(), both.candidates[1].p_BG.x()), 0.97, 0.01);
 }
 
 TEST(SolidHandles, SizeFilterRejectsSpecksAndTallStrips) {
@@ -246,6 +285,35 @@ TEST(Detector, CandidatesOfNoHandlesSizeGetNoImages) {
   const Detection f = HandleDetector(off).detect(cloud, s.X_BC, s.k);
   EXPECT_TRUE(f.candidates[sign].implausible.empty());
   EXPECT_FALSE(f.candidates[sign].shadow_image.empty());
+}
+
+// A reflective mail slot just under a knob (dev2's gen_0300305: the knob was lost in all 10 views).
+// The slot's hole is bigger than the knob's box and touches its margin, but its centroid is 10 cm
+// away: another object, so both are candidates. A hole that close to a small solid part (the
+// highlight of a reflective lever, its hole joined under it) still takes its place.
+TEST(Detector, ABigHoleBesideAKnobDoesNotTakeItsPlace) {
+  SyntheticScene s;
+  s.boxes.push_back({{0.94, 0.10, 0.99}, {1.0, 0.15, 1.04}});  // the knob, 6 cm off the door
+  s.holes.push_back({{-1, 0.05, 0.86}, {2, 0.30, 0.988}});     // the slot, 2 mm under it
+  const auto cloud = s.cloud();
+  const Detection d = HandleDetector().detect(cloud, s.X_BC, s.k);
+  ASSERT_EQ(d.candidates.size(), 2u);
+  int knob = -1, slot = -1;
+  for (int i = 0; i < 2; ++i) (d.candidates[i].kind == CandidateKind::kSolid ? knob : slot) = i;
+  ASSERT_GE(knob, 0);
+  ASSERT_GE(slot, 0);
+  EXPECT_NEAR(d.candidates[knob].p_BG.y(), 0.125, 0.01);
+  EXPECT_NEAR(d.candidates[knob].p_BG.z(), 1.015, 0.01);
+  EXPECT_NEAR(d.candidates[slot].extent_m.x(), 0.25, 0.02);
+
+  SyntheticScene lever;
+  lever.boxes.push_back({{0.97, -0.16, 1.005}, {1.0, -0.11, 1.025}});  // the highlight, 3 cm off
+  lever.holes.push_back({{-1, -0.20, 0.975}, {2, -0.07, 1.004}});       // the rest, just under it
+  const auto lever_cloud = lever.cloud();
+  const Detection e = HandleDetector().detect(lever_cloud, lever.X_BC, lever.k);
+  ASSERT_EQ(e.candidates.size(), 1u);
+  EXPECT_EQ(e.candidates[0].kind, CandidateKind::kSpecular);
+  EXPECT_NEAR(e.candidates[0].extent_m.x(), 0.13, 0.02);
 }
 
 // A wall handrail runs out of view: the image edge cuts it to a lever's length, so its measured

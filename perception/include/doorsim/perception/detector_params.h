@@ -8,8 +8,12 @@ namespace doorsim::perception {
 
 struct DetectorParams {
   // Height band (thesis 5.2.2): keep points this high above the floor, m. Changeable at run time.
+  // The thesis's 0.70–1.10 m cut every handle centred near the top of the handle heights (0.85–
+  // 1.10 m, DESIGN.md) in half: a knob reaches 4 cm above its centre, and the camera pose is off
+  // by up to 2 cm. With 1.10 m, a fifth of dev2's handles centred at 1.05–1.10 m were refused as
+  // too small ("knob: 2.7 cm across < 3.0 cm"); hence 1.20 m (session 18, docs/ENSEMBLE.md).
   double min_height_m = 0.70;
-  double max_height_m = 1.10;
+  double max_height_m = 1.20;
   // Down-sampling (thesis 5.2.2): voxel grid leaf.
   double voxel_m = 0.01;
 
@@ -34,6 +38,10 @@ struct DetectorParams {
   /// The cluster's outermost height for the grip band: this quantile of its points' heights (1:
   /// the highest point, as before session 17); points more than half a band above it are left out.
   double grip_top_quantile = 1.0;
+  /// Two solid clusters whose footprints on the door (boxes in the plane) share at least this
+  /// fraction of the smaller are one object (a knob's ball and the neck it hides, or one knob over
+  /// two planes): only the one standing farther off its plane is kept. 0: off (before session 18).
+  double solid_overlap_fraction = 0.3;
 
   // Specular handles (thesis 5.2.5): holes in the door plane's image.
   bool detect_specular = true;

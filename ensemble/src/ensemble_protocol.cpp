@@ -213,7 +213,8 @@ std::string margin_basis_markdown(const StackedEnsemble& ensemble, const Stacked
       "\n## What set the margins\n\nPer handle type, on the ensemble-training split's out-of-fold outputs (each image "
       "scored by the fold MLP that did not train on it; answers a check outside the ensemble vetoes left out, as the "
       "margins leave them): the answers of that type at or above the margin, and the wrong answers ranked highest — a "
-      "wrong answer above many right ones holds the margin up (precision {:.3f} asked for).\n",
+      "wrong answer above many right ones holds the margin up (precision {:.3f} asked for, measured without the one scene "
+      "variant that lowers it most: one scene's look-alike, seen in several views, does not decide).\n",
       ensemble.min_precision());
   for (int t = 1; t < 3; ++t) {
     struct Answer {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 
 #include "doorsim/core/atomic_write.h"
 #include "doorsim/core/hash.h"
@@ -194,37 +195,62 @@ std::string Decision::label() const {
 }
 
 std::array<float, 3> choose_reject_margins(const cv::Mat& outputs, const std::vector<int>& types, double min_precision,
-                                           const std::vector<std::array<bool, 3>>& vetoed) {
+                                           const std::vector<std::array<bool, 3>>& vetoed, const std::vector<int>& groups) {
   std::array<float, 3> margins = {0.0f, 0.0f, 0.0f};
   for (int t = 1; t < 3; ++t) {
-    std::vector<std::pair<float, bool>> answers;  // margin, correct
+    struct Answer {
+      float margin;
+      bool correct;
+      int group;
+    };
+    std::vector<Answer> answers;
     for (int i = 0; i < outputs.rows; ++i) {
       float m = 0;
       if (argmax_type(outputs.ptr<float>(i), &m) != t) continue;
       if (!vetoed.empty() && vetoed[static_cast<std::size_t>(i)][t]) continue;
-      answers.push_back({m, types[i] == t});
+      answers.push_back({m, types[i] == t, groups.empty() ? i : groups[static_cast<std::size_t>(i)]});
     }
     // The margin is the lowest threshold at which the answers accepted (those at or above it) have
     // the precision asked for: the precision a run sees is that of the whole accepted set. (Until
     // session 8 every threshold above had to hold it too, so one confident error at the top made
-    // the precision unreachable and the type was never accepted: recall 0 from one image.) Every
-    // threshold between that answer and the next one down gives the same precision on this split;
-    // the margin goes halfway between them, as far from the excluded answer as from the accepted
-    // one, not onto the lowest accepted answer itself.
-    std::sort(answers.begin(), answers.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    // the precision unreachable and the type was never accepted: recall 0 from one image.)
+    // Since session 18 the precision is the one the accepted set has without the one scene
+    // variant (group) that costs it most: a look-alike seen in several views of one scene gives
+    // several confident wrong answers together, and with 0.995 asked for, the first of them near
+    // the top of the ranking held the margin above all but 19 of 560 answers (docs/ENSEMBLE.md).
+    // One scene, or one image, no longer decides; two do. Every threshold between that answer
+    // and the next one down gives the same precision on this split; the margin goes halfway
+    // between them, as far from the excluded answer as from the accepted one.
+    std::sort(answers.begin(), answers.end(), [](const Answer& a, const Answer& b) { return a.margin > b.margin; });
     float chosen = std::numeric_limits<float>::infinity();
+    std::map<int, std::pair<std::size_t, std::size_t>> by_group;  // answers, right ones
+    std::set<int> wrong_groups;
     std::size_t correct = 0, kept = 0;  // kept: the answers at or above the deepest threshold that holds
+    // Leaving a scene out needs the answers left to be able to show the precision: 1 / (1 − p) of
+    // them (200 at 0.995), so a handful of answers near the top is never excused an error.
+    const std::size_t min_left = min_precision < 1.0 ? static_cast<std::size_t>(std::ceil(1.0 / (1.0 - min_precision) - 1e-9))
+                                                     : std::numeric_limits<std::size_t>::max();
     for (std::size_t i = 0; i < answers.size(); ++i) {
-      correct += answers[i].second;
+      correct += answers[i].correct;
+      auto& g = by_group[answers[i].group];
+      ++g.first;
+      g.second += answers[i].correct;
+      if (!answers[i].correct) wrong_groups.insert(answers[i].group);
       // Ties enter together: the threshold cannot separate them.
-      if (i + 1 < answers.size() && answers[i + 1].first == answers[i].first) continue;
-      const double precision = static_cast<double>(correct) / static_cast<double>(i + 1);
-      if (precision >= min_precision) kept = i + 1;
+      if (i + 1 < answers.size() && answers[i + 1].margin == answers[i].margin) continue;
+      const std::size_t n = i + 1;
+      double precision = static_cast<double>(correct) / static_cast<double>(n);
+      for (int w : wrong_groups) {
+        const auto& [n_g, right_g] = by_group[w];
+        if (n - n_g < min_left) continue;  // too few answers left to show the precision asked for
+        precision = std::max(precision, static_cast<double>(correct - right_g) / static_cast<double>(n - n_g));
+      }
+      if (precision >= min_precision) kept = n;
     }
     if (kept == answers.size() && kept > 0) {
-      chosen = answers[kept - 1].first;
+      chosen = answers[kept - 1].margin;
     } else if (kept > 0) {  // halfway between the last answer kept and the first excluded
-      const float above = answers[kept - 1].first, below = answers[kept].first;
+      const float above = answers[kept - 1].margin, below = answers[kept].margin;
       chosen = 0.5f * (above + below);
       if (!(chosen > below)) chosen = above;  // adjacent floats: no value between them
     }
@@ -306,7 +332,7 @@ StackedEnsemble StackedEnsemble::assemble(MemberBank members, const LabelledSet&
   }
   oof /= static_cast<double>(options.repeats);  // exact for one repetition
   const std::vector<int>& fold = first_fold;
-  e.margins_ = choose_reject_margins(oof, stack.types, options.min_precision, stack.vetoed);
+  e.margins_ = choose_reject_margins(oof, stack.types, options.min_precision, stack.vetoed, stack.groups);
   if (basis) basis->out_of_fold = oof, basis->folds = fold;
   return e;
 }

@@ -109,10 +109,39 @@ TEST(RejectOption, OneConfidentErrorDoesNotMakeATypeUnreachable) {
     if (decisions[i].is_handle()) ++accepted, correct += truth[i] == decisions[i].type;
   EXPECT_EQ(accepted, n);
   EXPECT_GE(static_cast<double>(correct) / accepted, 0.995);
-  // Two errors on top: 299 / 301 = 0.9934 at the bottom, less above: no threshold holds 0.995.
+  // Two errors on top: 299 / 301 = 0.9934. Without either one (each image its own scene), 299 /
+  // 300 = 0.9967 on 300 answers, enough to show 0.995: one image does not decide (session 18).
   truth[1] = 0;
   const auto m2 = choose_reject_margins(outputs, truth, 0.995);
-  EXPECT_TRUE(std::isinf(m2[2]));  // 299 / 301 = 0.9934: no threshold reaches it
+  EXPECT_NEAR(m2[2], 0.4f, 1e-4f);
+  // Three: 298 / 300 = 0.9933 without any one of them: no threshold holds 0.995.
+  truth[2] = 0;
+  EXPECT_TRUE(std::isinf(choose_reject_margins(outputs, truth, 0.995)[2]));
+  // … unless two of the three are one scene's (one look-alike in two views): without that scene,
+  // 298 / 299 = 0.9967.
+  std::vector<int> scene(n);
+  for (int i = 0; i < n; ++i) scene[static_cast<std::size_t>(i)] = i;
+  scene[1] = scene[0];
+  EXPECT_NEAR(choose_reject_margins(outputs, truth, 0.995, {}, scene)[2], 0.4f, 1e-4f);
+}
+
+// A scene left out needs 1 / (1 − p) answers left to show p: near the top, where fewer answers lie,
+// an error is never excused. 30 right Type 1 answers, one wrong above them all; p = 0.95 asks for
+// 20 answers left. Without the error, 30 / 30 on 30 answers: everything accepted. With p = 0.98
+// (50 needed), the 30 left cannot show it and 30 / 31 = 0.968 < 0.98: never accepted.
+TEST(RejectOption, ASceneIsLeftOutOnlyWhereEnoughAnswersRemain) {
+  const int n = 31;
+  cv::Mat outputs(n, 3, CV_32F);
+  std::vector<int> truth(n, 1);
+  for (int i = 0; i < n; ++i) {
+    const float margin = i == 0 ? 1.9f : 1.5f - 0.03f * static_cast<float>(i);
+    outputs.at<float>(i, 0) = -1.0f;
+    outputs.at<float>(i, 1) = 0.5f;
+    outputs.at<float>(i, 2) = 0.5f - margin;
+  }
+  truth[0] = 2;
+  EXPECT_NEAR(choose_reject_margins(outputs, truth, 0.95)[1], 1.5f - 0.03f * 30, 1e-5f);
+  EXPECT_TRUE(std::isinf(choose_reject_margins(outputs, truth, 0.98)[1]));
 }
 
 TEST(RejectOption, NeverLetsABelowThresholdAnswerThrough) {
@@ -140,10 +169,11 @@ TEST(RejectOption, NeverLetsABelowThresholdAnswerThrough) {
     }
     if (d.is_handle()) accepted[d.type]++, correct[d.type] += truth[i] == d.type;
   }
-  // On the data it was chosen on, the operating point holds its precision.
+  // On the data it was chosen on, the operating point holds its precision, without at most the
+  // one scene (here one image) the rule leaves out.
   for (int t = 1; t < 3; ++t) {
-    ASSERT_GT(accepted[t], 0);
-    EXPECT_GE(static_cast<double>(correct[t]) / accepted[t], 0.9);
+    ASSERT_GT(accepted[t], 1);
+    EXPECT_GE(static_cast<double>(correct[t]) / (accepted[t] - (correct[t] < accepted[t] ? 1 : 0)), 0.9);
   }
   // Pure noise cannot reach a precision of 1: nothing is accepted.
   for (auto& v : truth) v = (v + 1) % 3;

@@ -110,8 +110,12 @@ struct Decision {
 /// `vetoed` (per row, per type; may be empty): answers a check outside the ensemble turns
 /// "unsure" anyway — they neither need nor constrain a margin (the operating point is the
 /// pipeline's: margins and that check together).
+/// `groups` (per row, may be empty: each row its own): the scene variant of each row. The
+/// precision at a threshold is the accepted answers' without the one group that lowers it most,
+/// so one look-alike seen in several views (or one image) does not decide the margin.
 std::array<float, 3> choose_reject_margins(const cv::Mat& outputs, const std::vector<int>& types, double min_precision,
-                                           const std::vector<std::array<bool, 3>>& vetoed = {});
+                                           const std::vector<std::array<bool, 3>>& vetoed = {},
+                                           const std::vector<int>& groups = {});
 
 /// Decisions for rows of MLP outputs at the given margins.
 std::vector<Decision> decide(const cv::Mat& outputs, const std::array<float, 3>& margins);

@@ -7,7 +7,9 @@
 # clutter gives tens a view. The test range moved from 210,000-210,099 (looked at in session 6) to
 # 211,000-211,099 in session 8, so the test split is again unseen. On the dev suite the ensemble
 # trained on it lets through a fifth of the catalogue-trained one's false-positive views
-# (docs/ENSEMBLE.md, session 8).
+# (docs/ENSEMBLE.md, session 8). The generated val range grew from 100 to 400 seeds in session
+# 18: the margins are chosen on val's answers, and with 250 answers per type a precision of 0.995
+# could not be told from 0.98, so the margins moved with every change of a few images.
 seed: 2026
 sensor: xtion
 head: door_prior
@@ -27,6 +29,6 @@ splits:
 generated:
   config: default
   train: [100000, 100399]
-  val: [200000, 200099]
+  val: [200000, 200399]
   test: [211000, 211099]
   views: {train: 5, val: 5, test: 4}

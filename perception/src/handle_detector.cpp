@@ -129,13 +129,22 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
   // one is the handle as the hand meets it, the other a grasp point 5–7 cm behind it (dev2: 4 of
   // 25 false-positive views, session 18).
   if (p.solid_overlap_fraction > 0.0 && solids.size() > 1) {
+    // Each cluster's footprint on each plane a cluster stands on, once (where in the plane its
+    // frame starts shifts every box alike, so one frame per plane serves every pair).
+    std::vector<std::vector<Eigen::AlignedBox2d>> footprints(det.planes.size());
+    for (const auto& sp : solids) {
+      auto& on_plane = footprints[static_cast<std::size_t>(sp.second)];
+      if (!on_plane.empty()) continue;
+      const Eigen::Isometry3d X_FB = plane_frame(det.planes[sp.second], sp.first.p_BG).inverse();
+      for (const auto& other : solids) on_plane.push_back(footprint_F(other.first, X_FB));
+    }
     std::vector<bool> behind(solids.size(), false);
     for (std::size_t a = 0; a < solids.size(); ++a) {
       for (std::size_t b = 0; b < solids.size(); ++b) {
         const SolidCluster &lower = solids[a].first, &upper = solids[b].first;
         if (a == b || lower.top_m > upper.top_m || (lower.top_m == upper.top_m && a < b)) continue;
-        const Eigen::Isometry3d X_FB = plane_frame(det.planes[solids[b].second], upper.p_BG).inverse();
-        const Eigen::AlignedBox2d fa = footprint_F(lower, X_FB), fb = footprint_F(upper, X_FB);
+        const auto& on_plane = footprints[static_cast<std::size_t>(solids[b].second)];
+        const Eigen::AlignedBox2d &fa = on_plane[a], &fb = on_plane[b];
         const Eigen::AlignedBox2d shared = fa.intersection(fb);  // empty: volume() is not 0
         const double smaller = std::min(fa.volume(), fb.volume());
         if (smaller > 0.0 && !shared.isEmpty() && shared.volume() >= p.solid_overlap_fraction * smaller) behind[a] = true;

@@ -2,7 +2,7 @@ doorsim_module(perception
   SOURCES src/detector_params.cpp src/height_band.cpp src/door_plane.cpp src/solid_handles.cpp
           src/image_view.cpp src/specular_handles.cpp src/handle_side.cpp src/candidate_images.cpp
           src/handle_detector.cpp src/cloud_io.cpp src/depth_image_io.cpp src/detection_io.cpp src/handle_geometry.cpp
-          src/operating_envelope.cpp src/frame_folder.cpp src/door_opening.cpp
+          src/operating_envelope.cpp src/frame_folder.cpp src/door_opening.cpp src/top_layer.cpp
   DEPS doorsim::robot_model doorsim::core opencv_core Eigen3::Eigen nlohmann_json::nlohmann_json ${PCL_LIBRARIES}
   PRIVATE_DEPS opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json fmt::fmt yaml-cpp)
 target_include_directories(doorsim_perception SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})

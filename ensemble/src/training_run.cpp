@@ -188,11 +188,12 @@ LabelledImages read_split(const fs::path& dataset, const std::string& split) {
   if (header.size() < 6 || header[3] != "scene" || header[5] != "variant") {
     throw InputError(manifest.string(), "header", line, "no scene and variant columns: the folds cannot keep scene variants whole");
   }
-  int off_grasp_column = -1, edge_column = -1, opening_column = -1;
+  int off_grasp_column = -1, edge_column = -1, opening_column = -1, top_column = -1;
   for (std::size_t i = 0; i < header.size(); ++i) {
     if (header[i] == "off_grasp") off_grasp_column = static_cast<int>(i);
     if (header[i] == "edge_distance_m") edge_column = static_cast<int>(i);
     if (header[i] == "beyond_opening_m") opening_column = static_cast<int>(i);
+    if (header[i] == "top_width_m") top_column = static_cast<int>(i);
   }
   std::map<std::string, int> group_ids;
   LabelledImages out;
@@ -230,9 +231,13 @@ LabelledImages read_split(const fs::path& dataset, const std::string& split) {
         if (static_cast<int>(f.size()) <= opening_column) throw std::invalid_argument("too few columns");
         if (!f[opening_column].empty()) g.beyond_opening_m = std::stod(f[opening_column]);
       }
+      if (top_column >= 0) {
+        if (static_cast<int>(f.size()) <= top_column) throw std::invalid_argument("too few columns");
+        if (!f[top_column].empty()) g.top_width_m = std::stod(f[top_column]);
+      }
     } catch (const std::exception&) {
       throw InputError(manifest.string(), "row " + std::to_string(row), line,
-                       "bad extent_x_m/extent_y_m/extent_z_m/edge_distance_m/beyond_opening_m");
+                       "bad extent_x_m/extent_y_m/extent_z_m/edge_distance_m/beyond_opening_m/top_width_m");
     }
     out.geometry.push_back(g);
   }

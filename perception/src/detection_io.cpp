@@ -53,6 +53,7 @@ nlohmann::json detection_json(const Detection& d, const Eigen::Isometry3d& X_BC)
                          {"pixel_count", c.pixel_count},
                          {"height_above_plane_m", c.height_above_plane_m},
                          {"extent_m", vec(c.extent_m)},
+                         {"top_extent_m", {c.top_extent_m.x(), c.top_extent_m.y()}},
                          {"plane_index", c.plane_index}};
     if (c.shadow_image.empty()) {
       jc["shadow_image"] = nullptr;

@@ -171,6 +171,7 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
     c.plane_index = plane_index;
     if (view) {
       c.pixel_box = boxes[static_cast<std::size_t>(&sp - solids.data())];
+      if (!c.pixel_box.empty()) c.top_extent_m = top_layer_extent_m(*view, c.plane, c.p_BG, c.pixel_box, s.top_m, p.top_layer_m, p.voxel_m);
       const int m = p.border_margin_px;
       c.cut_by_image_border = !c.pixel_box.empty() && (c.pixel_box.x <= m || c.pixel_box.y <= m ||
                                                        c.pixel_box.br().x >= view->intrinsics.width - m ||

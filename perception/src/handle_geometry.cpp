@@ -20,6 +20,11 @@ std::string implausible_handle_geometry(const Candidate& c, int type, const Dete
   if (type == 1 && narrow < p.knob_min_width_m) {
     return fmt::format("knob: {:.1f} cm across < {:.1f} cm", cm(narrow), cm(p.knob_min_width_m));
   }
+  if (type == 1 && c.kind == CandidateKind::kSolid && p.knob_top_min_width_m > 0 && c.top_extent_m.minCoeff() > 0 &&
+      c.top_extent_m.minCoeff() < p.knob_top_min_width_m) {
+    return fmt::format("knob: its outermost {:.1f} cm {:.1f} cm across < {:.1f} cm (a thumbturn's blade, not a knob)",
+                       cm(p.top_layer_m), cm(c.top_extent_m.minCoeff()), cm(p.knob_top_min_width_m));
+  }
   if (type == 1 && c.extent_m.x() > p.knob_max_width_m) {
     return fmt::format("knob: {:.1f} cm wide > {:.1f} cm", cm(c.extent_m.x()), cm(p.knob_max_width_m));
   }

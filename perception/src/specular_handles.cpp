@@ -93,17 +93,11 @@ std::optional<HoleCluster> as_hole(const cv::Mat& component, const cv::Rect& roi
   return hole;
 }
 
-// A region without returns that is no hole may be a handle's hole joined to a wide one: the gap
-// past an ajar door's edge, a glass or mirror panel, the open background. Everything of the
-// region that a square hole_split_width_m on a side fits into is the wide part; what is left
-// once it (grown by 2 px) is taken away, in pieces at least hole_split_min_width_m thick, is
-// tried as holes of its own.
-std::vector<HoleCluster> split_off_wide_part(const cv::Mat& component, const cv::Rect& roi, const HoleInputs& in) {
-  const DetectorParams& params = in.params;
-  std::vector<HoleCluster> out;
+// Pixels per metre on the door around a region: from the mean depth of its ring's plane pixels;
+// 0 when the ring touches no plane.
+double door_px_per_m(const cv::Mat& component, const cv::Rect& roi, const HoleInputs& in) {
   const RingPlane ring = ring_plane(component, roi, in);
-  if (ring.plane_index < 0) return out;
-  // The range of the door around the region: the mean depth of its ring's plane pixels.
+  if (ring.plane_index < 0) return 0.0;
   double depth_sum = 0;
   int depth_n = 0;
   const cv::Mat on_plane = ring.ring & (in.plane_labels(roi) == ring.plane_index + 1);
@@ -115,8 +109,20 @@ std::vector<HoleCluster> split_off_wide_part(const cv::Mat& component, const cv:
       ++depth_n;
     }
   }
-  if (depth_n == 0 || depth_sum <= 0) return out;
-  const double px_per_m = in.view.intrinsics.fx / (depth_sum / depth_n);
+  if (depth_n == 0 || depth_sum <= 0) return 0.0;
+  return in.view.intrinsics.fx / (depth_sum / depth_n);
+}
+
+// A region without returns that is no hole may be a handle's hole joined to a wide one: the gap
+// past an ajar door's edge, a glass or mirror panel, the open background. Everything of the
+// region that a square hole_split_width_m on a side fits into is the wide part; what is left
+// once it (grown by 2 px) is taken away, in pieces at least hole_split_min_width_m thick, is
+// tried as holes of its own.
+std::vector<HoleCluster> split_off_wide_part(const cv::Mat& component, const cv::Rect& roi, const HoleInputs& in) {
+  const DetectorParams& params = in.params;
+  std::vector<HoleCluster> out;
+  const double px_per_m = door_px_per_m(component, roi, in);
+  if (px_per_m <= 0) return out;
   const int wide_px = std::max(3, static_cast<int>(std::lround(params.hole_split_width_m * px_per_m)));
   if (cv::countNonZero(component) < wide_px * wide_px) return out;  // nothing that wide in it
   cv::Mat wide;
@@ -140,6 +146,35 @@ std::vector<HoleCluster> split_off_wide_part(const cv::Mat& component, const cv:
     double thickest = 0;
     cv::minMaxLoc(distance, nullptr, &thickest);
     if (thickest < min_half_px) continue;
+    if (auto hole = as_hole(piece, piece_roi, box, in)) out.push_back(std::move(*hole));
+  }
+  return out;
+}
+
+
+// A region without returns that is no hole may be a handle's hole joined by a thin line to
+// something larger: a chrome knob on an ajar door's edge runs into the shadow line along the
+// edge, which runs to the image border (dev2's `gen_0300282`: the knob lost in every view). The
+// region opened with a disc hole_split_thin_m across keeps what is at least that thick; each
+// piece of it is tried as a hole of its own.
+std::vector<HoleCluster> split_off_thin_lines(const cv::Mat& component, const cv::Rect& roi, const HoleInputs& in) {
+  const DetectorParams& params = in.params;
+  std::vector<HoleCluster> out;
+  const double px_per_m = door_px_per_m(component, roi, in);
+  if (px_per_m <= 0) return out;
+  const int thin_px = std::max(3, static_cast<int>(std::lround(params.hole_split_thin_m * px_per_m)) | 1);
+  cv::Mat thick;
+  cv::morphologyEx(component, thick, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, {thin_px, thin_px}));
+  if (cv::countNonZero(thick) == 0) return out;
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(thick, labels, stats, centroids, 8, CV_32S);
+  if (n <= 2 && cv::countNonZero(thick) == cv::countNonZero(component)) return out;  // nothing was cut
+  for (int c = 1; c < n; ++c) {
+    if (stats.at<int>(c, cv::CC_STAT_AREA) < params.hole_min_pixels) continue;
+    const cv::Rect box(stats.at<int>(c, cv::CC_STAT_LEFT) + roi.x, stats.at<int>(c, cv::CC_STAT_TOP) + roi.y,
+                       stats.at<int>(c, cv::CC_STAT_WIDTH), stats.at<int>(c, cv::CC_STAT_HEIGHT));
+    const cv::Rect piece_roi = (box + cv::Size(8, 8) - cv::Point(4, 4)) & roi;
+    const cv::Mat piece = (labels(piece_roi - roi.tl()) == c);
     if (auto hole = as_hole(piece, piece_roi, box, in)) out.push_back(std::move(*hole));
   }
   return out;
@@ -191,8 +226,11 @@ std::vector<HoleCluster> find_specular_handles(const ImageView& view, const std:
     const cv::Mat component = (labels(roi) == c);
     if (auto hole = as_hole(component, roi, box, in)) {
       out.push_back(std::move(*hole));
-    } else if (params.hole_split_width_m > 0) {
-      for (auto& piece : split_off_wide_part(component, roi, in)) out.push_back(std::move(piece));
+    } else {
+      std::vector<HoleCluster> pieces;
+      if (params.hole_split_width_m > 0) pieces = split_off_wide_part(component, roi, in);
+      if (pieces.empty() && params.hole_split_thin_m > 0) pieces = split_off_thin_lines(component, roi, in);
+      for (auto& piece : pieces) out.push_back(std::move(piece));
     }
   }
   return out;

@@ -87,7 +87,8 @@ TEST(SolidHandles, ClusterOnThePlaneWithItsGraspPoint) {
 
 // A few mixed-depth points at the free end of the lever stand 1–4 cm past its front (as a
 // sensor's outline pixels do): the grip band from the highest point would sit on them, 5.5 cm
-// along the lever from its middle; from the 90th percentile of the heights it stays on the bar.
+// along the lever from its middle; from the 90th percentile of the heights (the default since
+// session 19) it stays on the bar.
 TEST(SolidHandles, AFewPointsPastTheGripDoNotMoveTheGraspPoint) {
   const SyntheticScene s = lever_scene();
   const auto band = height_band(s.cloud(), s.X_BC, 0.7, 1.1);
@@ -95,6 +96,8 @@ TEST(SolidHandles, AFewPointsPastTheGripDoNotMoveTheGraspPoint) {
   for (float x : {0.93f, 0.92f, 0.91f, 0.90f}) voxels->push_back(PointB(x, -0.195f, 1.0f));
   std::vector<std::vector<int>> inliers;
   DetectorParams p;
+  EXPECT_EQ(p.grip_top_quantile, 0.9);
+  p.grip_top_quantile = 1.0;
   const auto planes = find_door_planes(*voxels, s.X_BC.translation(), p, inliers);
   ASSERT_GE(planes.size(), 1u);
   const auto highest = find_solid_handles(*voxels, inliers[0], planes[0], s.X_BC.translation(), p);
@@ -144,6 +147,34 @@ TEST(SolidHandles, AKnobsBallAndTheNeckItHidesAreOneCandidate) {
   const Detection both = HandleDetector(off).detect(cloud, s.X_BC, s.k);
   ASSERT_EQ(both.candidates.size(), 2u);
   EXPECT_NEAR(std::max(both.candidates[0].p_BG.x(), both.candidates[1].p_BG.x()), 0.97, 0.01);
+}
+
+// A deadbolt thumbturn has a knob's size (a 6 cm rose, its blade 4.4 cm off the door), but its
+// outermost part is the blade, 1.5 cm across; a knob's is its grip (dev2's `gen_0300457`: a
+// thumbturn answered Type 1 in 6 of 10 views). The outermost 1.5 cm, measured at the image's
+// resolution, tells them apart: with the check on (the default since session 19), the thumbturn
+// is no knob and the knob is; with it off, both are.
+TEST(SolidHandles, AThumbturnsBladeIsNoKnobsGrip) {
+  SyntheticScene s;
+  s.boxes.push_back({{0.974, 0.10, 0.97}, {1.0, 0.16, 1.03}});   // the rose, 2.6 cm thick
+  s.boxes.push_back({{0.956, 0.1225, 0.98}, {1.0, 0.1375, 1.02}});  // the blade, 1.5 cm wide
+  s.boxes.push_back({{0.95, -0.20, 0.97}, {1.0, -0.14, 1.03}});  // a knob, 6 cm across
+  const auto cloud = s.cloud();
+  const Detection d = HandleDetector().detect(cloud, s.X_BC, s.k);
+  ASSERT_EQ(d.candidates.size(), 2u);
+  int turn = -1, knob = -1;
+  for (int i = 0; i < 2; ++i) (d.candidates[i].p_BG.y() > 0 ? turn : knob) = i;
+  ASSERT_GE(turn, 0);
+  ASSERT_GE(knob, 0);
+  EXPECT_NEAR(d.candidates[turn].top_extent_m.minCoeff(), 0.015, 0.004);
+  EXPECT_GT(d.candidates[knob].top_extent_m.minCoeff(), 0.045);
+  DetectorParams p;
+  EXPECT_NE(implausible_handle_geometry(d.candidates[turn], 1, p).find("thumbturn"), std::string::npos)
+      << implausible_handle_geometry(d.candidates[turn], 1, p);
+  EXPECT_TRUE(implausible_handle_geometry(d.candidates[knob], 1, p).empty()) << implausible_handle_geometry(d.candidates[knob], 1, p);
+  EXPECT_TRUE(implausible_handle_geometry(d.candidates[turn], 2, p).find("thumbturn") == std::string::npos);
+  p.knob_top_min_width_m = 0.0;
+  EXPECT_TRUE(implausible_handle_geometry(d.candidates[turn], 1, p).empty()) << implausible_handle_geometry(d.candidates[turn], 1, p);
 }
 
 TEST(SolidHandles, SizeFilterRejectsSpecksAndTallStrips) {
@@ -232,6 +263,35 @@ TEST(SpecularHandles, AHoleJoinedToAWideRegionIsSplitOff) {
   thin.holes[1] = {{-1, 0.22, 0.996}, {2, 0.305, 1.004}};
   const auto thin_cloud = thin.cloud();
   EXPECT_TRUE(find_specular_handles(ImageView{&thin_cloud, thin.k, thin.X_BC}, {plane}, p, labels).empty());
+}
+
+// A chrome knob on an ajar door's edge runs into the shadow line along the edge, 5 mm wide, which
+// runs off the image: one region without returns that touches the border, with no wide part to
+// take away. Opened with a 2 cm disc, the line goes and the knob is found as a hole of its own;
+// with the cut off (the default), nothing is found.
+TEST(SpecularHandles, AHoleJoinedByAThinLineToTheBorderIsCutFree) {
+  SyntheticScene s;
+  s.holes.push_back({{-1, 0.20, 0.97}, {2, 0.26, 1.03}});    // the knob, 6 cm
+  s.holes.push_back({{-1, 0.25, 0.998}, {2, 2.0, 1.003}});  // the line, off the image
+  const auto cloud = s.cloud();
+  const auto band = height_band(cloud, s.X_BC, 0.7, 1.1);
+  const auto voxels = voxel_downsample(*band.points_B, 0.01);
+  DetectorParams p;
+  p.hole_split_thin_m = 0.02;
+  const DoorPlane plane = find_door_plane(*voxels, s.X_BC.translation(), p);
+  cv::Mat labels;
+  const ImageView view{&cloud, s.k, s.X_BC};
+  const auto holes = find_specular_handles(view, {plane}, p, labels);
+  ASSERT_EQ(holes.size(), 1u);
+  EXPECT_NEAR(holes[0].p_BG_centroid.z(), 1.0, 0.01);
+  EXPECT_NEAR(holes[0].p_BG_centroid.y(), 0.23 * 0.94, 0.015);  // on the knob, not on the line
+  EXPECT_LT(holes[0].extent_m.x(), 0.08);
+  EXPECT_TRUE(find_specular_handles(view, {plane}, DetectorParams{}, labels).empty());
+  // A line alone is no hole, cut or not.
+  SyntheticScene line;
+  line.holes.push_back(s.holes[1]);
+  const auto line_cloud = line.cloud();
+  EXPECT_TRUE(find_specular_handles(ImageView{&line_cloud, line.k, line.X_BC}, {plane}, p, labels).empty());
 }
 
 TEST(Detector, WholePipelineOnASyntheticDoor) {

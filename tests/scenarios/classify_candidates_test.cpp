@@ -294,6 +294,38 @@ TEST(HandleGeometryVeto, TheDoorOpeningCheckOnARecordedDistance) {
   std::filesystem::remove_all(dir);
 }
 
+// Since session 19 the manifest records a solid candidate's outermost layer (top_width_m): with
+// the thumbturn check on, a knob's size whose top is 1.8 cm across is vetoed as Type 1 (not as
+// Type 2), a 4.5 cm one is not, and an empty cell (a hole, or not measured) is never.
+TEST(HandleGeometryVeto, TheThumbturnCheckOnARecordedTopWidth) {
+  const auto dir = std::filesystem::temp_directory_path() / "doorsim_manifest_top_width";
+  std::filesystem::create_directories(dir);
+  const std::string header =
+      "image,split,label,scene,family,variant,view,candidate,kind,distance_m,lateral_m,yaw_deg,sensor_seed,"
+      "nearest_handle_m,extent_x_m,extent_y_m,extent_z_m,off_grasp,hit,edge_distance_m,beyond_opening_m,top_width_m\n";
+  std::ofstream(dir / "manifest.csv")
+      << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400,0.0450\n"
+      << "b.png,val,type0,s,f,0,0,1,solid,1.0,0,0,1,0.40,0.0800,0.0550,0.0460,0,deadbolt_thumbturn,0.0600,-0.0400,0.0180\n"
+      << "c.png,val,type0,s,f,0,0,2,solid,1.0,0,0,1,0.40,0.0620,0.0550,0.0460,0,deadbolt_thumbturn,0.0600,-0.0400,\n";
+  const ensemble::LabelledImages val = ensemble::read_split(dir, "val");
+  ASSERT_EQ(val.geometry.size(), 3u);
+  EXPECT_DOUBLE_EQ(val.geometry[1].top_width_m, 0.018);
+  EXPECT_TRUE(std::isnan(val.geometry[2].top_width_m));
+  perception::DetectorParams params;
+  params.knob_top_min_width_m = 0.025;
+  const ensemble::HandleVeto veto = scenarios::handle_geometry_veto(params);
+  EXPECT_FALSE(veto(val.geometry[0], 1));
+  EXPECT_TRUE(veto(val.geometry[1], 1));
+  EXPECT_FALSE(veto(val.geometry[1], 2));
+  EXPECT_FALSE(veto(val.geometry[2], 1));
+  params.knob_top_min_width_m = 0.0;
+  EXPECT_FALSE(scenarios::handle_geometry_veto(params)(val.geometry[1], 1));
+  std::ofstream(dir / "manifest.csv")
+      << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400,wide\n";
+  EXPECT_THROW(ensemble::read_split(dir, "val"), InputError);
+  std::filesystem::remove_all(dir);
+}
+
 // `doorsim classify` with an ensemble that takes the candidates' sizes finds each image's size
 // where doorsim wrote the image: the candidates.json of a detect folder, a dataset's manifest.
 TEST(CandidateSizes, FoundBesideTheImageOrInItsDatasetManifest) {

@@ -41,6 +41,9 @@ struct CandidateGeometry {
   /// inside; NaN: no door, or a view not aimed from the map). Recorded since session 17; NaN in
   /// older manifests, where the door-opening check is not applied.
   double beyond_opening_m = std::numeric_limits<double>::quiet_NaN();
+  /// A solid candidate's outermost layer, its smaller in-plane side (Candidate::top_extent_m).
+  /// Recorded since session 19; NaN where not measured or in older manifests (no check then).
+  double top_width_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct LabelledImages {

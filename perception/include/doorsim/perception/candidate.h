@@ -44,6 +44,9 @@ struct Candidate {
   int pixel_count = 0;   ///< hole pixels (specular)
   double height_above_plane_m = 0.0;  ///< cluster's top (solid), grasp offset (specular)
   Eigen::Vector3d extent_m = Eigen::Vector3d::Zero();  ///< in-plane width, height, and depth off the plane
+  /// Solid candidates of organized clouds: the in-plane width and height of the cluster's
+  /// outermost layer (top_layer_m; stages.h top_layer_extent_m). Zero: not measured.
+  Eigen::Vector2d top_extent_m = Eigen::Vector2d::Zero();
   DoorPlane plane;     ///< the vertical plane the candidate stands on (or is a hole in)
   int plane_index = 0; ///< into Detection::planes
   /// With the geometry gate on: why the candidate cannot be a handle of either type (its size is

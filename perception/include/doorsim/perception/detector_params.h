@@ -36,8 +36,10 @@ struct DetectorParams {
   double grip_band_m = 0.02;  ///< grasp point from the points within this of the cluster's top
   double grip_radius_m = 0.01;  ///< … set this far back from their mean height (bar radius)
   /// The cluster's outermost height for the grip band: this quantile of its points' heights (1:
-  /// the highest point, as before session 17); points more than half a band above it are left out.
-  double grip_top_quantile = 1.0;
+  /// the highest point, the default before session 19); points more than half a band above it are
+  /// left out. 0.9 since session 19 (a lever's few mixed-depth outline points put its grasp point
+  /// 5 cm off: dev2's `gen_0300461`, 5 false-positive views).
+  double grip_top_quantile = 0.9;
   /// Two solid clusters whose footprints on the door (boxes in the plane) share at least this
   /// fraction of the smaller are one object (a knob's ball and the neck it hides, or one knob over
   /// two planes): only the one standing farther off its plane is kept. 0: off (before session 18).
@@ -55,6 +57,10 @@ struct DetectorParams {
   /// tried as holes (0: off, the default; 0.08 measured on dev in session 10, docs/ENSEMBLE.md).
   double hole_split_width_m = 0.0;
   double hole_split_min_width_m = 0.012;  ///< … in pieces at least this thick (no slivers)
+  /// A region without returns that is no hole may be a handle's hole joined by a line thinner
+  /// than this to the image border or a larger region (the shadow line along an ajar door's
+  /// edge): the region opened with a disc this wide is tried piece by piece (0: off).
+  double hole_split_thin_m = 0.0;
   double grasp_offset_m = 0.06;           ///< grasp plane in front of the door (thesis: 6 cm)
   /// A hole's grasp point moves along the door, away from the camera, by this times the grasp
   /// offset times the view's slant (tangent of the ray's angle to the door normal): the hole is
@@ -120,6 +126,13 @@ struct DetectorParams {
   bool images_for_unclassified = false;
   double knob_min_width_m = 0.03;    ///< Type 1: the smaller in-plane side at least this
   double knob_max_width_m = 0.13;    ///< Type 1: at most this wide (horizontal, in the door plane)
+  /// Type 1 solid (organized clouds): the cluster's outermost layer, top_layer_m deep, at least
+  /// this across on its smaller side (the "thumbturn check", session 19). A knob's ball or grip
+  /// is; a deadbolt thumbturn's blade is not. Measured on the default dataset's train split
+  /// (docs/ENSEMBLE.md, session 19): of 636 knob-sized Type 1 solids, 8 (1.3%) are narrower than
+  /// 2 cm, median 3.7 cm; of 8 knob-sized thumbturns, 5. 0: off (before session 19).
+  double knob_top_min_width_m = 0.02;
+  double top_layer_m = 0.015;  ///< … the layer's depth below the top (the 98th percentile of its pixels)
   /// Type 1: at most this tall (vertical). Taller than wide: the head looks down on a knob that
   /// stands off the door, so its shadow image (a reflective knob's hole above all) stretches down
   /// the door by the knob's length times the view's elevation: chrome knobs measured 12.5–14.7 cm

@@ -136,6 +136,15 @@ class SideEstimator {
 /// robot's right along the plane, y down, z into the door (−n).
 Eigen::Isometry3d plane_frame(const DoorPlane& plane, const Eigen::Vector3d& p_BG);
 
+/// A solid candidate's outermost layer (organized clouds): the in-plane extent (width, height; m)
+/// of the pixels of `box` (grown by `margin_m` at the grasp point's range: the box spans voxel
+/// centroids) standing within `layer_m` of its top, 5th to 95th percentile, at the image's full
+/// resolution (the clusters are of 1 cm voxels). A knob's outermost part is its ball or grip,
+/// about as wide as tall; a deadbolt thumbturn's is its blade, 0.5–2 cm across. Zero when fewer
+/// than 4 pixels lie in the layer.
+Eigen::Vector2d top_layer_extent_m(const ImageView& view, const DoorPlane& plane, const Eigen::Vector3d& p_BG,
+                                   const cv::Rect& box, double top_m, double layer_m, double margin_m);
+
 /// Stage 8: the shadow image (and, when asked, the depth-height and hole images) of a candidate
 /// from the points of the unmodified cloud.
 struct CandidateImages {

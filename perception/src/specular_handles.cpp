@@ -151,7 +151,6 @@ std::vector<HoleCluster> split_off_wide_part(const cv::Mat& component, const cv:
   return out;
 }
 
-
 // A region without returns that is no hole may be a handle's hole joined by a thin line to
 // something larger: a chrome knob on an ajar door's edge runs into the shadow line along the
 // edge, which runs to the image border (dev2's `gen_0300282`: the knob lost in every view). The

@@ -25,6 +25,13 @@ SyntheticScene lever_scene() {
   return s;
 }
 
+// The scene's door plane as the detector's first stages find it (band 0.7–1.1 m, 1 cm voxels).
+DoorPlane door_plane_of(const SyntheticScene& s, const pcl::PointCloud<pcl::PointXYZRGBA>& cloud, const DetectorParams& p) {
+  const auto band = height_band(cloud, s.X_BC, 0.7, 1.1);
+  const auto voxels = voxel_downsample(*band.points_B, 0.01);
+  return find_door_plane(*voxels, s.X_BC.translation(), p);
+}
+
 TEST(HeightBand, KeepsOnlyTheBandAndTransformsToBase) {
   const SyntheticScene s = lever_scene();
   const auto cloud = s.cloud();
@@ -229,10 +236,8 @@ TEST(SpecularHandles, HolesTouchingTheBorderOrTooThinAreNot) {
   s.holes.push_back({{-1, 0.30, 0.90}, {2, 2.0, 1.05}});    // runs off the image
   s.holes.push_back({{-1, -0.1, 0.80}, {2, -0.097, 1.1}});  // a 3 mm gap
   const auto cloud = s.cloud();
-  const auto band = height_band(cloud, s.X_BC, 0.7, 1.1);
-  const auto voxels = voxel_downsample(*band.points_B, 0.01);
   const DetectorParams p;
-  const DoorPlane plane = find_door_plane(*voxels, s.X_BC.translation(), p);
+  const DoorPlane plane = door_plane_of(s, cloud, p);
   cv::Mat labels;
   EXPECT_TRUE(find_specular_handles(ImageView{&cloud, s.k, s.X_BC}, {plane}, p, labels).empty());
 }
@@ -245,11 +250,9 @@ TEST(SpecularHandles, AHoleJoinedToAWideRegionIsSplitOff) {
   s.holes.push_back({{-1, 0.30, 0.90}, {2, 2.0, 1.05}});   // the gap: 15 cm tall, off the image
   s.holes.push_back({{-1, 0.22, 0.97}, {2, 0.305, 1.03}});  // the knob, 6 cm tall, joined to it
   const auto cloud = s.cloud();
-  const auto band = height_band(cloud, s.X_BC, 0.7, 1.1);
-  const auto voxels = voxel_downsample(*band.points_B, 0.01);
   DetectorParams p;
   p.hole_split_width_m = 0.08;
-  const DoorPlane plane = find_door_plane(*voxels, s.X_BC.translation(), p);
+  const DoorPlane plane = door_plane_of(s, cloud, p);
   cv::Mat labels;
   const ImageView view{&cloud, s.k, s.X_BC};
   const auto holes = find_specular_handles(view, {plane}, p, labels);
@@ -274,11 +277,9 @@ TEST(SpecularHandles, AHoleJoinedByAThinLineToTheBorderIsCutFree) {
   s.holes.push_back({{-1, 0.20, 0.97}, {2, 0.26, 1.03}});    // the knob, 6 cm
   s.holes.push_back({{-1, 0.25, 0.998}, {2, 2.0, 1.003}});  // the line, off the image
   const auto cloud = s.cloud();
-  const auto band = height_band(cloud, s.X_BC, 0.7, 1.1);
-  const auto voxels = voxel_downsample(*band.points_B, 0.01);
   DetectorParams p;
   p.hole_split_thin_m = 0.02;
-  const DoorPlane plane = find_door_plane(*voxels, s.X_BC.translation(), p);
+  const DoorPlane plane = door_plane_of(s, cloud, p);
   cv::Mat labels;
   const ImageView view{&cloud, s.k, s.X_BC};
   const auto holes = find_specular_handles(view, {plane}, p, labels);

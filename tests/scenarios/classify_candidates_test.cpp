@@ -21,6 +21,12 @@ perception::Candidate candidate(double width_m, double height_m, double depth_m)
   c.extent_m = Eigen::Vector3d(width_m, height_m, depth_m);
   return c;
 }
+
+// A manifest's header up to beyond_opening_m (session 17); the top-width test appends its column.
+const std::string kManifestHeaderToOpening =
+    "image,split,label,scene,family,variant,view,candidate,kind,distance_m,lateral_m,yaw_deg,sensor_seed,"
+    "nearest_handle_m,extent_x_m,extent_y_m,extent_z_m,off_grasp,hit,edge_distance_m,beyond_opening_m";
+
 }  // namespace
 
 TEST(HandleGeometryVeto, OnlyAcceptedHandlesWithoutAHandlesSizeBecomeUnsure) {
@@ -267,9 +273,7 @@ TEST(HandleGeometryVeto, TheDoorContextCheckOnARecordedEdgeDistance) {
 TEST(HandleGeometryVeto, TheDoorOpeningCheckOnARecordedDistance) {
   const auto dir = std::filesystem::temp_directory_path() / "doorsim_manifest_opening";
   std::filesystem::create_directories(dir);
-  const std::string header =
-      "image,split,label,scene,family,variant,view,candidate,kind,distance_m,lateral_m,yaw_deg,sensor_seed,"
-      "nearest_handle_m,extent_x_m,extent_y_m,extent_z_m,off_grasp,hit,edge_distance_m,beyond_opening_m\n";
+  const std::string header = kManifestHeaderToOpening + "\n";
   std::ofstream(dir / "manifest.csv")
       << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400\n"
       << "b.png,val,type0,s,f,0,0,1,solid,1.0,0,0,1,0.40,0.0560,0.0550,0.0700,0,thermostat,0.0600,0.1400\n"
@@ -300,9 +304,7 @@ TEST(HandleGeometryVeto, TheDoorOpeningCheckOnARecordedDistance) {
 TEST(HandleGeometryVeto, TheThumbturnCheckOnARecordedTopWidth) {
   const auto dir = std::filesystem::temp_directory_path() / "doorsim_manifest_top_width";
   std::filesystem::create_directories(dir);
-  const std::string header =
-      "image,split,label,scene,family,variant,view,candidate,kind,distance_m,lateral_m,yaw_deg,sensor_seed,"
-      "nearest_handle_m,extent_x_m,extent_y_m,extent_z_m,off_grasp,hit,edge_distance_m,beyond_opening_m,top_width_m\n";
+  const std::string header = kManifestHeaderToOpening + ",top_width_m\n";
   std::ofstream(dir / "manifest.csv")
       << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400,0.0450\n"
       << "b.png,val,type0,s,f,0,0,1,solid,1.0,0,0,1,0.40,0.0800,0.0550,0.0460,0,deadbolt_thumbturn,0.0600,-0.0400,0.0180\n"

@@ -43,7 +43,7 @@ doorsim_test(detector_accuracy_test SOURCES integration/detector_accuracy_test.c
 doorsim_test(perception_test SOURCES perception/detector_stages_test.cpp perception/cloud_io_test.cpp perception/depth_image_io_test.cpp perception/handle_geometry_test.cpp perception/operating_envelope_test.cpp
   LIBS doorsim::perception LABELS quick)
 doorsim_test(ensemble_test SOURCES ensemble/features_test.cpp ensemble/classifier_test.cpp ensemble/model_file_test.cpp
-  ensemble/selection_stats_test.cpp ensemble/stacked_ensemble_test.cpp ensemble/svm_search_test.cpp
+  ensemble/selection_stats_test.cpp ensemble/stacked_ensemble_test.cpp ensemble/kind_margins_test.cpp ensemble/svm_search_test.cpp
   ensemble/grouped_cv_test.cpp ensemble/grid_results_test.cpp ensemble/leading_components_test.cpp ensemble/symmetric_eigen_test.cpp LIBS doorsim::ensemble opencv_imgproc LABELS quick)
 doorsim_test(suite_test SOURCES scenarios/suite_test.cpp scenarios/classify_candidates_test.cpp scenarios/scene_variant_test.cpp scenarios/generated_suite_test.cpp scenarios/hand_labels_test.cpp scenarios/dataset_label_test.cpp LIBS doorsim::scenarios opencv_imgproc LABELS quick)
 doorsim_test(suite_run_test SOURCES scenarios/suite_run_test.cpp LIBS doorsim::scenarios LABELS integration)

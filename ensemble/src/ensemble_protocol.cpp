@@ -47,7 +47,7 @@ std::optional<MemberSpec> member_from_id(const std::string& id) {
 
 EnsembleConfig load_ensemble_config(const fs::path& file) {
   const YamlNode root = YamlNode::load_file(file);
-  root.allow_only({"members", "hidden_layers", "folds", "min_precision", "seed", "size_inputs", "nested_margins", "repeats", "pca_solver", "note"});
+  root.allow_only({"members", "hidden_layers", "folds", "min_precision", "seed", "size_inputs", "nested_margins", "kind_margins", "repeats", "pca_solver", "note"});
   EnsembleConfig c;
   const YamlNode members = root["members"];
   if (!members.is_sequence() || members.size() == 0) members.fail("expected a list of member ids like T1-HOG-75-SVM-RBF");
@@ -67,6 +67,7 @@ EnsembleConfig load_ensemble_config(const fs::path& file) {
   c.seed = static_cast<std::uint64_t>(root.number_or("seed", 1, 0, 9e15));
   c.size_inputs = root.boolean_or("size_inputs", c.size_inputs);
   c.nested_margins = root.boolean_or("nested_margins", c.nested_margins);
+  c.kind_margins = *kind_margins_from_string(root.choice_or("kind_margins", to_string(c.kind_margins), {"none", "separate", "shared", "stricter", "significant"}));
   c.repeats = root.integer_or("repeats", c.repeats, 1, 10);
   c.pca_solver = *pca_solver_from_string(root.choice_or("pca_solver", to_string(c.pca_solver), {"exact", "leading"}));
   c.note = root.string_or("note", "");
@@ -86,6 +87,7 @@ std::string ensemble_config_yaml(const EnsembleConfig& config) {
   y << YAML::Key << "seed" << YAML::Value << config.seed;
   if (config.size_inputs) y << YAML::Key << "size_inputs" << YAML::Value << true;
   if (config.nested_margins) y << YAML::Key << "nested_margins" << YAML::Value << true;
+  if (config.kind_margins != KindMargins::kNone) y << YAML::Key << "kind_margins" << YAML::Value << to_string(config.kind_margins);
   if (config.repeats > 1) y << YAML::Key << "repeats" << YAML::Value << config.repeats;
   if (config.pca_solver == PcaSolver::kLeading) y << YAML::Key << "pca_solver" << YAML::Value << to_string(config.pca_solver);
   y << YAML::EndMap;
@@ -185,6 +187,12 @@ EnsembleEvaluation evaluate_ensemble(const StackedEnsemble& ensemble, const cv::
                       ev.operating.per_type_metrics[t].ppv, ev.operating.per_type_metrics[t].tpr,
                       ev.argmax.per_type_metrics[t].tpr);
   }
+  if (ensemble.kind_rule() != KindMargins::kNone) {
+    const auto& k = ensemble.kind_margins();
+    md << fmt::format("\nMargins per candidate kind (`kind_margins: {}`; the table's margin is the larger): Type 1 solid {:.3f}, "
+                      "reflective hole {:.3f}; Type 2 solid {:.3f}, reflective hole {:.3f}.\n",
+                      to_string(ensemble.kind_rule()), k[0][1], k[1][1], k[0][2], k[1][2]);
+  }
   md << fmt::format("\n\"Unsure\" answers on the test split: {} Type 0, {} Type 1, {} Type 2 images ({} of them by the geometry check).\n",
                     ev.rejected[0], ev.rejected[1], ev.rejected[2], ev.geometry_vetoes);
   md << fmt::format("\nOff-grasp candidates (on a handle, grasp point more than 5 cm from the handle's: Type 0, the false "
@@ -231,14 +239,23 @@ std::string margin_basis_markdown(const StackedEnsemble& ensemble, const Stacked
     std::sort(answers.begin(), answers.end(), [](const Answer& a, const Answer& b) {
       return a.margin != b.margin ? a.margin > b.margin : a.index < b.index;
     });
+    // With kind margins, each answer against its own kind's margin (the kind from stack.sizes).
+    const bool by_kind = ensemble.kind_rule() != KindMargins::kNone && stack.sizes.rows == basis.out_of_fold.rows;
+    const auto margin_of = [&](int i) {
+      return by_kind ? ensemble.kind_margins()[stack.sizes.at<float>(i, 0) > 0.0f ? 1 : 0][t] : ensemble.margins()[t];
+    };
     int above = 0, above_right = 0;
     for (const Answer& a : answers) {
-      if (a.margin < ensemble.margins()[t]) break;
+      if (a.margin < margin_of(a.index)) continue;
       ++above;
       above_right += stack.types[a.index] == t;
     }
-    md += fmt::format("\nType {}: margin {:.3f}; {} of {} answers at or above it, {} right.\n\n", t, ensemble.margins()[t],
-                      above, answers.size(), above_right);
+    const std::string margin_text =
+        by_kind ? fmt::format("margins {:.3f} (solid) and {:.3f} (reflective hole)", ensemble.kind_margins()[0][t],
+                              ensemble.kind_margins()[1][t])
+                : fmt::format("margin {:.3f}", ensemble.margins()[t]);
+    md += fmt::format("\nType {}: {}; {} of {} answers at or above it, {} right.\n\n", t, margin_text, above, answers.size(),
+                      above_right);
     md += "| rank | margin | right above it | image | true type |\n|---|---|---|---|---|\n";
     int right = 0, listed = 0;
     for (std::size_t r = 0; r < answers.size() && listed < shown; ++r) {
@@ -272,6 +289,7 @@ StackedEnsemble build_ensemble(const DatasetSplits& splits, const EnsembleConfig
   o.seed = config.seed;
   o.size_inputs = config.size_inputs;
   o.nested_margins = config.nested_margins;
+  o.kind_margins = config.kind_margins;
   o.repeats = config.repeats;
   StackedEnsemble::MarginBasis basis;
   StackedEnsemble e = StackedEnsemble::assemble(std::move(bank), splits.stack, stack_scores, o, splits.manifest_hash, &basis);

@@ -194,82 +194,14 @@ std::string Decision::label() const {
   return accepted ? fmt::format("type{}", type) : "unsure";
 }
 
-std::array<float, 3> choose_reject_margins(const cv::Mat& outputs, const std::vector<int>& types, double min_precision,
-                                           const std::vector<std::array<bool, 3>>& vetoed, const std::vector<int>& groups) {
-  std::array<float, 3> margins = {0.0f, 0.0f, 0.0f};
-  for (int t = 1; t < 3; ++t) {
-    struct Answer {
-      float margin;
-      bool correct;
-      int group;
-    };
-    std::vector<Answer> answers;
-    for (int i = 0; i < outputs.rows; ++i) {
-      float m = 0;
-      if (argmax_type(outputs.ptr<float>(i), &m) != t) continue;
-      if (!vetoed.empty() && vetoed[static_cast<std::size_t>(i)][t]) continue;
-      answers.push_back({m, types[i] == t, groups.empty() ? i : groups[static_cast<std::size_t>(i)]});
-    }
-    // The margin is the lowest threshold at which the answers accepted (those at or above it) have
-    // the precision asked for: the precision a run sees is that of the whole accepted set. (Until
-    // session 8 every threshold above had to hold it too, so one confident error at the top made
-    // the precision unreachable and the type was never accepted: recall 0 from one image.)
-    // Since session 18 the precision is the one the accepted set has without the one scene
-    // variant (group) that costs it most: a look-alike seen in several views of one scene gives
-    // several confident wrong answers together, and with 0.995 asked for, the first of them near
-    // the top of the ranking held the margin above all but 19 of 560 answers (docs/ENSEMBLE.md).
-    // One scene, or one image, no longer decides; two do. Every threshold between that answer
-    // and the next one down gives the same precision on this split; the margin goes halfway
-    // between them, as far from the excluded answer as from the accepted one.
-    std::sort(answers.begin(), answers.end(), [](const Answer& a, const Answer& b) { return a.margin > b.margin; });
-    float chosen = std::numeric_limits<float>::infinity();
-    std::map<int, std::pair<std::size_t, std::size_t>> by_group;  // answers, right ones
-    std::set<int> wrong_groups;
-    std::size_t correct = 0, kept = 0;  // kept: the answers at or above the deepest threshold that holds
-    // Leaving a scene out needs the answers left to be able to show the precision: 1 / (1 − p) of
-    // them (200 at 0.995), so a handful of answers near the top is never excused an error.
-    const std::size_t min_left = min_precision < 1.0 ? static_cast<std::size_t>(std::ceil(1.0 / (1.0 - min_precision) - 1e-9))
-                                                     : std::numeric_limits<std::size_t>::max();
-    for (std::size_t i = 0; i < answers.size(); ++i) {
-      correct += answers[i].correct;
-      auto& g = by_group[answers[i].group];
-      ++g.first;
-      g.second += answers[i].correct;
-      if (!answers[i].correct) wrong_groups.insert(answers[i].group);
-      // Ties enter together: the threshold cannot separate them.
-      if (i + 1 < answers.size() && answers[i + 1].margin == answers[i].margin) continue;
-      const std::size_t n = i + 1;
-      double precision = static_cast<double>(correct) / static_cast<double>(n);
-      for (int w : wrong_groups) {
-        const auto& [n_g, right_g] = by_group[w];
-        if (n - n_g < min_left) continue;  // too few answers left to show the precision asked for
-        precision = std::max(precision, static_cast<double>(correct - right_g) / static_cast<double>(n - n_g));
-      }
-      if (precision >= min_precision) kept = n;
-    }
-    if (kept == answers.size() && kept > 0) {
-      chosen = answers[kept - 1].margin;
-    } else if (kept > 0) {  // halfway between the last answer kept and the first excluded
-      const float above = answers[kept - 1].margin, below = answers[kept].margin;
-      chosen = 0.5f * (above + below);
-      if (!(chosen > below)) chosen = above;  // adjacent floats: no value between them
-    }
-    margins[t] = chosen;
-  }
-  return margins;
+namespace {
+// Per row of sizes (size_inputs_row): whether the candidate is a reflective hole.
+std::vector<bool> kinds_of(const cv::Mat& sizes) {
+  std::vector<bool> specular(static_cast<std::size_t>(sizes.rows));
+  for (int i = 0; i < sizes.rows; ++i) specular[static_cast<std::size_t>(i)] = sizes.at<float>(i, 0) > 0.0f;
+  return specular;
 }
-
-std::vector<Decision> decide(const cv::Mat& outputs, const std::array<float, 3>& margins) {
-  std::vector<Decision> out(outputs.rows);
-  for (int i = 0; i < outputs.rows; ++i) {
-    Decision& d = out[i];
-    const float* o = outputs.ptr<float>(i);
-    d.type = argmax_type(o, &d.margin);
-    for (int t = 0; t < 3; ++t) d.outputs[t] = o[t];
-    d.accepted = d.type == 0 || d.margin >= margins[d.type];
-  }
-  return out;
-}
+}  // namespace
 
 StackedEnsemble StackedEnsemble::assemble(MemberBank members, const LabelledSet& stack, const cv::Mat& stack_scores,
                                           const Options& options, const std::string& manifest_hash, MarginBasis* basis) {
@@ -333,6 +265,16 @@ StackedEnsemble StackedEnsemble::assemble(MemberBank members, const LabelledSet&
   oof /= static_cast<double>(options.repeats);  // exact for one repetition
   const std::vector<int>& fold = first_fold;
   e.margins_ = choose_reject_margins(oof, stack.types, options.min_precision, stack.vetoed, stack.groups);
+  e.kind_margins_ = {e.margins_, e.margins_};
+  e.kind_rule_ = options.kind_margins;
+  if (options.kind_margins != KindMargins::kNone) {
+    if (stack.sizes.rows != stack_scores.rows || stack.sizes.cols != kSizeInputs) {
+      throw std::invalid_argument("kind_margins: the ensemble-training split has no candidate kinds (a manifest without extents?)");
+    }
+    e.kind_margins_ = choose_kind_margins(oof, stack.types, kinds_of(stack.sizes), options.min_precision, options.kind_margins,
+                                          stack.vetoed, stack.groups);
+    for (int t = 0; t < 3; ++t) e.margins_[t] = std::max(e.kind_margins_[0][t], e.kind_margins_[1][t]);
+  }
   if (basis) basis->out_of_fold = oof, basis->folds = fold;
   return e;
 }
@@ -356,7 +298,12 @@ cv::Mat StackedEnsemble::outputs(const cv::Mat& member_scores, const cv::Mat& si
 }
 
 std::vector<Decision> StackedEnsemble::classify_scores(const cv::Mat& member_scores, const cv::Mat& sizes) const {
-  return decide(outputs(member_scores, sizes), margins_);
+  if (kind_rule_ == KindMargins::kNone) return decide(outputs(member_scores, sizes), margins_);
+  if (sizes.rows != member_scores.rows || sizes.cols != kSizeInputs || sizes.type() != CV_32F) {
+    throw std::invalid_argument(fmt::format("this ensemble's margins depend on the candidate's kind: {} rows of {} sizes needed, {}×{} given",
+                                            member_scores.rows, kSizeInputs, sizes.rows, sizes.cols));
+  }
+  return decide(outputs(member_scores, sizes), kind_margins_, kinds_of(sizes));
 }
 
 std::vector<Decision> StackedEnsemble::classify(const std::vector<cv::Mat>& images, const cv::Mat& sizes) const {
@@ -393,9 +340,17 @@ void StackedEnsemble::save(const std::filesystem::path& file) const {
   write_atomically(file, [&](const std::filesystem::path& tmp) {
     cv::FileStorage fs(tmp.string(), cv::FileStorage::WRITE | cv::FileStorage::BASE64);
     if (!fs.isOpened()) throw std::runtime_error("cannot open for writing");
-    fs << "format" << "doorsim.ensemble" << "format_version" << kEnsembleFormatVersion << "manifest_hash"
+    // Version 3 only for what version 2 cannot say: a file without kind margins stays what it was,
+    // byte for byte, and older builds still read it.
+    const bool by_kind = kind_rule_ != KindMargins::kNone;
+    fs << "format" << "doorsim.ensemble" << "format_version" << (by_kind ? kEnsembleFormatVersion : 2) << "manifest_hash"
        << manifest_hash_ << "seed" << static_cast<double>(seed_) << "min_precision" << min_precision_ << "margins"
        << std::vector<float>(margins_.begin(), margins_.end()) << "size_inputs" << (size_inputs_ ? 1 : 0);
+    if (by_kind) {
+      std::vector<float> k(kind_margins_[0].begin(), kind_margins_[0].end());
+      k.insert(k.end(), kind_margins_[1].begin(), kind_margins_[1].end());
+      fs << "kind_margins_rule" << to_string(kind_rule_) << "kind_margins" << k;
+    }
     members_.write(fs);
     fs << "stacking_folds" << "[";
     for (const StackingMlp& m : mlps_) {
@@ -441,6 +396,22 @@ StackedEnsemble StackedEnsemble::load(const std::filesystem::path& file, const s
     fs["margins"] >> margins;
     if (margins.size() != 3) throw InputError(name, "margins", std::to_string(margins.size()) + " values", "expected 3");
     std::copy(margins.begin(), margins.end(), e.margins_.begin());
+    e.kind_margins_ = {e.margins_, e.margins_};
+    if (!fs["kind_margins_rule"].empty()) {  // version 3 files with margins per candidate kind
+      part = "kind_margins_rule";
+      const std::string rule = fs["kind_margins_rule"].isString() ? static_cast<std::string>(fs["kind_margins_rule"]) : "";
+      const auto k = kind_margins_from_string(rule);
+      if (!k || *k == KindMargins::kNone) throw InputError(name, part, "'" + rule + "'", "expected separate, shared, stricter or significant");
+      e.kind_rule_ = *k;
+      part = "kind_margins";
+      std::vector<float> km;
+      fs["kind_margins"] >> km;
+      if (km.size() != 6) throw InputError(name, part, std::to_string(km.size()) + " values", "expected 6 (solid, then specular, Types 0-2)");
+      for (float v : km)
+        if (std::isnan(v) || v < 0.0f) throw InputError(name, part, fmt::format("{}", v), "expected margins >= 0");
+      std::copy(km.begin(), km.begin() + 3, e.kind_margins_[0].begin());
+      std::copy(km.begin() + 3, km.end(), e.kind_margins_[1].begin());
+    }
     part = "size_inputs";
     if (!fs["size_inputs"].empty()) {  // absent in files from before session 10: no sizes
       const int size_inputs = static_cast<int>(fs["size_inputs"]);

@@ -148,8 +148,8 @@ std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsem
     const auto& c = detection.candidates[i];
     if (c.out_of_envelope.empty()) decisions[i].veto = !c.implausible.empty() ? c.implausible : "no shadow image";
   }
-  cv::Mat sizes;  // only for an ensemble that takes them
-  if (model.size_inputs()) sizes.create(static_cast<int>(classified.size()), ensemble::kSizeInputs, CV_32F);
+  cv::Mat sizes;  // only for an ensemble that takes them, or whose margins depend on the kind
+  if (model.needs_sizes()) sizes.create(static_cast<int>(classified.size()), ensemble::kSizeInputs, CV_32F);
   for (std::size_t k = 0; k < static_cast<std::size_t>(sizes.rows); ++k) {
     const auto& c = detection.candidates[classified[k]];
     ensemble::size_inputs_row(c.kind == perception::CandidateKind::kSpecular, c.extent_m.x(), c.extent_m.y(), c.extent_m.z(),

@@ -29,9 +29,16 @@ void add_classify_command(CLI::App& app, Runner& run) {
         if (m.empty()) throw InputError(f, "", "", "not a readable image");
         mats.push_back(m);
       }
-      const auto decisions = e.classify(mats, e.size_inputs() ? scenarios::candidate_sizes(*images) : cv::Mat());
-      std::cout << fmt::format("{} image(s); margins for acceptance: Type 1 {:.3f}, Type 2 {:.3f}\n", mats.size(),
-                               e.margins()[1], e.margins()[2]);
+      const auto decisions = e.classify(mats, e.needs_sizes() ? scenarios::candidate_sizes(*images) : cv::Mat());
+      if (e.kind_rule() == ensemble::KindMargins::kNone) {
+        std::cout << fmt::format("{} image(s); margins for acceptance: Type 1 {:.3f}, Type 2 {:.3f}\n", mats.size(),
+                                 e.margins()[1], e.margins()[2]);
+      } else {
+        const auto& k = e.kind_margins();
+        std::cout << fmt::format("{} image(s); margins for acceptance (solid / reflective hole): Type 1 {:.3f} / {:.3f}, "
+                                 "Type 2 {:.3f} / {:.3f}\n",
+                                 mats.size(), k[0][1], k[1][1], k[0][2], k[1][2]);
+      }
       for (std::size_t i = 0; i < decisions.size(); ++i) {
         const auto& d = decisions[i];
         std::cout << fmt::format("{}: {} ({}) outputs [{:+.3f} {:+.3f} {:+.3f}] margin {:.3f}\n", (*images)[i],

@@ -35,6 +35,7 @@ struct EnsembleConfig {
   std::uint64_t seed = 1;
   bool size_inputs = false;  ///< the stacking MLPs also take the candidates' sizes (size_inputs_row)
   bool nested_margins = false;  ///< StackedEnsemble::Options::nested_margins
+  KindMargins kind_margins = KindMargins::kNone;  ///< `kind_margins: none | separate | shared`
   int repeats = 1;              ///< StackedEnsemble::Options::repeats (1–10)
   /// `pca_solver: leading` (default `exact`): the members' PCAs by subspace iteration
   /// (PcaSolver; about 4 minutes less per build of the default configuration).

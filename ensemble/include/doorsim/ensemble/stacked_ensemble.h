@@ -21,8 +21,29 @@
 namespace doorsim::ensemble {
 
 /// 1: one MLP trained on all of `val` (its margins from other, out-of-fold MLPs); 2: the fold MLPs
-/// themselves, averaged. Version 1 files are still read.
-constexpr int kEnsembleFormatVersion = 2;
+/// themselves, averaged; 3: may hold margins per candidate kind (`kind_margins`). Versions 1 and
+/// 2 are still read.
+constexpr int kEnsembleFormatVersion = 3;
+
+/// Whether each handle type's margin also depends on the candidate's kind (a solid cluster or a
+/// reflective hole): the two kinds' wrong answers differ (on the default dataset's val split,
+/// Type 1's confident errors are holes, card readers and deadbolts; Type 2's are solid towel bars
+/// and handrails), so one margin for both either lets one kind's errors through or holds the other
+/// back.
+///  - kNone: one margin per type (choose_reject_margins).
+///  - kSeparate: each kind's answers hold the precision on their own (choose_reject_margins on
+///    each kind's rows): stricter than one margin wherever one kind is the dirtier.
+///  - kShared: a margin per kind, chosen together: the most answers accepted whose precision,
+///    both kinds together, holds (the one worst scene variant left out as in
+///    choose_reject_margins).
+///  - kStricter: per kind, the larger of the one margin and the kind's own (kSeparate's): a kind
+///    whose answers cannot hold the precision on their own is held back; none is let further.
+///  - kSignificant: kStricter only for a kind whose answers at the one margin are significantly
+///    less precise than asked (one-sided exact binomial test at 5%: so few right answers would be
+///    that unlikely at the precision asked); every other kind keeps the one margin.
+enum class KindMargins { kNone, kSeparate, kShared, kStricter, kSignificant };
+std::string to_string(KindMargins k);
+std::optional<KindMargins> kind_margins_from_string(const std::string& s);
 
 struct MemberSpec {
   int type = 0;  ///< the type it recognizes against the rest
@@ -117,13 +138,26 @@ std::array<float, 3> choose_reject_margins(const cv::Mat& outputs, const std::ve
                                            const std::vector<std::array<bool, 3>>& vetoed = {},
                                            const std::vector<int>& groups = {});
 
+/// Per kind (index 0 solid, 1 specular), per type, the margins of `rule` (kSeparate or kShared;
+/// kNone gives choose_reject_margins' margins for both kinds). `specular` per row.
+std::array<std::array<float, 3>, 2> choose_kind_margins(const cv::Mat& outputs, const std::vector<int>& types,
+                                                        const std::vector<bool>& specular, double min_precision,
+                                                        KindMargins rule,
+                                                        const std::vector<std::array<bool, 3>>& vetoed = {},
+                                                        const std::vector<int>& groups = {});
+
 /// Decisions for rows of MLP outputs at the given margins.
 std::vector<Decision> decide(const cv::Mat& outputs, const std::array<float, 3>& margins);
+/// The same with a margin per kind: row i takes kind_margins[specular[i]].
+std::vector<Decision> decide(const cv::Mat& outputs, const std::array<std::array<float, 3>, 2>& kind_margins,
+                             const std::vector<bool>& specular);
 
 class StackedEnsemble {
  public:
   struct Options {
     bool size_inputs = false;  ///< the MLPs also take the candidates' sizes (LabelledSet::sizes)
+    /// Margins per candidate kind (KindMargins); the kind from LabelledSet::sizes' first column.
+    KindMargins kind_margins = KindMargins::kNone;
     /// Margins chosen on what the shipped model does, an average of fold MLPs: each image's
     /// output is the average of k − 1 MLPs none of which saw it (each trained on the folds other
     /// than the image's and one more), not the output of one fold MLP. One MLP's outputs spread
@@ -159,7 +193,7 @@ class StackedEnsemble {
                                   const Options& options, const std::string& manifest_hash,
                                   MarginBasis* basis = nullptr);
 
-  /// `sizes`: N×kSizeInputs (size_inputs_row), needed when size_inputs(); an ensemble without
+  /// `sizes`: N×kSizeInputs (size_inputs_row), needed when needs_sizes(); an ensemble without
   /// ignores it. Missing when needed: std::invalid_argument.
   std::vector<Decision> classify(const std::vector<cv::Mat>& images, const cv::Mat& sizes = {}) const;
   std::vector<Decision> classify_scores(const cv::Mat& member_scores, const cv::Mat& sizes = {}) const;
@@ -167,6 +201,8 @@ class StackedEnsemble {
   cv::Mat outputs(const cv::Mat& member_scores, const cv::Mat& sizes = {}) const;
   /// Whether the MLPs take the candidates' sizes besides the member scores.
   bool size_inputs() const { return size_inputs_; }
+  /// Whether classify needs the candidates' sizes: for the MLPs' inputs, or the kind for margins.
+  bool needs_sizes() const { return size_inputs_ || kind_rule_ != KindMargins::kNone; }
 
   void save(const std::filesystem::path& file) const;
   /// Any problem (missing, truncated, corrupted, newer format, another feature configuration,
@@ -182,7 +218,11 @@ class StackedEnsemble {
   const MemberBank& members() const { return members_; }
   /// The fold MLPs (version 1 files: the one MLP).
   const std::vector<StackingMlp>& mlps() const { return mlps_; }
+  /// One margin per type (with kind margins: per type, the larger of the two kinds').
   const std::array<float, 3>& margins() const { return margins_; }
+  KindMargins kind_rule() const { return kind_rule_; }
+  /// Per kind (0 solid, 1 specular), per type; both margins() without a kind rule.
+  const std::array<std::array<float, 3>, 2>& kind_margins() const { return kind_margins_; }
   double min_precision() const { return min_precision_; }
   const std::string& manifest_hash() const { return manifest_hash_; }
   std::uint64_t seed() const { return seed_; }
@@ -193,6 +233,8 @@ class StackedEnsemble {
   std::vector<StackingMlp> mlps_;
   std::string source_;  ///< the file it was loaded from ("" when built in memory)
   std::array<float, 3> margins_{};
+  KindMargins kind_rule_ = KindMargins::kNone;
+  std::array<std::array<float, 3>, 2> kind_margins_{};
   double min_precision_ = 0.995;
   std::string manifest_hash_;
   std::uint64_t seed_ = 1;

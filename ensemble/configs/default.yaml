@@ -16,6 +16,12 @@
 # split does not measure: session 4, 0 false-positive views and recall 0.940 against the footprint
 # pick's 2 (reflective deadbolts taken for knobs) and 0.918, though the footprint pick scores
 # higher on the test split (F0.5 0.992 against 0.984), for 10 MB more (docs/ENSEMBLE.md).
+#
+# Since session 20 the margins depend on the candidate's kind where val shows they must
+# (`kind_margins: significant`): a kind whose answers at the type's margin are significantly less
+# precise than asked gets its own, higher margin (Type 1's reflective holes: card readers and
+# deadbolts). Chosen on dev and dev2 over seeds 2014 and 2015: 22 false-positive views of 10,400
+# against 35, 3,488 handles against 3,598 (docs/ENSEMBLE.md, "Session 20").
 note: "HOG-75-SVM-LIN + COV-75-SVM-RBF per type, among the protocol's equivalent configurations (docs/ENSEMBLE.md)"
 members:
   - T0-HOG-75-SVM-LIN
@@ -28,3 +34,4 @@ hidden_layers: 1
 folds: 10
 min_precision: 0.995
 seed: 2014
+kind_margins: significant

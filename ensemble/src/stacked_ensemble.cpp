@@ -5,9 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <map>
-#include <set>
 
 #include "doorsim/core/atomic_write.h"
 #include "doorsim/core/hash.h"

@@ -17,7 +17,7 @@ function(doorsim_test name)
   endif()
 endfunction()
 
-doorsim_test(core_test SOURCES core/yaml_node_test.cpp core/atomic_write_test.cpp core/hash_test.cpp
+doorsim_test(core_test SOURCES core/yaml_node_test.cpp core/atomic_write_test.cpp core/hash_test.cpp core/rate_stats_test.cpp
   LIBS doorsim::core LABELS quick)
 doorsim_test(robot_model_test SOURCES robot_model/reem_model_test.cpp robot_model/look_at_test.cpp
   robot_model/camera_intrinsics_test.cpp LIBS doorsim::robot_model LABELS quick)

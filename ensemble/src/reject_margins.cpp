@@ -7,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "doorsim/core/rate_stats.h"
 #include "doorsim/ensemble/stacked_ensemble.h"
 
 namespace doorsim::ensemble {
@@ -124,21 +125,6 @@ std::array<float, 2> shared_margins(const std::vector<Answer>& solid, const std:
   return {margin_keeping(solid, best_i), margin_keeping(specular, best_j)};
 }
 
-// P(X <= k) for X ~ Binomial(n, p), summed in log space (n up to many thousands).
-double binomial_cdf(std::size_t k, std::size_t n, double p) {
-  if (k >= n) return 1.0;
-  if (p <= 0.0) return 1.0;
-  if (p >= 1.0) return 0.0;
-  const double lp = std::log(p), lq = std::log1p(-p), ln = std::lgamma(static_cast<double>(n) + 1.0);
-  double sum = 0.0;
-  for (std::size_t i = 0; i <= k; ++i) {
-    const double x = static_cast<double>(i);
-    sum += std::exp(ln - std::lgamma(x + 1.0) - std::lgamma(static_cast<double>(n) - x + 1.0) + x * lp +
-                    (static_cast<double>(n) - x) * lq);
-  }
-  return std::min(1.0, sum);
-}
-
 // Whether the answers at or above `margin` are significantly less precise than `min_precision`:
 // as few right ones as these would be rarer than 1 in 20 at that precision.
 bool significantly_imprecise(const std::vector<Answer>& answers, float margin, double min_precision) {
@@ -148,7 +134,7 @@ bool significantly_imprecise(const std::vector<Answer>& answers, float margin, d
     ++n;
     right += a.correct;
   }
-  return n > 0 && binomial_cdf(right, n, min_precision) < 0.05;
+  return n > 0 && core::binomial_cdf(static_cast<int>(right), static_cast<int>(n), min_precision) < 0.05;
 }
 
 }  // namespace

@@ -16,11 +16,14 @@
 #include "doorsim/core/csv_field.h"
 #include "doorsim/core/image_write.h"
 #include "doorsim/core/xml_escape.h"
-#include "doorsim/scenarios/rate_stats.h"
+#include "doorsim/core/rate_stats.h"
 #include "doorsim/scenarios/view_perturbation.h"
 
 namespace doorsim::scenarios {
 namespace fs = std::filesystem;
+using core::clopper_pearson_lower;
+using core::clopper_pearson_upper;
+using core::views_needed_for_zero;
 namespace {
 
 double percentile(std::vector<double> v, double q) {

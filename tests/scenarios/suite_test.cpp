@@ -1,4 +1,4 @@
-// The scenario harness without rendering: suite files, Clopper–Pearson, view scoring on hand-made
+// The scenario harness without rendering: suite files, view scoring on hand-made
 // detections and truth, gates at their boundaries.
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 
 #include "hand_made_decision.h"
 #include "doorsim/core/input_error.h"
-#include "doorsim/scenarios/rate_stats.h"
+#include "doorsim/core/rate_stats.h"
 #include "doorsim/scenarios/suite.h"
 #include "doorsim/scenarios/suite_report.h"
 #include "doorsim/scenarios/view_perturbation.h"
@@ -24,32 +24,8 @@ namespace doorsim::scenarios {
 namespace {
 
 namespace fs = std::filesystem;
-
-TEST(ClopperPearson, ReferenceValues) {
-  // 0 of n: 1 − 0.05^(1/n) exactly; 0 in 40 views does not pass a 1% limit.
-  EXPECT_NEAR(clopper_pearson_upper(0, 40), 0.0722, 1e-4);
-  EXPECT_GT(clopper_pearson_upper(0, 40), 0.01);
-  EXPECT_EQ(views_needed_for_zero(0.01), 299);
-  EXPECT_LE(clopper_pearson_upper(0, 299), 0.01);
-  EXPECT_GT(clopper_pearson_upper(0, 298), 0.01);
-  EXPECT_NEAR(clopper_pearson_upper(0, 3870), 7.74e-4, 1e-6);
-  // Published one-sided 95% bounds (e.g. Clopper & Pearson 1934 tables; R binom.test).
-  EXPECT_NEAR(clopper_pearson_upper(1, 100), 0.0466, 1e-4);
-  EXPECT_NEAR(clopper_pearson_lower(45, 50), 0.8011, 1e-3);
-  // The defining property, against a directly summed binomial CDF.
-  for (int k : {1, 3, 10}) {
-    const int n = 60;
-    const double p = clopper_pearson_upper(k, n);
-    double cdf = 0, term = std::pow(1 - p, n);
-    for (int i = 0; i <= k; ++i) {
-      cdf += term;
-      term *= (n - i) / (i + 1.0) * p / (1 - p);
-    }
-    EXPECT_NEAR(cdf, 0.05, 1e-9) << k;
-  }
-  EXPECT_EQ(clopper_pearson_upper(7, 7), 1.0);
-  EXPECT_EQ(clopper_pearson_lower(0, 7), 0.0);
-}
+using core::clopper_pearson_lower;
+using core::clopper_pearson_upper;
 
 fs::path write(const std::string& name, const std::string& text) {
   const fs::path p = fs::temp_directory_path() / name;

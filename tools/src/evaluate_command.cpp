@@ -25,7 +25,7 @@
 #include "doorsim/perception/handle_detector.h"
 #include "doorsim/scenarios/classify_candidates.h"
 #include "doorsim/scenarios/hand_labels.h"
-#include "doorsim/scenarios/rate_stats.h"
+#include "doorsim/core/rate_stats.h"
 
 namespace doorsim::tools {
 namespace {
@@ -46,14 +46,14 @@ nlohmann::json rate_json(int k, int n) {
     return j;
   }
   j["rate"] = static_cast<double>(k) / n;
-  j["ci95"] = {scenarios::clopper_pearson_lower(k, n, 0.975), scenarios::clopper_pearson_upper(k, n, 0.975)};
+  j["ci95"] = {core::clopper_pearson_lower(k, n, 0.975), core::clopper_pearson_upper(k, n, 0.975)};
   return j;
 }
 
 std::string rate_text(int k, int n) {
   if (n == 0) return fmt::format("– (0/0)");
   return fmt::format("{:.3f} ({}/{}; 95% CI {:.3f}–{:.3f})", static_cast<double>(k) / n, k, n,
-                     scenarios::clopper_pearson_lower(k, n, 0.975), scenarios::clopper_pearson_upper(k, n, 0.975));
+                     core::clopper_pearson_lower(k, n, 0.975), core::clopper_pearson_upper(k, n, 0.975));
 }
 
 std::string shell_quote(const std::string& s) {

@@ -1,9 +1,9 @@
-#include "doorsim/scenarios/rate_stats.h"
+#include "doorsim/core/rate_stats.h"
 
 #include <cmath>
 #include <stdexcept>
 
-namespace doorsim::scenarios {
+namespace doorsim::core {
 namespace {
 
 // Continued fraction of the incomplete beta (modified Lentz), valid for x < (a + 1)/(a + b + 2).
@@ -87,4 +87,4 @@ int views_needed_for_zero(double limit, double confidence) {
   return std::max(1, n);
 }
 
-}  // namespace doorsim::scenarios
+}  // namespace doorsim::core

@@ -25,7 +25,8 @@ void splat(cv::Mat& img, double x_px, double y_px, int half, unsigned char value
 }  // namespace
 
 CandidateImages candidate_images(const ImageView* view, const CloudB* unorganized_B, const DoorPlane& plane,
-                                 const Eigen::Vector3d& p_BG, double top_m, const DetectorParams& params) {
+                                 const Eigen::Vector3d& p_BG, double top_m, const DetectorParams& params,
+                                 const cv::Mat* patches) {
   const int size = params.image_size_px;
   const double scale = params.image_scale_m_per_px;
   const double half_m = 0.5 * size * scale;
@@ -80,7 +81,9 @@ CandidateImages candidate_images(const ImageView* view, const CloudB* unorganize
           const double range = ray.norm();
           const double cosine = std::max(0.3, std::abs(n.dot(ray)) / range);
           paint(p, range / view->intrinsics.fx / cosine);
-        } else if (params.extra_images) {
+        } else {
+          const bool patch = patches != nullptr && !patches->empty() && patches->at<unsigned char>(v, u) != 0;
+          if (!params.extra_images && !patch) continue;
           const auto q = view->ray_plane_B(u, v, plane, 0.0);
           if (!q) continue;
           const Eigen::Vector3d f = X_FB * *q;
@@ -88,7 +91,9 @@ CandidateImages candidate_images(const ImageView* view, const CloudB* unorganize
           const double range = (*q - o).norm();
           const double cosine = std::max(0.3, std::abs(n.dot(*q - o)) / range);
           const int half = std::clamp(static_cast<int>(range / view->intrinsics.fx / cosine / scale + 0.5), 0, 3);
-          splat(img.hole, f.x() / scale + 0.5 * size, f.y() / scale + 0.5 * size, half, 255, false);
+          const double x = f.x() / scale + 0.5 * size, y = f.y() / scale + 0.5 * size;
+          if (params.extra_images) splat(img.hole, x, y, half, 255, false);
+          if (patch) splat(img.shadow, x, y, half, 0, false);  // door the sensor cannot see
         }
       }
     }

@@ -55,6 +55,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"side_min_step_m", &p.side_min_step_m, 0.002, 0.2, 1.0},
       {"image_scale_m_per_px", &p.image_scale_m_per_px, 0.0005, 0.01, 1.0},
       {"image_plane_band_m", &p.image_plane_band_m, 0.001, 0.1, 1.0},
+      {"shadow_fill_width_m", &p.shadow_fill_width_m, 0.0, 1.0, 1.0},
       {"knob_min_width_m", &p.knob_min_width_m, 0.0, 0.5, 1.0},
       {"knob_max_width_m", &p.knob_max_width_m, 0.01, 2.0, 1.0},
       {"knob_max_height_m", &p.knob_max_height_m, 0.01, 2.0, 1.0},

@@ -244,6 +244,7 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
       all_B->push_back(PointB(static_cast<float>(b.x()), static_cast<float>(b.y()), static_cast<float>(b.z())));
     }
   }
+  const cv::Mat patches = view && p.shadow_fill_width_m > 0 ? reflective_patches(*view, plane_labels, p) : cv::Mat();
   for (Candidate& c : det.candidates) {
     c.out_of_envelope = outside_operating_envelope(c.p_BG, p_BC, p);
     if (p.geometry_gate) {
@@ -253,7 +254,7 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
     // Neither is classified (it could never be accepted): no images, unless asked for.
     if ((!c.implausible.empty() || !c.out_of_envelope.empty()) && !p.images_for_unclassified) continue;
     CandidateImages img = candidate_images(view ? &*view : nullptr, all_B.get(), c.plane, c.p_BG,
-                                           c.height_above_plane_m, p);
+                                           c.height_above_plane_m, p, &patches);
     c.shadow_image = img.shadow;
     c.height_image = img.height;
     c.hole_image = img.hole;

@@ -295,6 +295,49 @@ TEST(SpecularHandles, AHoleJoinedByAThinLineToTheBorderIsCutFree) {
   EXPECT_TRUE(find_specular_handles(ImageView{&line_cloud, line.k, line.X_BC}, {plane}, p, labels).empty());
 }
 
+// A chrome push plate beside a lever drops out as a wide region without returns on the door. It
+// is door the sensor cannot see, not the lever's shadow: with shadow_fill_width_m the shadow
+// image paints it black; a knob-sized hole stays white; off, nothing changes.
+TEST(ReflectivePatches, AWidePlateIsDoorAKnobsHoleIsNot) {
+  SyntheticScene s = lever_scene();
+  s.holes.push_back({{-1, -0.26, 1.05}, {2, -0.02, 1.30}});  // the plate above the lever, 24 x 25 cm
+  s.holes.push_back({{-1, 0.30, 0.97}, {2, 0.36, 1.03}});  // a knob's hole, 6 cm
+  const auto cloud = s.cloud();
+  DetectorParams p;
+  p.shadow_fill_width_m = 0.10;
+  const DoorPlane plane = door_plane_of(s, cloud, p);
+  const ImageView view{&cloud, s.k, s.X_BC};
+  cv::Mat labels;
+  find_specular_handles(view, {plane}, p, labels);
+  const cv::Mat patches = reflective_patches(view, labels, p);
+  auto pixel = [&](double y, double z) {
+    const auto px = view.pixel_of(Eigen::Vector3d(1.0, y, z));
+    return patches.at<unsigned char>(static_cast<int>(px->y()), static_cast<int>(px->x()));
+  };
+  EXPECT_EQ(pixel(-0.14, 1.17), 255);  // the plate's middle
+  EXPECT_EQ(pixel(-0.03, 1.06), 255);  // … and its corner: the square fits there too
+  EXPECT_EQ(pixel(0.33, 1.0), 0);     // the knob's hole
+  EXPECT_EQ(pixel(-0.5, 1.0), 0);     // door
+  DetectorParams off = p;
+  off.shadow_fill_width_m = 0.0;
+  EXPECT_EQ(cv::countNonZero(reflective_patches(view, labels, off)), 0);
+  // The lever's shadow image, with and without.
+  auto lever_image = [&](const DetectorParams& q) {
+    const Detection d = HandleDetector(q).detect(cloud, s.X_BC, s.k);
+    for (const Candidate& c : d.candidates) {
+      if (c.kind == CandidateKind::kSolid) return c.shadow_image;
+    }
+    return cv::Mat();
+  };
+  const cv::Mat filled = lever_image(p), plain = lever_image(off);
+  ASSERT_FALSE(filled.empty());
+  ASSERT_FALSE(plain.empty());
+  EXPECT_EQ(filled.at<unsigned char>(75, 75), 255);  // the lever's grip is still removed
+  const int white_filled = cv::countNonZero(filled), white_plain = cv::countNonZero(plain);
+  // The plate covers the window's top 5–18.75 cm above the lever, about 55 x 95 px.
+  EXPECT_GT(white_plain - white_filled, 3000) << white_plain << " " << white_filled;
+}
+
 TEST(Detector, WholePipelineOnASyntheticDoor) {
   const SyntheticScene s = lever_scene();
   const auto cloud = s.cloud();

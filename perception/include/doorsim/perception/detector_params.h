@@ -108,6 +108,12 @@ struct DetectorParams {
   double image_scale_m_per_px = 0.0025;  ///< 150 px = 37.5 cm
   double image_plane_band_m = 0.015;     ///< points this close to the plane are door (black)
   bool extra_images = false;             ///< also the depth-height and hole images
+  /// Reflective patches (reflective_patches.cpp): a region without returns, enclosed in the image
+  /// and ringed by a plane, into which a square this wide fits (a chrome push plate, a glass
+  /// panel) is door the sensor cannot see, not a shadow: the shadow image paints it black, as
+  /// door. Only the part the square fits into; a handle's hole joined to it stays white. Needs
+  /// detect_specular (the plane image). 0: off (the thesis's image, the default).
+  double shadow_fill_width_m = 0.0;
 
   // Handle geometry (beyond the thesis): the classifier sees the shadow image alone, so a Type 1
   // or 2 answer is accepted only for a candidate of a handle's measured size; others become

@@ -150,8 +150,14 @@ Eigen::Vector2d top_layer_extent_m(const ImageView& view, const DoorPlane& plane
 struct CandidateImages {
   cv::Mat shadow, height, hole;
 };
+/// `patches` (optional, CV_8UC1 of the view's size): pixels without returns painted as door.
 CandidateImages candidate_images(const ImageView* view, const CloudB* unorganized_B, const DoorPlane& plane,
-                                 const Eigen::Vector3d& p_BG, double top_m, const DetectorParams& params);
+                                 const Eigen::Vector3d& p_BG, double top_m, const DetectorParams& params,
+                                 const cv::Mat* patches = nullptr);
+
+/// The reflective patches of a view (DetectorParams::shadow_fill_width_m): 255 where a pixel
+/// without returns belongs to one; all 0 when the option is off or `plane_labels` is empty.
+cv::Mat reflective_patches(const ImageView& view, const cv::Mat& plane_labels, const DetectorParams& params);
 
 /// The image geometry of an organized cloud, fitted from its points (u = fx·x/z + cx, v = fy·y/z + cy);
 /// nullopt when the cloud is not organized or too few points fit a pinhole model within 1 px.

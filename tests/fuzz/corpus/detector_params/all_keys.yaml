@@ -17,3 +17,4 @@ extra_images: false
 geometry_gate: true
 image_size_px: 150
 side_hough_threshold: 30
+shadow_fill_width_m: 0.1

@@ -77,6 +77,22 @@ void BM_DoorPlanes(benchmark::State& state) {
 }
 BENCHMARK(BM_DoorPlanes)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The reflective-patch stage alone (shadow_fill_width_m 0.10): what it adds to a view.
+void BM_ReflectivePatches(benchmark::State& state) {
+  const sim::Frame& f = bench::typical_frame();
+  perception::DetectorParams p;
+  p.shadow_fill_width_m = 0.10;
+  const perception::Detection d = perception::HandleDetector(p).detect(*f.cloud_C, f.X_BC, f.intrinsics);
+  const perception::ImageView view{f.cloud_C.get(), f.intrinsics, f.X_BC};
+  cv::Mat labels;
+  perception::find_specular_handles(view, d.planes, p, labels);
+  for (auto _ : state) {
+    const cv::Mat patches = perception::reflective_patches(view, labels, p);
+    benchmark::DoNotOptimize(patches.data);
+  }
+}
+BENCHMARK(BM_ReflectivePatches)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // The typical frame as a recording would hold it: a 640×480 16-bit depth PNG in millimetres.
 const std::filesystem::path& typical_depth_png() {
   static const std::filesystem::path file = [] {

@@ -112,8 +112,11 @@ struct DetectorParams {
   /// and ringed by a plane, into which a square this wide fits (a chrome push plate, a glass
   /// panel) is door the sensor cannot see, not a shadow: the shadow image paints it black, as
   /// door. Only the part the square fits into; a handle's hole joined to it stays white. Needs
-  /// detect_specular (the plane image). 0: off (the thesis's image, the default).
-  double shadow_fill_width_m = 0.0;
+  /// detect_specular (the plane image). 0: off (the thesis's image; the default until session
+  /// 21). 0.10 since session 21: over dev and dev2 and two ensemble seeds, 18 false-positive
+  /// views of 10,400 against 22 and 3,482 handles against 3,488; the handles beside chrome push
+  /// plates answered Type 0 halved (26 → 12 and 26 → 13 of 100), 0.08 did worse (docs/ENSEMBLE.md).
+  double shadow_fill_width_m = 0.10;
 
   // Handle geometry (beyond the thesis): the classifier sees the shadow image alone, so a Type 1
   // or 2 answer is accepted only for a candidate of a handle's measured size; others become

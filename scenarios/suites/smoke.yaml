@@ -8,7 +8,9 @@
 # min_recall 0.6 since session 20 (0.75 before): the default's kind margins hold Type 1's
 # reflective holes to a higher margin (card readers and reflective deadbolts had been taken for
 # knobs), and office_knob_chrome's knob is found in 1 of its 3 views, not 3: 12 of 18 handles
-# (seed 2015's build: 11). The gate stays a tripwire for a default that breaks, one view below it.
+# (seed 2015's build: 11). Session 21's default (Type 1 solids at margin 1.317, not 0.646) finds 11:
+# office_knob_chrome 0 of 3, pine_knob_painted 0 of 3 (2 unsure). The gate stays a tripwire for a
+# default that breaks, one view below it; it is not a held-out figure.
 suite: smoke
 seed: 7
 sensor: xtion

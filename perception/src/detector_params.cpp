@@ -87,7 +87,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"image_size_px", &p.image_size_px, 16, 1024},
   };
   std::vector<std::string> keys = {"border_gate", "detect_specular", "door_opening_gate", "extra_images", "geometry_gate", "images_for_unclassified",
-                                   "one_handle_per_door", "operating_envelope", "require_door_edge"};
+                                   "one_handle_counts_unsure", "one_handle_per_door", "operating_envelope", "require_door_edge"};
   for (const auto& n : numbers) keys.push_back(n.key);
   for (const auto& n : integers) keys.push_back(n.key);
   root.allow_only(keys);
@@ -103,6 +103,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
   p.require_door_edge = root.boolean_or("require_door_edge", p.require_door_edge);
   p.border_gate = root.boolean_or("border_gate", p.border_gate);
   p.one_handle_per_door = root.boolean_or("one_handle_per_door", p.one_handle_per_door);
+  p.one_handle_counts_unsure = root.boolean_or("one_handle_counts_unsure", p.one_handle_counts_unsure);
   p.door_opening_gate = root.boolean_or("door_opening_gate", p.door_opening_gate);
   if (p.envelope_max_height_m <= p.envelope_min_height_m) root.fail_key("envelope_max_height_m", "must exceed envelope_min_height_m");
   if (p.knob_max_width_m <= p.knob_min_width_m) root.fail_key("knob_max_width_m", "must exceed knob_min_width_m");

@@ -79,10 +79,17 @@ void apply_one_handle_per_door(const perception::Detection& detection, const per
     const double e = detection.candidates[i].edge_distance_m;
     return std::isfinite(e) ? e : std::numeric_limits<double>::infinity();
   };
-  // Per plane, the handle answer nearest its door edge (ties: the larger margin, then the lower index).
+  // What competes for a door: its handle answers and, with one_handle_counts_unsure, the Type 1/2
+  // answers only their margin held back (no check vetoed them): a missed handle nearer the edge.
+  const auto competes = [&](std::size_t i) {
+    const ensemble::Decision& d = decisions[i];
+    if (d.is_handle()) return true;
+    return params.one_handle_counts_unsure && d.type != 0 && !d.accepted && d.veto.empty() && d.out_of_envelope.empty();
+  };
+  // Per plane, the competitor nearest its door edge (ties: the larger margin, then the lower index).
   std::map<int, std::size_t> kept;
   for (std::size_t i = 0; i < n; ++i) {
-    if (!decisions[i].is_handle()) continue;
+    if (!competes(i)) continue;
     const int plane = detection.candidates[i].plane_index;
     const auto it = kept.find(plane);
     if (it == kept.end()) {
@@ -97,8 +104,9 @@ void apply_one_handle_per_door(const perception::Detection& detection, const per
     if (!d.is_handle()) continue;
     const std::size_t j = kept.at(detection.candidates[i].plane_index);
     if (j == i) continue;
-    door_context_veto(d, fmt::format("another handle on this door is nearer its edge (candidate {}, {:.0f} cm against {:.0f} cm)",
-                                     j, edge(j) * 100.0, edge(i) * 100.0));
+    door_context_veto(d, fmt::format("another {} on this door is nearer its edge (candidate {}, {:.0f} cm against {:.0f} cm)",
+                                     decisions[j].is_handle() ? "handle" : "unsure handle answer", j, edge(j) * 100.0,
+                                     edge(i) * 100.0));
   }
 }
 

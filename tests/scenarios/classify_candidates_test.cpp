@@ -181,6 +181,40 @@ TEST(OneHandlePerDoor, OnlyTheAnswerNearestItsDoorEdgeStaysAccepted) {
   EXPECT_TRUE(kept[0].is_handle());
 }
 
+// The door's knob, nearer the edge, answered Type 1 below its margin ("unsure"), and a towel bar
+// 27 cm from the edge accepted as Type 2: the missed knob still claims the door, so the bar is
+// turned "unsure". A knob the geometry check vetoed does not; nor does any with the option off.
+TEST(OneHandlePerDoor, AnUnsureAnswerNearerTheEdgeStillClaimsTheDoor) {
+  perception::Detection det;
+  det.candidates = {candidate(0.35, 0.03, 0.06), candidate(0.06, 0.06, 0.07)};
+  det.candidates[0].edge_distance_m = 0.27;  // the bar
+  det.candidates[1].edge_distance_m = 0.07;  // the knob
+  const std::vector<ensemble::Decision> base = {decision(2, true), decision(1, false)};
+  std::vector<ensemble::Decision> d = base;
+  scenarios::apply_one_handle_per_door(det, perception::DetectorParams{}, d);
+  EXPECT_FALSE(d[0].is_handle());
+  EXPECT_TRUE(d[0].door_context);
+  EXPECT_NE(d[0].veto.find("another unsure handle answer on this door is nearer its edge (candidate 1, 7 cm against 27 cm)"),
+            std::string::npos) << d[0].veto;
+  EXPECT_EQ(d[1].label(), "unsure");  // the knob is not accepted by it
+  EXPECT_FALSE(d[1].door_context);
+
+  std::vector<ensemble::Decision> vetoed = base;
+  vetoed[1].veto = "knob: 1.8 cm across < 3.0 cm";
+  scenarios::apply_one_handle_per_door(det, perception::DetectorParams{}, vetoed);
+  EXPECT_TRUE(vetoed[0].is_handle());
+
+  perception::DetectorParams off;
+  off.one_handle_counts_unsure = false;
+  std::vector<ensemble::Decision> kept = base;
+  scenarios::apply_one_handle_per_door(det, off, kept);
+  EXPECT_TRUE(kept[0].is_handle());
+  // A Type 0 answer nearer the edge never competes.
+  std::vector<ensemble::Decision> type0 = {decision(2, true), decision(0, true)};
+  scenarios::apply_one_handle_per_door(det, perception::DetectorParams{}, type0);
+  EXPECT_TRUE(type0[0].is_handle());
+}
+
 TEST(MissCause, TheCauseNearestToAFindWins) {
   ensemble::Decision vetoed = decision(2, false);
   vetoed.veto = "lever/bar: too small";

@@ -94,6 +94,13 @@ struct DetectorParams {
   /// length, a knob's or lever's grasp point at most about 20 cm). Turn off for double doors,
   /// whose two handles can share a plane.
   bool one_handle_per_door = true;
+  /// … and a Type 1/2 answer that only its margin held back ("unsure", no check vetoed it)
+  /// competes too: a handle answer farther from the edge than it is turned "unsure" (miss cause
+  /// "door context"). Towel bars are taken where the door's own handle, nearer the edge, was missed
+  /// (session 21: 52 of dev3's 60 towel-bar views, seed 2014). Since session 21: over dev, dev2 and
+  /// dev3 and two ensemble seeds, 118 false-positive views of 16,800 against 159, 5,526 handles
+  /// against 5,542 (docs/ENSEMBLE.md).
+  bool one_handle_counts_unsure = true;
   /// The door opening from the map (door_opening.h), where the caller gives one (`run` always,
   /// for a scene with a door; `detect --door-opening`): a Type 1/2 answer whose grasp point lies
   /// more than door_opening_tolerance_m beyond either side of the opening becomes "unsure" (miss

@@ -81,6 +81,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"cluster_min_points", &p.cluster_min_points, 1, 100000},
       {"cluster_max_points", &p.cluster_max_points, 1, 1000000},
       {"hole_min_pixels", &p.hole_min_pixels, 1, 100000},
+      {"speckle_open_px", &p.speckle_open_px, 0, 15},
       {"merge_margin_px", &p.merge_margin_px, 0, 100},
       {"border_margin_px", &p.border_margin_px, 0, 100},
       {"side_hough_threshold", &p.side_hough_threshold, 1, 1000},

@@ -181,8 +181,10 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
   }
 
   cv::Mat plane_labels;
+  // The regions without returns, shared by the specular stage and the reflective patches.
+  const NoReturns regions = view && p.detect_specular ? no_returns(*view, p) : NoReturns{};
   if (view && p.detect_specular) {
-    for (HoleCluster& h : find_specular_handles(*view, det.planes, p, plane_labels)) {
+    for (HoleCluster& h : find_specular_handles(*view, det.planes, p, plane_labels, &regions)) {
       // A hole next to a solid candidate is that handle's own shadow or dropout — unless the hole
       // is bigger than the solid part: then the solid part is the highlight of a specular handle,
       // and the hole describes the handle better. Bigger, but only touching the solid part's box
@@ -244,7 +246,7 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
       all_B->push_back(PointB(static_cast<float>(b.x()), static_cast<float>(b.y()), static_cast<float>(b.z())));
     }
   }
-  const cv::Mat patches = view && p.shadow_fill_width_m > 0 ? reflective_patches(*view, plane_labels, p) : cv::Mat();
+  const cv::Mat patches = view && p.shadow_fill_width_m > 0 ? reflective_patches(*view, plane_labels, p, &regions) : cv::Mat();
   for (Candidate& c : det.candidates) {
     c.out_of_envelope = outside_operating_envelope(c.p_BG, p_BC, p);
     if (p.geometry_gate) {

@@ -9,19 +9,17 @@
 
 namespace doorsim::perception {
 
-cv::Mat reflective_patches(const ImageView& view, const cv::Mat& plane_labels, const DetectorParams& params) {
+cv::Mat reflective_patches(const ImageView& view, const cv::Mat& plane_labels, const DetectorParams& params,
+                           const NoReturns* regions) {
   const int w = view.intrinsics.width, h = view.intrinsics.height;
   cv::Mat patches(h, w, CV_8UC1, cv::Scalar(0));
   if (params.shadow_fill_width_m <= 0 || plane_labels.empty()) return patches;
-  cv::Mat invalid(h, w, CV_8UC1, cv::Scalar(0));
-  for (int v = 0; v < h; ++v) {
-    unsigned char* row = invalid.ptr<unsigned char>(v);
-    for (int u = 0; u < w; ++u) row[u] = view.valid(u, v) ? 0 : 255;
-  }
   static const cv::Mat ring_kernel = cv::getStructuringElement(cv::MORPH_RECT, {7, 7});
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(invalid, labels, stats, centroids, 8, CV_32S);
-  for (int c = 1; c < n; ++c) {
+  const NoReturns own = regions ? NoReturns{} : no_returns(view, params);
+  const NoReturns& r = regions ? *regions : own;
+  const cv::Mat& labels = r.labels;
+  const cv::Mat& stats = r.stats;
+  for (int c = 1; c < r.count; ++c) {
     const cv::Rect box(stats.at<int>(c, cv::CC_STAT_LEFT), stats.at<int>(c, cv::CC_STAT_TOP),
                        stats.at<int>(c, cv::CC_STAT_WIDTH), stats.at<int>(c, cv::CC_STAT_HEIGHT));
     if (std::min(box.width, box.height) < 3) continue;

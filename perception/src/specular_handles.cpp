@@ -182,23 +182,19 @@ std::vector<HoleCluster> split_off_thin_lines(const cv::Mat& component, const cv
 }  // namespace
 
 std::vector<HoleCluster> find_specular_handles(const ImageView& view, const std::vector<DoorPlane>& planes,
-                                               const DetectorParams& params, cv::Mat& plane_labels) {
+                                               const DetectorParams& params, cv::Mat& plane_labels,
+                                               const NoReturns* regions) {
   std::vector<HoleCluster> out;
   const int w = static_cast<int>(view.cloud_C->width), h = static_cast<int>(view.cloud_C->height);
-  // Binary images: pixels without returns, and pixels of the door plane. The plane image covers
-  // a band wider than the height filter, so holes near the band's edges still have a ring.
+  // The pixels of the door plane. The plane image covers a band wider than the height filter, so
+  // holes near the band's edges still have a ring.
   const double margin = 0.15;
   plane_labels = cv::Mat(h, w, CV_8UC1, cv::Scalar(0));
-  cv::Mat invalid(h, w, CV_8UC1, cv::Scalar(0));
   const double band = 1.5 * params.plane_distance_m;
   for (int v = 0; v < h; ++v) {
     unsigned char* pm = plane_labels.ptr<unsigned char>(v);
-    unsigned char* iv = invalid.ptr<unsigned char>(v);
     for (int u = 0; u < w; ++u) {
-      if (!view.valid(u, v)) {
-        iv[u] = 255;
-        continue;
-      }
+      if (!view.valid(u, v)) continue;
       const Eigen::Vector3d p = view.point_B(u, v);
       if (p.z() < params.min_height_m - margin || p.z() > params.max_height_m + margin) continue;
       // The nearest plane within the band.
@@ -213,10 +209,12 @@ std::vector<HoleCluster> find_specular_handles(const ImageView& view, const std:
     }
   }
   const HoleInputs in{view, planes, params, plane_labels};
-  // Holes: connected regions without returns (the XOR of the two images, inside the plane).
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(invalid, labels, stats, centroids, 8, CV_32S);
-  for (int c = 1; c < n; ++c) {
+  // Holes: connected regions without returns, ringed by the plane.
+  const NoReturns own = regions ? NoReturns{} : no_returns(view, params);
+  const NoReturns& r = regions ? *regions : own;
+  const cv::Mat& labels = r.labels;
+  const cv::Mat& stats = r.stats;
+  for (int c = 1; c < r.count; ++c) {
     const int area = stats.at<int>(c, cv::CC_STAT_AREA);
     if (area < params.hole_min_pixels) continue;
     const cv::Rect box(stats.at<int>(c, cv::CC_STAT_LEFT), stats.at<int>(c, cv::CC_STAT_TOP),

@@ -48,6 +48,12 @@ struct DetectorParams {
   // Specular handles (thesis 5.2.5): holes in the door plane's image.
   bool detect_specular = true;
   int hole_min_pixels = 12;
+  /// The pixels without returns are opened with a square this many pixels on a side before they
+  /// are cut into regions (no_returns.h): a brushed-metal leaf drops 5–15% of its pixels at random,
+  /// and in 8-connected regions that speckle joins a chrome handle's hole to its neighbours (dev2's
+  /// `gen_0300220`: a chrome knob on a brushed door answered Type 0 in every view). A hole is
+  /// thicker than 3 px; speckle is not. 0 or 1: off.
+  int speckle_open_px = 0;
   double hole_min_extent_m = 0.02;
   double hole_max_extent_m = 0.45;
   double hole_ring_plane_fraction = 0.5;  ///< of the pixels around the hole that must be door plane

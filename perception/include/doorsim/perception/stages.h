@@ -89,9 +89,20 @@ struct HoleCluster {
   Eigen::Vector3d extent_m = Eigen::Vector3d::Zero();
   int plane_index = 0;
 };
+/// The view's pixels without returns (`mask`, CV_8UC1, 255 = none), opened with a
+/// speckle_open_px square when that is more than 1, and its 8-connected regions (`labels`
+/// CV_32S, `stats` as cv::connectedComponentsWithStats gives them, `count` including label 0).
+struct NoReturns {
+  cv::Mat mask, labels, stats;
+  int count = 0;
+};
+NoReturns no_returns(const ImageView& view, const DetectorParams& params);
+
 /// `plane_labels` (CV_8UC1, i + 1 = a pixel of planes[i], 0 = none) is produced on the way.
+/// `regions`: the view's no_returns when the caller has them (else computed here).
 std::vector<HoleCluster> find_specular_handles(const ImageView& view, const std::vector<DoorPlane>& planes,
-                                               const DetectorParams& params, cv::Mat& plane_labels);
+                                               const DetectorParams& params, cv::Mat& plane_labels,
+                                               const NoReturns* regions = nullptr);
 
 /// Stage 7: which side of the door a candidate is on: the side of the door edge nearest to it.
 /// Door edges come from two sources. First, walking along the plane from the candidate, the first
@@ -157,7 +168,9 @@ CandidateImages candidate_images(const ImageView* view, const CloudB* unorganize
 
 /// The reflective patches of a view (DetectorParams::shadow_fill_width_m): 255 where a pixel
 /// without returns belongs to one; all 0 when the option is off or `plane_labels` is empty.
-cv::Mat reflective_patches(const ImageView& view, const cv::Mat& plane_labels, const DetectorParams& params);
+/// `regions`: the view's no_returns when the caller has them (else computed here).
+cv::Mat reflective_patches(const ImageView& view, const cv::Mat& plane_labels, const DetectorParams& params,
+                           const NoReturns* regions = nullptr);
 
 /// The image geometry of an organized cloud, fitted from its points (u = fx·x/z + cx, v = fy·y/z + cy);
 /// nullopt when the cloud is not organized or too few points fit a pinhole model within 1 px.

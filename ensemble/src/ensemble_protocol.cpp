@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 
 #include "doorsim/core/atomic_write.h"
@@ -47,7 +48,8 @@ std::optional<MemberSpec> member_from_id(const std::string& id) {
 
 EnsembleConfig load_ensemble_config(const fs::path& file) {
   const YamlNode root = YamlNode::load_file(file);
-  root.allow_only({"members", "hidden_layers", "folds", "min_precision", "seed", "size_inputs", "nested_margins", "kind_margins", "repeats", "pca_solver", "note"});
+  root.allow_only({"members", "hidden_layers", "folds", "min_precision", "seed", "size_inputs", "nested_margins", "kind_margins",
+                   "one_handle_margins", "repeats", "pca_solver", "note"});
   EnsembleConfig c;
   const YamlNode members = root["members"];
   if (!members.is_sequence() || members.size() == 0) members.fail("expected a list of member ids like T1-HOG-75-SVM-RBF");
@@ -67,6 +69,7 @@ EnsembleConfig load_ensemble_config(const fs::path& file) {
   c.seed = static_cast<std::uint64_t>(root.number_or("seed", 1, 0, 9e15));
   c.size_inputs = root.boolean_or("size_inputs", c.size_inputs);
   c.nested_margins = root.boolean_or("nested_margins", c.nested_margins);
+  c.one_handle_margins = root.boolean_or("one_handle_margins", c.one_handle_margins);
   c.kind_margins = *kind_margins_from_string(root.choice_or("kind_margins", to_string(c.kind_margins), {"none", "separate", "shared", "stricter", "significant"}));
   c.repeats = root.integer_or("repeats", c.repeats, 1, 10);
   c.pca_solver = *pca_solver_from_string(root.choice_or("pca_solver", to_string(c.pca_solver), {"exact", "leading"}));
@@ -87,6 +90,7 @@ std::string ensemble_config_yaml(const EnsembleConfig& config) {
   y << YAML::Key << "seed" << YAML::Value << config.seed;
   if (config.size_inputs) y << YAML::Key << "size_inputs" << YAML::Value << true;
   if (config.nested_margins) y << YAML::Key << "nested_margins" << YAML::Value << true;
+  if (config.one_handle_margins) y << YAML::Key << "one_handle_margins" << YAML::Value << true;
   if (config.kind_margins != KindMargins::kNone) y << YAML::Key << "kind_margins" << YAML::Value << to_string(config.kind_margins);
   if (config.repeats > 1) y << YAML::Key << "repeats" << YAML::Value << config.repeats;
   if (config.pca_solver == PcaSolver::kLeading) y << YAML::Key << "pca_solver" << YAML::Value << to_string(config.pca_solver);
@@ -102,6 +106,11 @@ DatasetSplits load_splits(const fs::path& dataset, const HandleVeto& veto) {
     set.types = li.types;
     set.groups = li.groups;
     set.off_grasp = li.off_grasp;
+    if (li.doors.size() == li.files.size() && li.geometry.size() == li.files.size()) {
+      set.doors = li.doors;
+      for (const CandidateGeometry& g : li.geometry)
+        set.edge_m.push_back(std::isfinite(g.edge_distance_m) ? g.edge_distance_m : std::numeric_limits<double>::infinity());
+    }
     if (veto && li.geometry.size() == li.files.size()) {
       set.vetoed.resize(li.files.size());
       for (std::size_t i = 0; i < li.files.size(); ++i)
@@ -126,7 +135,7 @@ DatasetSplits load_splits(const fs::path& dataset, const HandleVeto& veto) {
 }
 
 EnsembleEvaluation evaluate_ensemble(const StackedEnsemble& ensemble, const cv::Mat& test_scores, const LabelledSet& test,
-                                     const std::string& name) {
+                                     const std::string& name, bool one_handle) {
   EnsembleEvaluation ev;
   ev.members = ensemble.members().specs();
   for (std::size_t m = 0; m < ev.members.size(); ++m) {
@@ -136,11 +145,14 @@ EnsembleEvaluation evaluate_ensemble(const StackedEnsemble& ensemble, const cv::
     ev.member_metrics.push_back(compute_metrics(c));
   }
   const std::vector<Decision> d = ensemble.classify_scores(test_scores, test.sizes);
+  // The operating point is the pipeline's: the margins, then the geometry check where known (and
+  // with one_handle, the door check on the test split's own answers).
+  const std::vector<std::array<bool, 3>> vetoed =
+      one_handle ? with_one_handle_vetoes(ensemble.outputs(test_scores, test.sizes), test) : test.vetoed;
   std::vector<int> argmax, operating;
   for (std::size_t i = 0; i < d.size(); ++i) {
     argmax.push_back(d[i].type);
-    // The operating point is the pipeline's: the margins, then the geometry check where known.
-    const bool accepted = d[i].accepted && (test.vetoed.empty() || !test.vetoed[i][d[i].type]);
+    const bool accepted = d[i].accepted && (vetoed.empty() || !vetoed[i][d[i].type]);
     operating.push_back(accepted ? d[i].type : 0);
     if (!accepted) ev.rejected[test.types[i]]++;
     if (d[i].accepted && !accepted) ev.geometry_vetoes++;
@@ -180,7 +192,9 @@ EnsembleEvaluation evaluate_ensemble(const StackedEnsemble& ensemble, const cv::
   }
   md << fmt::format("Safety operating point (margins chosen on the ensemble-training split for precision ≥ {:.3f}{}):\n\n",
                     ensemble.min_precision(),
-                    test.vetoed.empty() ? "" : ", with the handle-geometry check on the candidates' extents, as `run` and `detect` apply it");
+                    vetoed.empty()  ? ""
+                    : one_handle    ? ", with the handle-geometry check on the candidates' extents and one handle per door, as `run` applies them"
+                                    : ", with the handle-geometry check on the candidates' extents, as `run` and `detect` apply it");
   md << "| type | margin | precision | recall | recall at argmax | unsure (by true type 0/1/2) |\n|---|---|---|---|---|---|\n";
   for (int t = 1; t < 3; ++t) {
     md << fmt::format("| Type {} | {:.3f} | {:.4f} | {:.3f} | {:.3f} | |\n", t, ensemble.margins()[t],
@@ -193,8 +207,9 @@ EnsembleEvaluation evaluate_ensemble(const StackedEnsemble& ensemble, const cv::
                       "reflective hole {:.3f}; Type 2 solid {:.3f}, reflective hole {:.3f}.\n",
                       to_string(ensemble.kind_rule()), k[0][1], k[1][1], k[0][2], k[1][2]);
   }
-  md << fmt::format("\n\"Unsure\" answers on the test split: {} Type 0, {} Type 1, {} Type 2 images ({} of them by the geometry check).\n",
-                    ev.rejected[0], ev.rejected[1], ev.rejected[2], ev.geometry_vetoes);
+  md << fmt::format("\n\"Unsure\" answers on the test split: {} Type 0, {} Type 1, {} Type 2 images ({} of them by {}).\n",
+                    ev.rejected[0], ev.rejected[1], ev.rejected[2], ev.geometry_vetoes,
+                    one_handle ? "the geometry check or one handle per door" : "the geometry check");
   md << fmt::format("\nOff-grasp candidates (on a handle, grasp point more than 5 cm from the handle's: Type 0, the false "
                     "positives they would be in a run): {} test images; at the operating point {} answered Type 1, {} Type 2.\n",
                     ev.off_grasp, ev.off_grasp_accepted[1], ev.off_grasp_accepted[2]);
@@ -233,7 +248,8 @@ std::string margin_basis_markdown(const StackedEnsemble& ensemble, const Stacked
     for (int i = 0; i < basis.out_of_fold.rows; ++i) {
       float m = 0;
       if (argmax_type(basis.out_of_fold.ptr<float>(i), &m) != t) continue;
-      if (!stack.vetoed.empty() && stack.vetoed[static_cast<std::size_t>(i)][t]) continue;
+      const auto& vetoed = basis.vetoed.empty() ? stack.vetoed : basis.vetoed;
+      if (!vetoed.empty() && vetoed[static_cast<std::size_t>(i)][t]) continue;
       answers.push_back({m, i});
     }
     std::sort(answers.begin(), answers.end(), [](const Answer& a, const Answer& b) {
@@ -289,13 +305,14 @@ StackedEnsemble build_ensemble(const DatasetSplits& splits, const EnsembleConfig
   o.seed = config.seed;
   o.size_inputs = config.size_inputs;
   o.nested_margins = config.nested_margins;
+  o.one_handle_margins = config.one_handle_margins;
   o.kind_margins = config.kind_margins;
   o.repeats = config.repeats;
   StackedEnsemble::MarginBasis basis;
   StackedEnsemble e = StackedEnsemble::assemble(std::move(bank), splits.stack, stack_scores, o, splits.manifest_hash, &basis);
   if (evaluation) {
     *evaluation = evaluate_ensemble(e, e.members().scores(splits.test.images), splits.test,
-                                    fmt::format("ANN-{}", config.hidden_layers));
+                                    fmt::format("ANN-{}", config.hidden_layers), config.one_handle_margins);
     evaluation->markdown += margin_basis_markdown(e, basis, splits.stack, splits.stack_files);
   }
   return e;

@@ -262,7 +262,8 @@ StackedEnsemble StackedEnsemble::assemble(MemberBank members, const LabelledSet&
   }
   oof /= static_cast<double>(options.repeats);  // exact for one repetition
   const std::vector<int>& fold = first_fold;
-  e.margins_ = choose_reject_margins(oof, stack.types, options.min_precision, stack.vetoed, stack.groups);
+  const std::vector<std::array<bool, 3>> vetoed = options.one_handle_margins ? with_one_handle_vetoes(oof, stack) : stack.vetoed;
+  e.margins_ = choose_reject_margins(oof, stack.types, options.min_precision, vetoed, stack.groups);
   e.kind_margins_ = {e.margins_, e.margins_};
   e.kind_rule_ = options.kind_margins;
   if (options.kind_margins != KindMargins::kNone) {
@@ -270,10 +271,10 @@ StackedEnsemble StackedEnsemble::assemble(MemberBank members, const LabelledSet&
       throw std::invalid_argument("kind_margins: the ensemble-training split has no candidate kinds (a manifest without extents?)");
     }
     e.kind_margins_ = choose_kind_margins(oof, stack.types, kinds_of(stack.sizes), options.min_precision, options.kind_margins,
-                                          stack.vetoed, stack.groups);
+                                          vetoed, stack.groups);
     for (int t = 0; t < 3; ++t) e.margins_[t] = std::max(e.kind_margins_[0][t], e.kind_margins_[1][t]);
   }
-  if (basis) basis->out_of_fold = oof, basis->folds = fold;
+  if (basis) basis->out_of_fold = oof, basis->folds = fold, basis->vetoed = vetoed;
   return e;
 }
 

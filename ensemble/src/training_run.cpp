@@ -188,14 +188,15 @@ LabelledImages read_split(const fs::path& dataset, const std::string& split) {
   if (header.size() < 6 || header[3] != "scene" || header[5] != "variant") {
     throw InputError(manifest.string(), "header", line, "no scene and variant columns: the folds cannot keep scene variants whole");
   }
-  int off_grasp_column = -1, edge_column = -1, opening_column = -1, top_column = -1;
+  int off_grasp_column = -1, edge_column = -1, opening_column = -1, top_column = -1, plane_column = -1;
   for (std::size_t i = 0; i < header.size(); ++i) {
     if (header[i] == "off_grasp") off_grasp_column = static_cast<int>(i);
     if (header[i] == "edge_distance_m") edge_column = static_cast<int>(i);
     if (header[i] == "beyond_opening_m") opening_column = static_cast<int>(i);
     if (header[i] == "top_width_m") top_column = static_cast<int>(i);
+    if (header[i] == "plane") plane_column = static_cast<int>(i);
   }
-  std::map<std::string, int> group_ids;
+  std::map<std::string, int> group_ids, door_ids;
   LabelledImages out;
   int row = 1;
   while (std::getline(in, line)) {
@@ -214,6 +215,15 @@ LabelledImages read_split(const fs::path& dataset, const std::string& split) {
     if (id->second == static_cast<int>(out.group_names.size())) out.group_names.push_back(group);
     out.groups.push_back(id->second);
     out.off_grasp.push_back(off_grasp_column >= 0 && static_cast<int>(f.size()) > off_grasp_column && f[off_grasp_column] == "1");
+    if (plane_column >= 0) {
+      const std::string plane = static_cast<int>(f.size()) > plane_column ? f[plane_column] : "";
+      if (f.size() < 7 || plane.empty() || plane.find_first_not_of("0123456789") != std::string::npos) {
+        throw InputError(manifest.string(), "row " + std::to_string(row) + ", plane", "'" + plane + "'",
+                         "expected the candidate's door plane index (0, 1, …)");
+      }
+      const auto door = door_ids.emplace(group + "/" + f[6] + "/" + plane, static_cast<int>(door_ids.size())).first;
+      out.doors.push_back(door->second);
+    }
     if (!has_geometry) continue;
     CandidateGeometry g;
     try {

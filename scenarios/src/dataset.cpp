@@ -96,7 +96,7 @@ std::string record_fingerprint(const std::string& file, std::vector<std::string>
 
 const char* kManifestHeader =
     "image,split,label,scene,family,variant,view,candidate,kind,distance_m,lateral_m,yaw_deg,sensor_seed,"
-    "nearest_handle_m,extent_x_m,extent_y_m,extent_z_m,off_grasp,hit,edge_distance_m,beyond_opening_m,top_width_m";
+    "nearest_handle_m,extent_x_m,extent_y_m,extent_z_m,off_grasp,hit,edge_distance_m,beyond_opening_m,top_width_m,plane";
 
 }  // namespace
 
@@ -391,11 +391,12 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
             checked ? fmt::format("{:.4f}", perception::beyond_opening_m(*checked, det.candidates[c].p_BG)) : std::string();
         const Eigen::Vector2d& top = det.candidates[c].top_extent_m;
         const std::string top_width = top.minCoeff() > 0 ? fmt::format("{:.4f}", top.minCoeff()) : std::string();
-        rows << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{},{}\n", rel.string(),
+        rows << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{},{},{}\n", rel.string(),
                             t.split, label, t.scene, t.family, t.variant, view_index, c,
                             perception::to_string(det.candidates[c].kind), d, l, yaw, req.sensor_seed, nearest, e.x(), e.y(),
                             e.z(), off_grasp ? 1 : 0, match.candidates[c].hit,
-                            std::isfinite(edge_m) ? fmt::format("{:.4f}", edge_m) : std::string(), beyond, top_width);
+                            std::isfinite(edge_m) ? fmt::format("{:.4f}", edge_m) : std::string(), beyond, top_width,
+                            det.candidates[c].plane_index);
       }
       // The view's record, written last: its presence means the view is complete.
       write_text_atomically(view_record(out, view_index), rows.str());

@@ -86,6 +86,42 @@ TEST(RejectOption, TheMarginSitsHalfwayBetweenTheLastAnswerKeptAndTheFirstExclud
   EXPECT_TRUE(std::isinf(choose_reject_margins(outputs, wrong_first, 0.995)[1]));
 }
 
+// A towel bar answered Type 2 with the highest margin, on a door whose knob (nearer the edge) is
+// answered Type 1: `run` turns the bar "unsure" (one handle per door), so with one_handle_margins
+// it neither needs nor constrains the Type 2 margin. A competitor another check vetoes, a Type 0
+// answer and an answer alone on its door claim nothing; a tie goes to the larger margin.
+TEST(RejectOption, AnAnswerANearerHandleTakesTheDoorFromDoesNotSetTheMargin) {
+  const float rows[][3] = {
+      {-1.0f, 0.5f, -1.0f},  // 0: door 0, 7 cm from the edge, Type 1 (the knob)
+      {-1.0f, -1.0f, 1.5f},  // 1: door 0, 28 cm, Type 2 margin 2.5, wrong (the towel bar)
+      {-1.0f, -1.0f, 1.4f},  // 2: door 1 alone, Type 2 margin 2.4, right
+      {-1.0f, -1.0f, 0.0f},  // 3: door 2, 5 cm, Type 2, vetoed by the geometry check
+      {-1.0f, -1.0f, 1.0f},  // 4: door 2, 20 cm, Type 2 margin 2.0, right
+      {1.0f, -1.0f, -1.0f},  // 5: door 3, 1 cm, Type 0
+      {-1.0f, 0.9f, -1.0f},  // 6: door 3, 30 cm, Type 1 margin 1.9, right
+      {-1.0f, 0.2f, -1.0f},  // 7: door 4, 10 cm, Type 1 margin 1.2
+      {-1.0f, 0.4f, -1.0f},  // 8: door 4, 10 cm, Type 1 margin 1.4: the tie's winner
+  };
+  const cv::Mat outputs(9, 3, CV_32F, const_cast<float*>(&rows[0][0]));
+  LabelledSet set;
+  set.types = {1, 0, 2, 0, 2, 0, 1, 1, 1};
+  set.vetoed.assign(9, {false, false, false});
+  set.vetoed[3][2] = true;
+  const auto before = choose_reject_margins(outputs, set.types, 0.995, set.vetoed);
+  EXPECT_GT(before[2], 2.5f);  // nothing above the bar: no Type 2 is accepted
+  // Without the doors recorded (an older manifest), nothing changes.
+  EXPECT_EQ(with_one_handle_vetoes(outputs, set), set.vetoed);
+  set.doors = {0, 0, 1, 2, 2, 3, 3, 4, 4};
+  set.edge_m = {0.07, 0.28, 0.30, 0.05, 0.20, 0.01, 0.30, 0.10, 0.10};
+  const auto vetoed = with_one_handle_vetoes(outputs, set);
+  const std::vector<bool> expected = {false, true, false, true, false, false, false, true, false};
+  for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(vetoed[i][2] && vetoed[i][1], expected[i] && i != 3) << i;
+  EXPECT_TRUE(vetoed[3][2]);   // still vetoed, as before
+  EXPECT_FALSE(vetoed[3][1]);  // … and only for its own type
+  const auto after = choose_reject_margins(outputs, set.types, 0.995, vetoed);
+  EXPECT_FLOAT_EQ(after[2], 2.0f);  // every Type 2 answer left is right: the lowest
+}
+
 TEST(RejectOption, OneConfidentErrorDoesNotMakeATypeUnreachable) {
   // 300 right Type 2 answers, margins 1.0 down to 0.4, and one wrong answer above them all. The
   // whole accepted set holds 0.995 (300 / 301 = 0.9967); requiring it of every threshold above,

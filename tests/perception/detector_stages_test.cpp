@@ -4,6 +4,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <random>
 
 #include "doorsim/core/input_error.h"
 #include "doorsim/perception/handle_detector.h"
@@ -293,6 +295,50 @@ TEST(SpecularHandles, AHoleJoinedByAThinLineToTheBorderIsCutFree) {
   line.holes.push_back(s.holes[1]);
   const auto line_cloud = line.cloud();
   EXPECT_TRUE(find_specular_handles(ImageView{&line_cloud, line.k, line.X_BC}, {plane}, p, labels).empty());
+}
+
+// A brushed-metal leaf drops a fifth of its pixels at random (the sensor model's brushed dropout
+// at a slant). In 8-connected regions that speckle joins a chrome knob's 6 cm hole to its
+// neighbours, and clumps of it are holes of their own (dev2's `gen_0300220`: 200 candidates a
+// view). Opened with a 3 px square (speckle_open_px), the speckle goes and the hole is the knob's.
+TEST(NoReturns, ASpeckledLeafKeepsAKnobsHoleTheKnobsSize) {
+  SyntheticScene s;
+  s.holes.push_back({{-1, 0.20, 0.97}, {2, 0.26, 1.03}});  // the knob, 6 cm
+  auto cloud = s.cloud();
+  std::mt19937 rng(7);
+  std::bernoulli_distribution speckle(0.2);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (auto& pt : cloud.points) {
+    if (speckle(rng)) pt.x = pt.y = pt.z = nan;
+  }
+  DetectorParams p;
+  const DoorPlane plane = door_plane_of(s, cloud, p);
+  const ImageView view{&cloud, s.k, s.X_BC};
+  DetectorParams opened = p;
+  opened.speckle_open_px = 3;
+  const NoReturns raw = no_returns(view, p), clean = no_returns(view, opened);
+  EXPECT_GT(raw.count, 1000);
+  EXPECT_LT(clean.count, 10);
+  // Every pixel of the knob's hole is still without returns.
+  const auto centre = view.pixel_of(Eigen::Vector3d(1.0, 0.23, 1.0));
+  ASSERT_TRUE(centre);
+  const cv::Rect knob(static_cast<int>(centre->x()) - 8, static_cast<int>(centre->y()) - 8, 17, 17);
+  EXPECT_EQ(cv::countNonZero(clean.mask(knob)), knob.area());
+  cv::Mat labels;
+  const auto holes = find_specular_handles(view, {plane}, opened, labels);
+  ASSERT_EQ(holes.size(), 1u);
+  EXPECT_NEAR(holes[0].extent_m.x(), 0.06, 0.01);
+  EXPECT_NEAR(holes[0].extent_m.y(), 0.06, 0.01);
+  EXPECT_NEAR(holes[0].p_BG_centroid.y(), 0.23 * 0.94, 0.01);
+  // Without the opening, clumps of speckle are holes of their own (31 here), and the knob's takes
+  // in the speckle around it.
+  const auto raw_holes = find_specular_handles(view, {plane}, p, labels);
+  EXPECT_GT(raw_holes.size(), 10u);
+  double knob_raw = 0;
+  for (const HoleCluster& h : raw_holes) {
+    if ((h.p_BG_centroid - holes[0].p_BG_centroid).norm() < 0.02) knob_raw = h.extent_m.maxCoeff();
+  }
+  EXPECT_GT(knob_raw, holes[0].extent_m.maxCoeff() + 0.005);
 }
 
 // A chrome push plate beside a lever drops out as a wide region without returns on the door. It

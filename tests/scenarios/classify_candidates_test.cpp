@@ -362,6 +362,29 @@ TEST(HandleGeometryVeto, TheThumbturnCheckOnARecordedTopWidth) {
   std::filesystem::remove_all(dir);
 }
 
+// Since session 22 the manifest records each candidate's door plane (`plane`): read_split gives
+// each image the door it competes for in its view (scene, variant, view and plane), and
+// load_splits its edge distance (none: infinitely far), for one_handle_margins.
+TEST(HandleGeometryVeto, TheDoorEachCandidateCompetesFor) {
+  const auto dir = std::filesystem::temp_directory_path() / "doorsim_manifest_plane";
+  std::filesystem::create_directories(dir);
+  const std::string header = kManifestHeaderToOpening + ",top_width_m,plane\n";
+  std::ofstream(dir / "manifest.csv")
+      << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400,0.0450,0\n"
+      << "b.png,val,type0,s,f,0,0,1,solid,1.0,0,0,1,0.40,0.4000,0.0550,0.0460,0,towel_bar,0.2800,-0.0400,0.0300,0\n"
+      << "c.png,val,type0,s,f,0,0,2,solid,1.0,0,0,1,0.40,0.4000,0.0550,0.0460,0,towel_bar,,-0.0400,0.0300,1\n"
+      << "d.png,val,type1,s,f,0,1,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400,0.0450,0\n";
+  const ensemble::LabelledImages val = ensemble::read_split(dir, "val");
+  ASSERT_EQ(val.doors.size(), 4u);
+  EXPECT_EQ(val.doors[0], val.doors[1]);  // one view, one plane
+  EXPECT_NE(val.doors[1], val.doors[2]);  // another plane
+  EXPECT_NE(val.doors[0], val.doors[3]);  // another view
+  std::ofstream(dir / "manifest.csv")
+      << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400,0.0450,door\n";
+  EXPECT_THROW(ensemble::read_split(dir, "val"), InputError);
+  std::filesystem::remove_all(dir);
+}
+
 // `doorsim classify` with an ensemble that takes the candidates' sizes finds each image's size
 // where doorsim wrote the image: the candidates.json of a detect folder, a dataset's manifest.
 TEST(CandidateSizes, FoundBesideTheImageOrInItsDatasetManifest) {

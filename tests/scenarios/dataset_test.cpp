@@ -60,16 +60,17 @@ TEST(Dataset, LayoutLabelsDeterminismAndResume) {
   std::string line;
   std::getline(manifest, line);
   EXPECT_EQ(line.substr(0, 12), "image,split,");
-  EXPECT_EQ(line.substr(line.rfind(',') + 1), "top_width_m");
+  EXPECT_EQ(line.substr(line.rfind(',') + 1), "plane");
   int rows = 0, handles = 0;
   while (std::getline(manifest, line)) {
     ++rows;
     std::vector<std::string> cell;
     std::stringstream ss(line);
     for (std::string x; std::getline(ss, x, ',');) cell.push_back(x);
-    if (!line.empty() && line.back() == ',') cell.emplace_back();  // an empty last cell: no top width (a hole, or not measured)
-    ASSERT_EQ(cell.size(), 22u) << line;
+    ASSERT_EQ(cell.size(), 23u) << line;
     EXPECT_EQ(cell[20], "") << line;
+    // The candidate's door plane (what one handle per door groups by): 0, 1 or 2 (max_planes 3).
+    EXPECT_TRUE(cell[22] == "0" || cell[22] == "1" || cell[22] == "2") << line;
     // The door-edge distance: empty (none within side_max_edge_distance_m) or 0 … 0.40 m.
     if (!cell[19].empty()) {
       EXPECT_GE(std::stod(cell[19]), 0.0) << line;
@@ -152,11 +153,10 @@ generated:
       std::vector<std::string> cell;
       std::stringstream ss(line);
       for (std::string x; std::getline(ss, x, ',');) cell.push_back(x);
-      if (!line.empty() && line.back() == ',') cell.emplace_back();  // an empty last cell: no top width (a hole, or not measured)
       // Aimed from the map: a row of a door's scene records how far it lies beyond the map's
       // opening, and no handle lies beyond the check's tolerance.
-      EXPECT_EQ(cell.size(), 22u) << line;
-      if (cell.size() == 22u && cell[2] != "type0") {
+      EXPECT_EQ(cell.size(), 23u) << line;
+      if (cell.size() == 23u && cell[2] != "type0") {
         EXPECT_FALSE(cell[20].empty()) << line;
         if (!cell[20].empty()) EXPECT_LT(std::stod(cell[20]), perception::DetectorParams{}.door_opening_tolerance_m) << line;
       }

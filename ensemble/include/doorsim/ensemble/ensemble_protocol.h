@@ -35,6 +35,7 @@ struct EnsembleConfig {
   std::uint64_t seed = 1;
   bool size_inputs = false;  ///< the stacking MLPs also take the candidates' sizes (size_inputs_row)
   bool nested_margins = false;  ///< StackedEnsemble::Options::nested_margins
+  bool one_handle_margins = false;  ///< StackedEnsemble::Options::one_handle_margins (and the test split's operating point)
   KindMargins kind_margins = KindMargins::kNone;  ///< `kind_margins: none | separate | shared`
   int repeats = 1;              ///< StackedEnsemble::Options::repeats (1–10)
   /// `pca_solver: leading` (default `exact`): the members' PCAs by subspace iteration
@@ -73,8 +74,9 @@ struct EnsembleEvaluation {
   int off_grasp_accepted[3] = {};       ///< of them, answered Type t at the operating point (1, 2: false positives)
   std::string markdown;
 };
+/// `one_handle`: the operating point also applies one handle per door (with_one_handle_vetoes).
 EnsembleEvaluation evaluate_ensemble(const StackedEnsemble& ensemble, const cv::Mat& test_scores,
-                                     const LabelledSet& test, const std::string& name);
+                                     const LabelledSet& test, const std::string& name, bool one_handle = false);
 
 /// Markdown: per handle type, what held its margin where it is — the `shown` highest-margin wrong
 /// answers on the ensemble-training split's out-of-fold outputs (not vetoed), with the number of

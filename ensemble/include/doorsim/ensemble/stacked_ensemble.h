@@ -68,7 +68,21 @@ struct LabelledSet {
   std::vector<bool> off_grasp;
   /// N×kSizeInputs CV_32F: each candidate's measured size (size_inputs_row). Empty: not recorded.
   cv::Mat sizes;
+  /// Per image, the door it competes for in its view (a dense id of scene variant, view and door
+  /// plane) and its grasp point's distance to that door's edge (+inf: no edge found): what
+  /// `one_handle_per_door` decides on (with_one_handle_vetoes). Empty: not recorded (manifests
+  /// before session 22 have no plane column).
+  std::vector<int> doors;
+  std::vector<double> edge_m;
 };
+
+/// `set.vetoed` (may be empty) with the run's `one_handle_per_door` check added, on `outputs`
+/// (N×3) as `run` applies it with `one_handle_counts_unsure`: per door, of the Type 1/2 answers
+/// (argmax) that no other check vetoes, the one nearest the door's edge (ties: the larger margin,
+/// then the lower index) claims the door, and every other Type 1/2 answer for it is turned
+/// "unsure". Only the images recorded: a view's candidates left out of the dataset do not compete,
+/// so this vetoes no more than a run would. `set.vetoed` itself when `set.doors` is empty.
+std::vector<std::array<bool, 3>> with_one_handle_vetoes(const cv::Mat& outputs, const LabelledSet& set);
 
 /// The candidate's measured size as extra inputs of the stacking MLP (an ensemble built with
 /// `size_inputs`): its kind (+1 a hole, specular; −1 solid) and its extents along the door plane
@@ -164,6 +178,11 @@ class StackedEnsemble {
     /// wider than an average's, so margins chosen on them ask more of the average than the
     /// precision needs. Costs k(k − 1) more MLP fits.
     bool nested_margins = false;
+    /// Margins chosen on what `run` accepts: an answer another answer nearer its door's edge
+    /// takes the door from (`one_handle_per_door`, with_one_handle_vetoes on the out-of-fold
+    /// outputs) neither needs nor constrains a margin, as a geometry veto does not. Needs
+    /// LabelledSet::doors (else ignored).
+    bool one_handle_margins = false;
     /// The cross-fitting repeated on `repeats` partitions of `stack` into folds (each by scene
     /// variant, from its own seed; the first is the one a single cross-fitting uses): the file
     /// ships repeats × k MLPs, their outputs averaged, and the margins are chosen on each image's
@@ -180,6 +199,7 @@ class StackedEnsemble {
   struct MarginBasis {
     cv::Mat out_of_fold;     ///< N×3 (nested_margins: the average of the k − 1 inner MLPs)
     std::vector<int> folds;  ///< per image, 0 … k−1: mlps()[folds[i]] scored it (the first partition's)
+    std::vector<std::array<bool, 3>> vetoed;  ///< the vetoes the margins left out (one_handle_margins: with the door check's)
   };
   /// Cross-fits the stacking MLP on the members' scores of `stack` (images the members never
   /// saw): k folds by scene variant (grouped_stratified_folds on stack.groups), one MLP per fold

@@ -58,6 +58,9 @@ struct LabelledImages {
   /// Per image: a candidate on a handle but more than 5 cm from its grasp point (labelled Type 0;
   /// only the test split has them). All false for a manifest without the column.
   std::vector<bool> off_grasp;
+  /// Per image, the door it competes for in its view: a dense id of scene, variant, view and the
+  /// manifest's door plane (`plane`, recorded since session 22). Empty for a manifest without it.
+  std::vector<int> doors;
 };
 
 /// Images of one split from DIR/manifest.csv; a missing or malformed manifest is an InputError.

@@ -18,4 +18,5 @@ geometry_gate: true
 image_size_px: 150
 side_hough_threshold: 30
 shadow_fill_width_m: 0.1
+speckle_open_px: 3
 one_handle_counts_unsure: true

@@ -22,6 +22,11 @@
 # precise than asked gets its own, higher margin (Type 1's reflective holes: card readers and
 # deadbolts). Chosen on dev and dev2 over seeds 2014 and 2015: 22 false-positive views of 10,400
 # against 35, 3,488 handles against 3,598 (docs/ENSEMBLE.md, "Session 20").
+#
+# Since session 22 the margins leave out what one handle per door vetoes in a run
+# (`one_handle_margins`): a Type 1/2 answer on a door where another, nearer its edge, claims the
+# door. On the default dataset the margins come out the same with seeds 2014 and 2015 (no such
+# answer set them); the test split's operating point applies the check too.
 note: "HOG-75-SVM-LIN + COV-75-SVM-RBF per type, among the protocol's equivalent configurations (docs/ENSEMBLE.md)"
 members:
   - T0-HOG-75-SVM-LIN
@@ -35,3 +40,4 @@ folds: 10
 min_precision: 0.995
 seed: 2014
 kind_margins: significant
+one_handle_margins: true

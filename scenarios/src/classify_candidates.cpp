@@ -80,7 +80,11 @@ void apply_one_handle_per_door(const perception::Detection& detection, const per
     return std::isfinite(e) ? e : std::numeric_limits<double>::infinity();
   };
   // What competes for a door: its handle answers and, with one_handle_counts_unsure, the Type 1/2
-  // answers only their margin held back (no check vetoed them): a missed handle nearer the edge.
+  // answers only their margin held back: a missed handle nearer the edge. The run's checks are
+  // asked only of answers above the margin, so a fragment of no handle's size claims the door too
+  // (a knob measured 2.5 cm across is still a handle there). Asking the geometry and door-edge
+  // checks of these as well let 2 more false-positive views through over dev, dev2 and dev3 and
+  // two seeds (session 22: 120 of 16,800 against 118, 5,527 handles against 5,526).
   const auto competes = [&](std::size_t i) {
     const ensemble::Decision& d = decisions[i];
     if (d.is_handle()) return true;

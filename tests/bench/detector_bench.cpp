@@ -77,21 +77,37 @@ void BM_DoorPlanes(benchmark::State& state) {
 }
 BENCHMARK(BM_DoorPlanes)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The reflective-patch stage alone (shadow_fill_width_m 0.10): what it adds to a view.
+// The reflective-patch stage alone (shadow_fill_width_m 0.10), given the view's regions without
+// returns as the detector shares them with the specular stage: what it adds to a view.
 void BM_ReflectivePatches(benchmark::State& state) {
   const sim::Frame& f = bench::typical_frame();
   perception::DetectorParams p;
   p.shadow_fill_width_m = 0.10;
   const perception::Detection d = perception::HandleDetector(p).detect(*f.cloud_C, f.X_BC, f.intrinsics);
   const perception::ImageView view{f.cloud_C.get(), f.intrinsics, f.X_BC};
+  const perception::NoReturns regions = perception::no_returns(view, p);
   cv::Mat labels;
-  perception::find_specular_handles(view, d.planes, p, labels);
+  perception::find_specular_handles(view, d.planes, p, labels, &regions);
   for (auto _ : state) {
-    const cv::Mat patches = perception::reflective_patches(view, labels, p);
+    const cv::Mat patches = perception::reflective_patches(view, labels, p, &regions);
     benchmark::DoNotOptimize(patches.data);
   }
 }
 BENCHMARK(BM_ReflectivePatches)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The view's pixels without returns and their labelling, once per view (state.range(0): the
+// speckle opening's square, 0 = off).
+void BM_NoReturns(benchmark::State& state) {
+  const sim::Frame& f = bench::typical_frame();
+  perception::DetectorParams p;
+  p.speckle_open_px = static_cast<int>(state.range(0));
+  const perception::ImageView view{f.cloud_C.get(), f.intrinsics, f.X_BC};
+  for (auto _ : state) {
+    const perception::NoReturns r = perception::no_returns(view, p);
+    benchmark::DoNotOptimize(r.labels.data);
+  }
+}
+BENCHMARK(BM_NoReturns)->Arg(0)->Arg(3)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The typical frame as a recording would hold it: a 640×480 16-bit depth PNG in millimetres.
 const std::filesystem::path& typical_depth_png() {

@@ -7,6 +7,7 @@
 #include "doorsim/ensemble/training_run.h"
 
 #include "doorsim/scenarios/candidate_sizes.h"
+#include "doorsim/perception/handle_geometry.h"
 #include "doorsim/scenarios/classify_candidates.h"
 #include "doorsim/scenarios/miss_cause.h"
 #include "hand_made_decision.h"
@@ -203,6 +204,18 @@ TEST(OneHandlePerDoor, AnUnsureAnswerNearerTheEdgeStillClaimsTheDoor) {
   vetoed[1].veto = "knob: 1.8 cm across < 3.0 cm";
   scenarios::apply_one_handle_per_door(det, perception::DetectorParams{}, vetoed);
   EXPECT_TRUE(vetoed[0].is_handle());
+  // The run's checks are asked only of answers above the margin: an unsure Type 1 or 2 answer on
+  // a fragment 1.8 cm across, of no handle's size for either type, still claims the door (session
+  // 22: asking the geometry check of it too let two more towel bars through).
+  perception::Detection fragment = det;
+  fragment.candidates[1] = candidate(0.018, 0.06, 0.07);
+  fragment.candidates[1].edge_distance_m = 0.07;
+  ASSERT_FALSE(perception::implausible_handle_geometry(fragment.candidates[1], 1, perception::DetectorParams{}).empty());
+  for (int type : {1, 2}) {
+    std::vector<ensemble::Decision> small = {decision(2, true), decision(type, false)};
+    scenarios::apply_one_handle_per_door(fragment, perception::DetectorParams{}, small);
+    EXPECT_FALSE(small[0].is_handle()) << type;
+  }
 
   perception::DetectorParams off;
   off.one_handle_counts_unsure = false;

@@ -100,7 +100,8 @@ struct DetectorParams {
   /// length, a knob's or lever's grasp point at most about 20 cm). Turn off for double doors,
   /// whose two handles can share a plane.
   bool one_handle_per_door = true;
-  /// … and a Type 1/2 answer that only its margin held back ("unsure", no check vetoed it)
+  /// … and a Type 1/2 answer that only its margin held back ("unsure"; the run's checks are
+  /// asked only of answers above the margin, so a fragment of no handle's size competes as well)
   /// competes too: a handle answer farther from the edge than it is turned "unsure" (miss cause
   /// "door context"). Towel bars are taken where the door's own handle, nearer the edge, was missed
   /// (session 21: 52 of dev3's 60 towel-bar views, seed 2014). Since session 21: over dev, dev2 and

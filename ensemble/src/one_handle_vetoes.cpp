@@ -12,13 +12,14 @@ std::vector<std::array<bool, 3>> with_one_handle_vetoes(const cv::Mat& outputs, 
   const std::size_t n = static_cast<std::size_t>(outputs.rows);
   if (set.doors.size() != n || set.edge_m.size() != n) return vetoed;
   if (vetoed.empty()) vetoed.assign(n, {false, false, false});
-  std::vector<int> type(n, 0);
+  // The competitors: Type 1/2 answers no other check vetoes. Per door, the one nearest its edge.
+  std::vector<char> competes(n, 0);
   std::vector<float> margin(n, 0.0f);
-  // Per door, the competitor nearest its edge: a Type 1/2 answer no other check vetoes.
   std::map<int, std::size_t> kept;
   for (std::size_t i = 0; i < n; ++i) {
-    type[i] = argmax_type(outputs.ptr<float>(static_cast<int>(i)), &margin[i]);
-    if (type[i] == 0 || set.doors[i] < 0 || vetoed[i][type[i]]) continue;
+    const int type = argmax_type(outputs.ptr<float>(static_cast<int>(i)), &margin[i]);
+    competes[i] = type != 0 && set.doors[i] >= 0 && !vetoed[i][type];
+    if (!competes[i]) continue;
     const auto it = kept.find(set.doors[i]);
     if (it == kept.end()) {
       kept.emplace(set.doors[i], i);
@@ -28,10 +29,7 @@ std::vector<std::array<bool, 3>> with_one_handle_vetoes(const cv::Mat& outputs, 
     if (set.edge_m[i] < set.edge_m[j] || (set.edge_m[i] == set.edge_m[j] && margin[i] > margin[j])) it->second = i;
   }
   for (std::size_t i = 0; i < n; ++i) {
-    if (type[i] == 0 || set.doors[i] < 0 || vetoed[i][type[i]]) continue;  // not a handle answer anyway
-    const auto it = kept.find(set.doors[i]);
-    if (it == kept.end() || it->second == i) continue;
-    vetoed[i][1] = vetoed[i][2] = true;
+    if (competes[i] && kept.at(set.doors[i]) != i) vetoed[i][1] = vetoed[i][2] = true;
   }
   return vetoed;
 }

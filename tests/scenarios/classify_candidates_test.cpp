@@ -23,6 +23,16 @@ perception::Candidate candidate(double width_m, double height_m, double depth_m)
   return c;
 }
 
+// A dataset folder for a manifest written by hand, removed when the test ends (also on a failed
+// ASSERT).
+struct ManifestFolder {
+  explicit ManifestFolder(const std::string& name) : dir(std::filesystem::temp_directory_path() / name) {
+    std::filesystem::create_directories(dir);
+  }
+  ~ManifestFolder() { std::filesystem::remove_all(dir); }
+  std::filesystem::path dir;
+};
+
 // A manifest's header up to beyond_opening_m (session 17); the top-width test appends its column.
 const std::string kManifestHeaderToOpening =
     "image,split,label,scene,family,variant,view,candidate,kind,distance_m,lateral_m,yaw_deg,sensor_seed,"
@@ -248,8 +258,8 @@ TEST(MissCause, TheCauseNearestToAFindWins) {
 TEST(HandleGeometryVeto, TheSameCheckOnADatasetsRecordedGeometry) {
   // A dataset manifest with extents, as `doorsim dataset` writes it: a solid knob, a small
   // reflective blob, a chrome knob's tall hole.
-  const auto dir = std::filesystem::temp_directory_path() / "doorsim_manifest_geometry";
-  std::filesystem::create_directories(dir);
+  const ManifestFolder folder("doorsim_manifest_geometry");
+  const std::filesystem::path& dir = folder.dir;
   const std::string header =
       "image,split,label,scene,family,variant,view,candidate,kind,distance_m,lateral_m,yaw_deg,sensor_seed,"
       "nearest_handle_m,extent_x_m,extent_y_m,extent_z_m\n";
@@ -278,7 +288,6 @@ TEST(HandleGeometryVeto, TheSameCheckOnADatasetsRecordedGeometry) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("row 2"), std::string::npos) << e.what();
   }
-  std::filesystem::remove_all(dir);
 }
 
 // Since session 10 the manifest records each candidate's door-edge distance: the margins are
@@ -286,8 +295,8 @@ TEST(HandleGeometryVeto, TheSameCheckOnADatasetsRecordedGeometry) {
 // reach, or one 55 cm away, is vetoed; 6 cm away it is not; a manifest without the column (or
 // with the check off) vetoes by size alone.
 TEST(HandleGeometryVeto, TheDoorContextCheckOnARecordedEdgeDistance) {
-  const auto dir = std::filesystem::temp_directory_path() / "doorsim_manifest_edge";
-  std::filesystem::create_directories(dir);
+  const ManifestFolder folder("doorsim_manifest_edge");
+  const std::filesystem::path& dir = folder.dir;
   const std::string header =
       "image,split,label,scene,family,variant,view,candidate,kind,distance_m,lateral_m,yaw_deg,sensor_seed,"
       "nearest_handle_m,extent_x_m,extent_y_m,extent_z_m,off_grasp,hit,edge_distance_m\n";
@@ -312,14 +321,13 @@ TEST(HandleGeometryVeto, TheDoorContextCheckOnARecordedEdgeDistance) {
   // A bad edge distance names the row.
   std::ofstream(dir / "manifest.csv") << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,near\n";
   EXPECT_THROW(ensemble::read_split(dir, "val"), InputError);
-  std::filesystem::remove_all(dir);
 }
 
 // Since session 17 the manifest records how far each candidate lies beyond the map's door opening:
 // a knob's size 14 cm beyond it is vetoed, 4 cm inside or with no door known (empty) it is not.
 TEST(HandleGeometryVeto, TheDoorOpeningCheckOnARecordedDistance) {
-  const auto dir = std::filesystem::temp_directory_path() / "doorsim_manifest_opening";
-  std::filesystem::create_directories(dir);
+  const ManifestFolder folder("doorsim_manifest_opening");
+  const std::filesystem::path& dir = folder.dir;
   const std::string header = kManifestHeaderToOpening + "\n";
   std::ofstream(dir / "manifest.csv")
       << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400\n"
@@ -342,15 +350,14 @@ TEST(HandleGeometryVeto, TheDoorOpeningCheckOnARecordedDistance) {
   std::ofstream(dir / "manifest.csv") << header
                                       << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,far\n";
   EXPECT_THROW(ensemble::read_split(dir, "val"), InputError);
-  std::filesystem::remove_all(dir);
 }
 
 // Since session 19 the manifest records a solid candidate's outermost layer (top_width_m): with
 // the thumbturn check on, a knob's size whose top is 1.8 cm across is vetoed as Type 1 (not as
 // Type 2), a 4.5 cm one is not, and an empty cell (a hole, or not measured) is never.
 TEST(HandleGeometryVeto, TheThumbturnCheckOnARecordedTopWidth) {
-  const auto dir = std::filesystem::temp_directory_path() / "doorsim_manifest_top_width";
-  std::filesystem::create_directories(dir);
+  const ManifestFolder folder("doorsim_manifest_top_width");
+  const std::filesystem::path& dir = folder.dir;
   const std::string header = kManifestHeaderToOpening + ",top_width_m\n";
   std::ofstream(dir / "manifest.csv")
       << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400,0.0450\n"
@@ -372,15 +379,14 @@ TEST(HandleGeometryVeto, TheThumbturnCheckOnARecordedTopWidth) {
   std::ofstream(dir / "manifest.csv")
       << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400,wide\n";
   EXPECT_THROW(ensemble::read_split(dir, "val"), InputError);
-  std::filesystem::remove_all(dir);
 }
 
 // Since session 22 the manifest records each candidate's door plane (`plane`): read_split gives
-// each image the door it competes for in its view (scene, variant, view and plane), and
-// load_splits its edge distance (none: infinitely far), for one_handle_margins.
+// each image the door it competes for in its view (scene, variant, view and plane), for
+// one_handle_margins; a plane that is no index is an input error.
 TEST(HandleGeometryVeto, TheDoorEachCandidateCompetesFor) {
-  const auto dir = std::filesystem::temp_directory_path() / "doorsim_manifest_plane";
-  std::filesystem::create_directories(dir);
+  const ManifestFolder folder("doorsim_manifest_plane");
+  const std::filesystem::path& dir = folder.dir;
   const std::string header = kManifestHeaderToOpening + ",top_width_m,plane\n";
   std::ofstream(dir / "manifest.csv")
       << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400,0.0450,0\n"
@@ -395,7 +401,6 @@ TEST(HandleGeometryVeto, TheDoorEachCandidateCompetesFor) {
   std::ofstream(dir / "manifest.csv")
       << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400,0.0450,door\n";
   EXPECT_THROW(ensemble::read_split(dir, "val"), InputError);
-  std::filesystem::remove_all(dir);
 }
 
 // `doorsim classify` with an ensemble that takes the candidates' sizes finds each image's size

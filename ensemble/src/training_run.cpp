@@ -188,13 +188,14 @@ LabelledImages read_split(const fs::path& dataset, const std::string& split) {
   if (header.size() < 6 || header[3] != "scene" || header[5] != "variant") {
     throw InputError(manifest.string(), "header", line, "no scene and variant columns: the folds cannot keep scene variants whole");
   }
-  int off_grasp_column = -1, edge_column = -1, opening_column = -1, top_column = -1, plane_column = -1;
+  int off_grasp_column = -1, edge_column = -1, opening_column = -1, top_column = -1, plane_column = -1, glint_column = -1;
   for (std::size_t i = 0; i < header.size(); ++i) {
     if (header[i] == "off_grasp") off_grasp_column = static_cast<int>(i);
     if (header[i] == "edge_distance_m") edge_column = static_cast<int>(i);
     if (header[i] == "beyond_opening_m") opening_column = static_cast<int>(i);
     if (header[i] == "top_width_m") top_column = static_cast<int>(i);
     if (header[i] == "plane") plane_column = static_cast<int>(i);
+    if (header[i] == "glint_px") glint_column = static_cast<int>(i);
   }
   std::map<std::string, int> group_ids, door_ids;
   LabelledImages out;
@@ -245,9 +246,17 @@ LabelledImages read_split(const fs::path& dataset, const std::string& split) {
         if (static_cast<int>(f.size()) <= top_column) throw std::invalid_argument("too few columns");
         if (!f[top_column].empty()) g.top_width_m = std::stod(f[top_column]);
       }
+      if (glint_column >= 0) {
+        if (static_cast<int>(f.size()) <= glint_column) throw std::invalid_argument("too few columns");
+        const std::string& glint = f[glint_column];
+        if (!glint.empty()) {
+          if (glint.find_first_not_of("0123456789") != std::string::npos) throw std::invalid_argument("bad glint_px");
+          g.glint_px = std::stoi(glint);
+        }
+      }
     } catch (const std::exception&) {
       throw InputError(manifest.string(), "row " + std::to_string(row), line,
-                       "bad extent_x_m/extent_y_m/extent_z_m/edge_distance_m/beyond_opening_m/top_width_m");
+                       "bad extent_x_m/extent_y_m/extent_z_m/edge_distance_m/beyond_opening_m/top_width_m/glint_px");
     }
     out.geometry.push_back(g);
   }

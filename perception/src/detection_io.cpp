@@ -51,6 +51,7 @@ nlohmann::json detection_json(const Detection& d, const Eigen::Isometry3d& X_BC)
                          {"edge_distance_m", std::isfinite(c.edge_distance_m) ? nlohmann::json(c.edge_distance_m) : nlohmann::json()},
                          {"point_count", c.point_count},
                          {"pixel_count", c.pixel_count},
+                         {"glint_px", c.glint_px},
                          {"height_above_plane_m", c.height_above_plane_m},
                          {"extent_m", vec(c.extent_m)},
                          {"top_extent_m", {c.top_extent_m.x(), c.top_extent_m.y()}},

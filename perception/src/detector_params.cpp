@@ -60,6 +60,8 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"knob_max_width_m", &p.knob_max_width_m, 0.01, 2.0, 1.0},
       {"knob_max_height_m", &p.knob_max_height_m, 0.01, 2.0, 1.0},
       {"specular_knob_min_length_m", &p.specular_knob_min_length_m, 0.0, 2.0, 1.0},
+      {"hole_glint_min_height_m", &p.hole_glint_min_height_m, 0.0, 0.5, 1.0},
+      {"hole_glint_max_height_m", &p.hole_glint_max_height_m, 0.0, 1.0, 1.0},
       {"lever_min_width_m", &p.lever_min_width_m, 0.0, 2.0, 1.0},
       {"bar_min_height_m", &p.bar_min_height_m, 0.0, 2.0, 1.0},
       {"handle_min_depth_m", &p.handle_min_depth_m, 0.0, 0.5, 1.0},
@@ -81,6 +83,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"cluster_min_points", &p.cluster_min_points, 1, 100000},
       {"cluster_max_points", &p.cluster_max_points, 1, 1000000},
       {"hole_min_pixels", &p.hole_min_pixels, 1, 100000},
+      {"knob_hole_min_glint_px", &p.knob_hole_min_glint_px, 0, 10000},
       {"speckle_open_px", &p.speckle_open_px, 0, 15},
       {"merge_margin_px", &p.merge_margin_px, 0, 100},
       {"border_margin_px", &p.border_margin_px, 0, 100},
@@ -107,6 +110,9 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
   p.one_handle_counts_unsure = root.boolean_or("one_handle_counts_unsure", p.one_handle_counts_unsure);
   p.door_opening_gate = root.boolean_or("door_opening_gate", p.door_opening_gate);
   if (p.envelope_max_height_m <= p.envelope_min_height_m) root.fail_key("envelope_max_height_m", "must exceed envelope_min_height_m");
+  if (p.hole_glint_max_height_m <= p.hole_glint_min_height_m) {
+    root.fail_key("hole_glint_max_height_m", "must exceed hole_glint_min_height_m");
+  }
   if (p.knob_max_width_m <= p.knob_min_width_m) root.fail_key("knob_max_width_m", "must exceed knob_min_width_m");
   if (p.knob_max_height_m <= p.knob_min_width_m) root.fail_key("knob_max_height_m", "must exceed knob_min_width_m");
   if (p.door_edge_max_distance_m > p.side_max_edge_distance_m) {

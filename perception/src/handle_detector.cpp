@@ -209,6 +209,7 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
       c.p_BG = h.p_BG;
       c.pixel_box = h.box;
       c.pixel_count = static_cast<int>(h.pixels.size());
+      c.glint_px = h.glint_px;
       c.height_above_plane_m = p.grasp_offset_m;
       c.extent_m = h.extent_m;
       c.plane = det.planes[h.plane_index];

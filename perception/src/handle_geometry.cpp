@@ -35,6 +35,12 @@ std::string implausible_handle_geometry(const Candidate& c, int type, const Dete
     return fmt::format("knob: a hole {:.1f} cm long < {:.1f} cm (a flat reflective fitting, not a knob)", cm(wide),
                        cm(p.specular_knob_min_length_m));
   }
+  if (type == 1 && c.kind == CandidateKind::kSpecular && p.knob_hole_min_glint_px > 0 && c.glint_px >= 0 &&
+      c.glint_px < p.knob_hole_min_glint_px) {
+    return fmt::format("knob: a hole with {} return(s) {:.0f}–{:.0f} cm in front of the door < {} (no glint: a flat "
+                       "reflective fitting, not a knob)",
+                       c.glint_px, cm(p.hole_glint_min_height_m), cm(p.hole_glint_max_height_m), p.knob_hole_min_glint_px);
+  }
   if (type == 2 && c.extent_m.x() < p.lever_min_width_m && c.extent_m.y() < p.bar_min_height_m) {
     return fmt::format("lever/bar: {:.1f} cm wide < {:.1f} cm and {:.1f} cm tall < {:.1f} cm", cm(c.extent_m.x()),
                        cm(p.lever_min_width_m), cm(c.extent_m.y()), cm(p.bar_min_height_m));

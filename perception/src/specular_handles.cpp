@@ -39,6 +39,27 @@ RingPlane ring_plane(const cv::Mat& component, const cv::Rect& roi, const HoleIn
   return r;
 }
 
+// The returns inside the convex hull `hull` (image pixels) that stand hole_glint_min_height_m to
+// hole_glint_max_height_m in front of `plane`: a convex chrome knob's glint, where its surface
+// faces the sensor.
+int glint_pixels(const std::vector<cv::Point>& hull, const DoorPlane& plane, const HoleInputs& in) {
+  const cv::Rect box = cv::boundingRect(hull);
+  cv::Mat inside(box.size(), CV_8UC1, cv::Scalar(0));
+  std::vector<cv::Point> local(hull);
+  for (auto& q : local) q -= box.tl();
+  cv::fillConvexPoly(inside, local, cv::Scalar(255));
+  int n = 0;
+  for (int v = 0; v < box.height; ++v) {
+    const unsigned char* row = inside.ptr<unsigned char>(v);
+    for (int u = 0; u < box.width; ++u) {
+      if (!row[u] || !in.view.valid(u + box.x, v + box.y)) continue;
+      const double d = plane.signed_distance(in.view.point_B(u + box.x, v + box.y));
+      if (d >= in.params.hole_glint_min_height_m && d <= in.params.hole_glint_max_height_m) ++n;
+    }
+  }
+  return n;
+}
+
 // The hole `component` (a mask of `roi`; `box` its bounding box in the image) if it is one: not
 // touching the image border, ringed by one door plane, of handle size, its grasp point in the
 // height band.
@@ -90,6 +111,7 @@ std::optional<HoleCluster> as_hole(const cv::Mat& component, const cv::Rect& roi
   }
   hole.plane_index = ring.plane_index;
   hole.extent_m = Eigen::Vector3d(width_m, height_m, 0.0);
+  hole.glint_px = glint_pixels(hull, plane, in);
   return hole;
 }
 

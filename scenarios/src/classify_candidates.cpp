@@ -129,6 +129,7 @@ ensemble::HandleVeto handle_geometry_veto(const perception::DetectorParams& para
     c.kind = g.specular ? perception::CandidateKind::kSpecular : perception::CandidateKind::kSolid;
     c.extent_m = Eigen::Vector3d(g.extent_x_m, g.extent_y_m, g.extent_z_m);
     if (std::isfinite(g.top_width_m)) c.top_extent_m = Eigen::Vector2d::Constant(g.top_width_m);
+    c.glint_px = g.glint_px;
     if (!perception::implausible_handle_geometry(c, type, params).empty()) return true;
     // The door-context check, where the manifest records the edge distance (since session 10).
     if (params.require_door_edge && g.edge_recorded && !door_edge_near(g.edge_distance_m, params)) return true;

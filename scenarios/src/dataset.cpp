@@ -70,6 +70,7 @@ std::string config_text(const DatasetConfig& c) {
                               c.head_door_prior, c.extrinsics_angle_deg, c.extrinsics_offset_m, c.max_type0_per_view);
   if (c.type0_plausible_first) t += " type0_plausible_first";  // absent: the fingerprints of older configs
   if (!c.train_generator.empty()) t += " train_generator " + c.train_generator;  // absent: as before
+  if (!c.val_generator.empty()) t += " val_generator " + c.val_generator;
   for (const auto& [k, v] : c.views_per_variant) t += fmt::format(" views {} {}", k, v);
   for (const auto& [k, v] : c.split_of_family) t += fmt::format(" family {} {}", k, v);
   for (const auto& n : c.scenes) t += " scene " + n;
@@ -96,7 +97,7 @@ std::string record_fingerprint(const std::string& file, std::vector<std::string>
 
 const char* kManifestHeader =
     "image,split,label,scene,family,variant,view,candidate,kind,distance_m,lateral_m,yaw_deg,sensor_seed,"
-    "nearest_handle_m,extent_x_m,extent_y_m,extent_z_m,off_grasp,hit,edge_distance_m,beyond_opening_m,top_width_m,plane";
+    "nearest_handle_m,extent_x_m,extent_y_m,extent_z_m,off_grasp,hit,edge_distance_m,beyond_opening_m,top_width_m,plane,glint_px";
 
 }  // namespace
 
@@ -128,7 +129,7 @@ DatasetConfig load_dataset_config(const fs::path& file) {
   if (root.has("generated")) {
     const YamlNode g = root["generated"];
     if (!g.is_map()) g.fail("expected {config: NAME, train: [first, last], val: [...], test: [...]}");
-    g.allow_only({"config", "train_config", "train", "val", "test", "views"});
+    g.allow_only({"config", "train_config", "val_config", "train", "val", "test", "views"});
     if (g.has("views")) {
       const YamlNode v = g["views"];
       v.allow_only({"train", "val", "test"});
@@ -141,12 +142,13 @@ DatasetConfig load_dataset_config(const fs::path& file) {
     } catch (const InputError& e) {
       g.fail_key("config", e.what());
     }
-    if (g.has("train_config")) {
-      c.train_generator = g.string_or("train_config", "");
+    for (const auto& [key, name] : {std::pair{"train_config", &c.train_generator}, std::pair{"val_config", &c.val_generator}}) {
+      if (!g.has(key)) continue;
+      *name = g.string_or(key, "");
       try {
-        scenes::resolve_generator_config(c.train_generator);
+        scenes::resolve_generator_config(*name);
       } catch (const InputError& e) {
-        g.fail_key("train_config", e.what());
+        g.fail_key(key, e.what());
       }
     }
     for (const char* split : {"train", "val", "test"}) {
@@ -226,18 +228,21 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
     }
   }
   // The generator configs, read once: their scenes here, their files in the fingerprints below.
-  std::string generator_file, train_generator_file;
+  std::map<std::string, std::string> generator_file;  // split → the generator config file its seeds are drawn with
   if (!config.generated_seeds.empty()) {
     const scenes::GeneratorConfig generator = scenes::resolve_generator_config(config.generator);
     const scenes::GeneratorConfig train_generator =
         config.train_generator.empty() ? generator : scenes::resolve_generator_config(config.train_generator);
-    generator_file = generator.source_file;
-    train_generator_file = train_generator.source_file;
+    const scenes::GeneratorConfig val_generator =
+        config.val_generator.empty() ? generator : scenes::resolve_generator_config(config.val_generator);
+    const std::map<std::string, const scenes::GeneratorConfig*> of_split = {
+        {"train", &train_generator}, {"val", &val_generator}, {"test", &generator}};
+    for (const auto& [split, g] : of_split) generator_file[split] = g->source_file;
     for (const char* split : {"train", "val", "test"}) {
       const auto it = config.generated_seeds.find(split);
       if (it == config.generated_seeds.end()) continue;
       for (std::uint64_t seed = it->second.first; seed <= it->second.second; ++seed) {
-        specs.push_back(scenes::generate_scene(std::string(split) == "train" ? train_generator : generator, seed).spec);
+        specs.push_back(scenes::generate_scene(*of_split.at(split), seed).spec);
         const auto views = config.generated_views.find(split);
         Task t{specs.back().name, specs.back().family, split, static_cast<int>(specs.size() - 1), 0, view,
                views != config.generated_views.end() ? views->second : config.views_per_variant.at(split)};
@@ -265,7 +270,7 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
     if (!src.empty() && fs::is_regular_file(src)) {
       f.file("scene file", src);
     } else {
-      f.file("generator", t.split == "train" ? train_generator_file : generator_file);
+      f.file("generator", generator_file.at(t.split));
     }
     task_keys.push_back(f.hex());
   }
@@ -391,12 +396,13 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
             checked ? fmt::format("{:.4f}", perception::beyond_opening_m(*checked, det.candidates[c].p_BG)) : std::string();
         const Eigen::Vector2d& top = det.candidates[c].top_extent_m;
         const std::string top_width = top.minCoeff() > 0 ? fmt::format("{:.4f}", top.minCoeff()) : std::string();
-        rows << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{},{},{}\n", rel.string(),
+        rows << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{},{},{},{}\n", rel.string(),
                             t.split, label, t.scene, t.family, t.variant, view_index, c,
                             perception::to_string(det.candidates[c].kind), d, l, yaw, req.sensor_seed, nearest, e.x(), e.y(),
                             e.z(), off_grasp ? 1 : 0, match.candidates[c].hit,
                             std::isfinite(edge_m) ? fmt::format("{:.4f}", edge_m) : std::string(), beyond, top_width,
-                            det.candidates[c].plane_index);
+                            det.candidates[c].plane_index,
+                            det.candidates[c].glint_px >= 0 ? std::to_string(det.candidates[c].glint_px) : std::string());
       }
       // The view's record, written last: its presence means the view is complete.
       write_text_atomically(view_record(out, view_index), rows.str());

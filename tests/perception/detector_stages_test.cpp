@@ -233,6 +233,34 @@ TEST(SpecularHandles, HoleInThePlaneGivesAGraspPointInFrontOfIt) {
   EXPECT_GT((Eigen::Vector2d(shifted[0].p_BG.y(), shifted[0].p_BG.z()) - Eigen::Vector2d(holes[0].p_BG.y(), holes[0].p_BG.z())).norm(), 0.003);  // 3.3 mm: a slant of 0.11
 }
 
+// A chrome knob is convex: where its surface faces the sensor it returns (the glint), inside its
+// hole and several centimetres in front of the door. A flat reflective fitting has no such
+// returns: a hole whose island of returns lies on the door or 1 cm off it counts none.
+TEST(SpecularHandles, AHolesGlintIsTheReturnsInFrontOfTheDoorInsideIt) {
+  const auto glint_of = [](double island_x) {
+    SyntheticScene s;
+    // A 12 × 6 cm hole round a 1 × 1 cm island at (0.11, 1.0) …
+    s.holes.push_back({{-1, 0.05, 0.97}, {2, 0.17, 0.995}});
+    s.holes.push_back({{-1, 0.05, 1.005}, {2, 0.17, 1.03}});
+    s.holes.push_back({{-1, 0.05, 0.995}, {2, 0.105, 1.005}});
+    s.holes.push_back({{-1, 0.115, 0.995}, {2, 0.17, 1.005}});
+    // … where the sensor sees something at x = island_x (the door: 1.0).
+    if (island_x < 1.0) s.boxes.push_back({{island_x, 0.1, 0.99}, {1.0, 0.12, 1.01}});
+    const auto cloud = s.cloud();
+    const DetectorParams p;
+    const DoorPlane plane = door_plane_of(s, cloud, p);
+    cv::Mat labels;
+    const auto holes = find_specular_handles(ImageView{&cloud, s.k, s.X_BC}, {plane}, p, labels);
+    EXPECT_EQ(holes.size(), 1u) << island_x;
+    return holes.empty() ? -1 : holes[0].glint_px;
+  };
+  const int knob = glint_of(0.94);  // 6 cm in front: a knob's front
+  EXPECT_GE(knob, 16);              // about 6 × 6 px at 0.94 m
+  EXPECT_LE(knob, 64);
+  EXPECT_EQ(glint_of(1.0), 0);   // the door seen through the hole
+  EXPECT_EQ(glint_of(0.99), 0);  // 1 cm off the door: a flat fitting's face
+}
+
 TEST(SpecularHandles, HolesTouchingTheBorderOrTooThinAreNot) {
   SyntheticScene s;
   s.holes.push_back({{-1, 0.30, 0.90}, {2, 2.0, 1.05}});    // runs off the image

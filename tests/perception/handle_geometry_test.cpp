@@ -73,6 +73,30 @@ TEST(HandleGeometry, LeversAreWideAndBarsAreTall) {
   EXPECT_EQ(implausible_handle_geometry(candidate(CandidateKind::kSolid, p.knob_min_width_m, p.knob_max_width_m, 0.05), 1, p), "");
 }
 
+// With knob_hole_min_glint_px set, a knob's hole needs that many returns in front of the door
+// inside it (a convex chrome knob's glint); a lever's hole does not (a bar's glint needs a view
+// along its normal), and a solid candidate or an unmeasured hole (-1) is not checked.
+TEST(HandleGeometry, AKnobsHoleWithoutAGlintIsAFlatFitting) {
+  DetectorParams p;
+  Candidate hole = candidate(CandidateKind::kSpecular, 0.065, 0.095, 0.0);  // a card reader's size
+  hole.glint_px = 0;
+  EXPECT_EQ(implausible_handle_geometry(hole, 1, p), "");  // off by default
+  p.knob_hole_min_glint_px = 2;
+  EXPECT_NE(implausible_handle_geometry(hole, 1, p).find("no glint"), std::string::npos);
+  hole.glint_px = 1;
+  EXPECT_NE(implausible_handle_geometry(hole, 1, p), "");
+  hole.glint_px = 2;
+  EXPECT_EQ(implausible_handle_geometry(hole, 1, p), "");
+  hole.glint_px = 0;
+  hole.extent_m.x() = 0.12;  // a lever's size
+  EXPECT_EQ(implausible_handle_geometry(hole, 2, p), "");
+  hole.glint_px = -1;
+  EXPECT_EQ(implausible_handle_geometry(hole, 1, p), "");
+  Candidate solid = candidate(CandidateKind::kSolid, 0.05, 0.05, 0.07);
+  solid.glint_px = 0;
+  EXPECT_EQ(implausible_handle_geometry(solid, 1, p), "");
+}
+
 TEST(HandleGeometry, TypeZeroAndADisabledCheckAlwaysPass) {
   DetectorParams p;
   const Candidate sliver = candidate(CandidateKind::kSolid, 0.005, 0.098, 0.01);

@@ -403,6 +403,34 @@ TEST(HandleGeometryVeto, TheDoorEachCandidateCompetesFor) {
   EXPECT_THROW(ensemble::read_split(dir, "val"), InputError);
 }
 
+// Since session 23 the manifest records a hole's returns in front of the door (`glint_px`): with
+// knob_hole_min_glint_px set, a knob's answer on a hole without them is vetoed; a blank (a solid
+// candidate) is never, and a value that is no count is an input error.
+TEST(HandleGeometryVeto, TheGlintCheckOnARecordedHole) {
+  const ManifestFolder folder("doorsim_manifest_glint");
+  const std::filesystem::path& dir = folder.dir;
+  const std::string header = kManifestHeaderToOpening + ",top_width_m,plane,glint_px\n";
+  std::ofstream(dir / "manifest.csv")
+      << header << "a.png,val,type1,s,f,0,0,0,specular,1.0,0,0,1,0.01,0.0800,0.1100,0.0000,0,knob,0.0600,-0.0400,,0,3\n"
+      << "b.png,val,type0,s,f,0,0,1,specular,1.0,0,0,1,0.40,0.0650,0.0950,0.0000,0,card_reader,0.0600,-0.0400,,0,0\n"
+      << "c.png,val,type1,s,f,0,0,2,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400,0.0450,0,\n";
+  const ensemble::LabelledImages val = ensemble::read_split(dir, "val");
+  ASSERT_EQ(val.geometry.size(), 3u);
+  EXPECT_EQ(val.geometry[0].glint_px, 3);
+  EXPECT_EQ(val.geometry[1].glint_px, 0);
+  EXPECT_EQ(val.geometry[2].glint_px, -1);
+  perception::DetectorParams params;
+  EXPECT_FALSE(scenarios::handle_geometry_veto(params)(val.geometry[1], 1));  // off by default
+  params.knob_hole_min_glint_px = 1;
+  const ensemble::HandleVeto veto = scenarios::handle_geometry_veto(params);
+  EXPECT_FALSE(veto(val.geometry[0], 1));
+  EXPECT_TRUE(veto(val.geometry[1], 1));
+  EXPECT_FALSE(veto(val.geometry[2], 1));
+  std::ofstream(dir / "manifest.csv")
+      << header << "a.png,val,type1,s,f,0,0,0,specular,1.0,0,0,1,0.01,0.0800,0.1100,0.0000,0,knob,0.0600,-0.0400,,0,-2\n";
+  EXPECT_THROW(ensemble::read_split(dir, "val"), InputError);
+}
+
 // `doorsim classify` with an ensemble that takes the candidates' sizes finds each image's size
 // where doorsim wrote the image: the candidates.json of a detect folder, a dataset's manifest.
 TEST(CandidateSizes, FoundBesideTheImageOrInItsDatasetManifest) {

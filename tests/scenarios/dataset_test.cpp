@@ -60,14 +60,23 @@ TEST(Dataset, LayoutLabelsDeterminismAndResume) {
   std::string line;
   std::getline(manifest, line);
   EXPECT_EQ(line.substr(0, 12), "image,split,");
-  EXPECT_EQ(line.substr(line.rfind(',') + 1), "plane");
+  EXPECT_EQ(line.substr(line.rfind(',') + 1), "glint_px");
   int rows = 0, handles = 0;
   while (std::getline(manifest, line)) {
     ++rows;
     std::vector<std::string> cell;
     std::stringstream ss(line);
     for (std::string x; std::getline(ss, x, ',');) cell.push_back(x);
-    ASSERT_EQ(cell.size(), 23u) << line;
+    // A trailing empty glint_px (a solid candidate) is no cell for getline.
+    if (cell.size() == 23u) cell.emplace_back();
+    ASSERT_EQ(cell.size(), 24u) << line;
+    // A hole's returns in front of the door (a chrome knob's glint): a count; blank for a solid.
+    if (cell[8] == "specular") {
+      ASSERT_FALSE(cell[23].empty()) << line;
+      EXPECT_GE(std::stoi(cell[23]), 0) << line;
+    } else {
+      EXPECT_EQ(cell[23], "") << line;
+    }
     EXPECT_EQ(cell[20], "") << line;
     // The candidate's door plane (what one handle per door groups by): 0, 1 or 2 (max_planes 3).
     EXPECT_TRUE(cell[22] == "0" || cell[22] == "1" || cell[22] == "2") << line;
@@ -259,6 +268,17 @@ generated:
   const DatasetSummary edited = generate_dataset(load_dataset_config(config), b, 2);
   EXPECT_EQ(edited.views_redone, 4);  // the four train views
   EXPECT_EQ(edited.views_resumed, first.views - 4);
+  // `generated.val_config` the same for val (a new config file: every view is redone); train's
+  // designs and images stay as they were.
+  std::string with_hard_val = with_hard;
+  with_hard_val.insert(with_hard_val.find("  train:"), "  val_config: " + hard.string() + "\n");
+  const DatasetConfig cv = load_dataset_config(write_config("doorsim_ds_hard.yaml", with_hard_val));
+  EXPECT_EQ(cv.val_generator, hard.string());
+  const std::string train_before = rows_of(b, "train");
+  const DatasetSummary val_hard = generate_dataset(cv, b, 2);
+  EXPECT_EQ(val_hard.views, first.views);
+  EXPECT_EQ(rows_of(b, "train"), train_before);
+  EXPECT_NE(rows_of(a, "val"), rows_of(b, "val"));  // val: three towel bars by each handle
   fs::remove_all(a);
   fs::remove_all(b);
 }
@@ -284,6 +304,9 @@ TEST(Dataset, BadConfigsNameTheKey) {
             std::string::npos);
   EXPECT_NE(error_of("generated: {config: default, train_config: no_such_generator, train: [100000, 100001]}\n")
                 .find("generated.train_config"),
+            std::string::npos);
+  EXPECT_NE(error_of("generated: {config: default, val_config: no_such_generator, val: [200000, 200001]}\n")
+                .find("generated.val_config"),
             std::string::npos);
   write_config("doorsim_ds_bad.params.yaml", "hole_split_width_m: 7\n");
   EXPECT_NE(error_of("splits: {train: [oak_panel]}\ndetector: doorsim_ds_bad.params.yaml\n").find("hole_split_width_m"),

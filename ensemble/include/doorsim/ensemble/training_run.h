@@ -44,6 +44,9 @@ struct CandidateGeometry {
   /// A solid candidate's outermost layer, its smaller in-plane side (Candidate::top_extent_m).
   /// Recorded since session 19; NaN where not measured or in older manifests (no check then).
   double top_width_m = std::numeric_limits<double>::quiet_NaN();
+  /// A hole's returns in front of its door (Candidate::glint_px). Recorded since session 23; -1
+  /// for solid candidates and in older manifests (no glint check then).
+  int glint_px = -1;
 };
 
 struct LabelledImages {

@@ -42,6 +42,10 @@ struct Candidate {
   bool cut_by_image_border = false;
   int point_count = 0;   ///< cluster voxels (solid)
   int pixel_count = 0;   ///< hole pixels (specular)
+  /// Specular candidates: returns inside the hole's convex hull that lie hole_glint_min_height_m
+  /// to hole_glint_max_height_m in front of its plane (a convex chrome knob's glint:
+  /// knob_hole_min_glint_px). -1: not measured (solid candidates).
+  int glint_px = -1;
   double height_above_plane_m = 0.0;  ///< cluster's top (solid), grasp offset (specular)
   Eigen::Vector3d extent_m = Eigen::Vector3d::Zero();  ///< in-plane width, height, and depth off the plane
   /// Solid candidates of organized clouds: the in-plane width and height of the cluster's

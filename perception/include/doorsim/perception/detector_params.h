@@ -166,6 +166,15 @@ struct DetectorParams {
   /// by parallax: 9.4–12.9 cm for the catalogue's reflective knobs over 0.7–1.5 m and ±40°; a
   /// reflective deadbolt's (flat, ≤ 2.6 cm) 6.1–8.1 cm. Lower it for small reflective knobs.
   double specular_knob_min_length_m = 0.085;
+  /// Type 1 specular (a hole): at least this many returns inside the hole's convex hull that lie
+  /// hole_glint_min_height_m or more in front of its door plane (Candidate::glint_px). A chrome
+  /// knob is convex: some point of it faces the sensor, and there it returns (the mirror
+  /// direction, DESIGN.md) — a glint a few pixels across on its front. A flat reflective fitting
+  /// (a card reader, a plate, a disc) faces the sensor everywhere or nowhere: it is a hole
+  /// without a glint. 0: off.
+  int knob_hole_min_glint_px = 0;
+  double hole_glint_min_height_m = 0.03;  ///< … in front of the door plane by at least this
+  double hole_glint_max_height_m = 0.15;  ///< … and at most this (nearer: something else in front)
   double lever_min_width_m = 0.07;   ///< Type 2: at least this wide (a lever) …
   double bar_min_height_m = 0.12;    ///< … or at least this tall (a pull bar)
   /// Type 1/2 solid candidates: their top this far off the plane. REEM's fingers need room behind

@@ -88,6 +88,7 @@ struct HoleCluster {
   Eigen::Vector3d p_BG_centroid = Eigen::Vector3d::Zero();
   Eigen::Vector3d extent_m = Eigen::Vector3d::Zero();
   int plane_index = 0;
+  int glint_px = 0;  ///< Candidate::glint_px
 };
 /// The view's pixels without returns (`mask`, CV_8UC1, 255 = none), opened with a
 /// speckle_open_px square when that is more than 1, and its 8-connected regions (`labels`

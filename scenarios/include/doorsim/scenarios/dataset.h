@@ -37,6 +37,10 @@ struct DatasetConfig {
   /// instead of `config` (hard negatives: more look-alikes for the members to learn from, while
   /// val, which sets the margins, and test keep the design space runs see). Empty: `config`.
   std::string train_generator;
+  /// `generated.val_config: NAME`: the same for the val split's seeds (the split the margins are
+  /// chosen on: with look-alikes as common as the hard ones of a suite, their errors show there).
+  /// Empty: `config`.
+  std::string val_generator;
   std::map<std::string, std::pair<std::uint64_t, std::uint64_t>> generated_seeds;  ///< split → [first, last]
   std::map<std::string, int> generated_views;  ///< split → views per generated scene (default: views_per_variant)
   /// `head: look_at_handle` (default: the handle, or the door centre, with ±head_jitter_deg) or

@@ -650,6 +650,18 @@ TEST(DetectorParams, YamlOverridesAndBadKeys) {
   EXPECT_THROW(load_detector_params(path), InputError);
   std::ofstream(path) << "min_height_m: 1.2\nmax_height_m: 1.0\n";
   EXPECT_THROW(load_detector_params(path), InputError);
+  // The glint check's band must be a band.
+  std::ofstream(path) << "knob_hole_min_glint_px: 2\nhole_glint_min_height_m: 0.05\n";
+  const DetectorParams glint = load_detector_params(path);
+  EXPECT_EQ(glint.knob_hole_min_glint_px, 2);
+  EXPECT_DOUBLE_EQ(glint.hole_glint_min_height_m, 0.05);
+  std::ofstream(path) << "hole_glint_min_height_m: 0.05\nhole_glint_max_height_m: 0.04\n";
+  try {
+    load_detector_params(path);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("hole_glint_max_height_m"), std::string::npos) << e.what();
+  }
   std::filesystem::remove(path);
 }
 

@@ -20,3 +20,6 @@ side_hough_threshold: 30
 shadow_fill_width_m: 0.1
 speckle_open_px: 3
 one_handle_counts_unsure: true
+knob_hole_min_glint_px: 1
+hole_glint_min_height_m: 0.03
+hole_glint_max_height_m: 0.15

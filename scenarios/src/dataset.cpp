@@ -270,7 +270,8 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
     if (!src.empty() && fs::is_regular_file(src)) {
       f.file("scene file", src);
     } else {
-      f.file("generator", generator_file.at(t.split));
+      const auto g = generator_file.find(t.split);
+      f.file("generator", g != generator_file.end() ? g->second : std::string());
     }
     task_keys.push_back(f.hex());
   }

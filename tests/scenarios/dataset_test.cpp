@@ -164,8 +164,9 @@ generated:
       for (std::string x; std::getline(ss, x, ',');) cell.push_back(x);
       // Aimed from the map: a row of a door's scene records how far it lies beyond the map's
       // opening, and no handle lies beyond the check's tolerance.
-      EXPECT_EQ(cell.size(), 23u) << line;
-      if (cell.size() == 23u && cell[2] != "type0") {
+      if (cell.size() == 23u) cell.emplace_back();  // a solid's empty glint_px
+      EXPECT_EQ(cell.size(), 24u) << line;
+      if (cell.size() == 24u && cell[2] != "type0") {
         EXPECT_FALSE(cell[20].empty()) << line;
         if (!cell[20].empty()) EXPECT_LT(std::stod(cell[20]), perception::DetectorParams{}.door_opening_tolerance_m) << line;
       }

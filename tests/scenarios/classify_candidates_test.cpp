@@ -30,6 +30,11 @@ struct ManifestFolder {
     std::filesystem::create_directories(dir);
   }
   ~ManifestFolder() { std::filesystem::remove_all(dir); }
+  // The val split of `manifest` (the whole file, header included), written as the folder's manifest.
+  ensemble::LabelledImages read_val(const std::string& manifest) const {
+    std::ofstream(dir / "manifest.csv") << manifest;
+    return ensemble::read_split(dir, "val");
+  }
   std::filesystem::path dir;
 };
 
@@ -296,14 +301,12 @@ TEST(HandleGeometryVeto, TheSameCheckOnADatasetsRecordedGeometry) {
 // with the check off) vetoes by size alone.
 TEST(HandleGeometryVeto, TheDoorContextCheckOnARecordedEdgeDistance) {
   const ManifestFolder folder("doorsim_manifest_edge");
-  const std::filesystem::path& dir = folder.dir;
   const std::string header =
       "image,split,label,scene,family,variant,view,candidate,kind,distance_m,lateral_m,yaw_deg,sensor_seed,"
       "nearest_handle_m,extent_x_m,extent_y_m,extent_z_m,off_grasp,hit,edge_distance_m\n";
-  std::ofstream(dir / "manifest.csv") << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600\n"
-                                      << "b.png,val,type0,s,f,0,0,1,solid,1.0,0,0,1,0.40,0.0560,0.0550,0.0700,0,towel_bar,\n"
-                                      << "c.png,val,type0,s,f,0,0,2,solid,1.0,0,0,1,0.40,0.0560,0.0550,0.0700,0,towel_bar,0.5500\n";
-  const ensemble::LabelledImages val = ensemble::read_split(dir, "val");
+  const ensemble::LabelledImages val = folder.read_val(header + "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600\n"
+                   "b.png,val,type0,s,f,0,0,1,solid,1.0,0,0,1,0.40,0.0560,0.0550,0.0700,0,towel_bar,\n"
+                   "c.png,val,type0,s,f,0,0,2,solid,1.0,0,0,1,0.40,0.0560,0.0550,0.0700,0,towel_bar,0.5500\n");
   ASSERT_EQ(val.geometry.size(), 3u);
   EXPECT_TRUE(val.geometry[0].edge_recorded);
   EXPECT_DOUBLE_EQ(val.geometry[0].edge_distance_m, 0.06);
@@ -319,21 +322,17 @@ TEST(HandleGeometryVeto, TheDoorContextCheckOnARecordedEdgeDistance) {
   old.edge_recorded = false;  // as read from a manifest without the column
   EXPECT_FALSE(veto(old, 1));
   // A bad edge distance names the row.
-  std::ofstream(dir / "manifest.csv") << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,near\n";
-  EXPECT_THROW(ensemble::read_split(dir, "val"), InputError);
+  EXPECT_THROW(folder.read_val(header + "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,near\n"), InputError);
 }
 
 // Since session 17 the manifest records how far each candidate lies beyond the map's door opening:
 // a knob's size 14 cm beyond it is vetoed, 4 cm inside or with no door known (empty) it is not.
 TEST(HandleGeometryVeto, TheDoorOpeningCheckOnARecordedDistance) {
   const ManifestFolder folder("doorsim_manifest_opening");
-  const std::filesystem::path& dir = folder.dir;
   const std::string header = kManifestHeaderToOpening + "\n";
-  std::ofstream(dir / "manifest.csv")
-      << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400\n"
-      << "b.png,val,type0,s,f,0,0,1,solid,1.0,0,0,1,0.40,0.0560,0.0550,0.0700,0,thermostat,0.0600,0.1400\n"
-      << "c.png,val,type0,s,f,0,0,2,solid,1.0,0,0,1,0.40,0.0560,0.0550,0.0700,0,thermostat,0.0600,\n";
-  const ensemble::LabelledImages val = ensemble::read_split(dir, "val");
+  const ensemble::LabelledImages val = folder.read_val(header + "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400\n"
+                   "b.png,val,type0,s,f,0,0,1,solid,1.0,0,0,1,0.40,0.0560,0.0550,0.0700,0,thermostat,0.0600,0.1400\n"
+                   "c.png,val,type0,s,f,0,0,2,solid,1.0,0,0,1,0.40,0.0560,0.0550,0.0700,0,thermostat,0.0600,\n");
   ASSERT_EQ(val.geometry.size(), 3u);
   EXPECT_DOUBLE_EQ(val.geometry[0].beyond_opening_m, -0.04);
   EXPECT_TRUE(std::isnan(val.geometry[2].beyond_opening_m));
@@ -347,9 +346,7 @@ TEST(HandleGeometryVeto, TheDoorOpeningCheckOnARecordedDistance) {
   params.door_opening_tolerance_m = 0.10;
   params.door_opening_gate = false;
   EXPECT_FALSE(scenarios::handle_geometry_veto(params)(val.geometry[1], 1));
-  std::ofstream(dir / "manifest.csv") << header
-                                      << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,far\n";
-  EXPECT_THROW(ensemble::read_split(dir, "val"), InputError);
+  EXPECT_THROW(folder.read_val(header + "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,far\n"), InputError);
 }
 
 // Since session 19 the manifest records a solid candidate's outermost layer (top_width_m): with
@@ -357,13 +354,10 @@ TEST(HandleGeometryVeto, TheDoorOpeningCheckOnARecordedDistance) {
 // Type 2), a 4.5 cm one is not, and an empty cell (a hole, or not measured) is never.
 TEST(HandleGeometryVeto, TheThumbturnCheckOnARecordedTopWidth) {
   const ManifestFolder folder("doorsim_manifest_top_width");
-  const std::filesystem::path& dir = folder.dir;
   const std::string header = kManifestHeaderToOpening + ",top_width_m\n";
-  std::ofstream(dir / "manifest.csv")
-      << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400,0.0450\n"
-      << "b.png,val,type0,s,f,0,0,1,solid,1.0,0,0,1,0.40,0.0800,0.0550,0.0460,0,deadbolt_thumbturn,0.0600,-0.0400,0.0180\n"
-      << "c.png,val,type0,s,f,0,0,2,solid,1.0,0,0,1,0.40,0.0620,0.0550,0.0460,0,deadbolt_thumbturn,0.0600,-0.0400,\n";
-  const ensemble::LabelledImages val = ensemble::read_split(dir, "val");
+  const ensemble::LabelledImages val = folder.read_val(header + "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400,0.0450\n"
+                   "b.png,val,type0,s,f,0,0,1,solid,1.0,0,0,1,0.40,0.0800,0.0550,0.0460,0,deadbolt_thumbturn,0.0600,-0.0400,0.0180\n"
+                   "c.png,val,type0,s,f,0,0,2,solid,1.0,0,0,1,0.40,0.0620,0.0550,0.0460,0,deadbolt_thumbturn,0.0600,-0.0400,\n");
   ASSERT_EQ(val.geometry.size(), 3u);
   EXPECT_DOUBLE_EQ(val.geometry[1].top_width_m, 0.018);
   EXPECT_TRUE(std::isnan(val.geometry[2].top_width_m));
@@ -376,9 +370,7 @@ TEST(HandleGeometryVeto, TheThumbturnCheckOnARecordedTopWidth) {
   EXPECT_FALSE(veto(val.geometry[2], 1));
   params.knob_top_min_width_m = 0.0;
   EXPECT_FALSE(scenarios::handle_geometry_veto(params)(val.geometry[1], 1));
-  std::ofstream(dir / "manifest.csv")
-      << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400,wide\n";
-  EXPECT_THROW(ensemble::read_split(dir, "val"), InputError);
+  EXPECT_THROW(folder.read_val(header + "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400,wide\n"), InputError);
 }
 
 // Since session 22 the manifest records each candidate's door plane (`plane`): read_split gives
@@ -386,21 +378,16 @@ TEST(HandleGeometryVeto, TheThumbturnCheckOnARecordedTopWidth) {
 // one_handle_margins; a plane that is no index is an input error.
 TEST(HandleGeometryVeto, TheDoorEachCandidateCompetesFor) {
   const ManifestFolder folder("doorsim_manifest_plane");
-  const std::filesystem::path& dir = folder.dir;
   const std::string header = kManifestHeaderToOpening + ",top_width_m,plane\n";
-  std::ofstream(dir / "manifest.csv")
-      << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400,0.0450,0\n"
-      << "b.png,val,type0,s,f,0,0,1,solid,1.0,0,0,1,0.40,0.4000,0.0550,0.0460,0,towel_bar,0.2800,-0.0400,0.0300,0\n"
-      << "c.png,val,type0,s,f,0,0,2,solid,1.0,0,0,1,0.40,0.4000,0.0550,0.0460,0,towel_bar,,-0.0400,0.0300,1\n"
-      << "d.png,val,type1,s,f,0,1,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400,0.0450,0\n";
-  const ensemble::LabelledImages val = ensemble::read_split(dir, "val");
+  const ensemble::LabelledImages val = folder.read_val(header + "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400,0.0450,0\n"
+                   "b.png,val,type0,s,f,0,0,1,solid,1.0,0,0,1,0.40,0.4000,0.0550,0.0460,0,towel_bar,0.2800,-0.0400,0.0300,0\n"
+                   "c.png,val,type0,s,f,0,0,2,solid,1.0,0,0,1,0.40,0.4000,0.0550,0.0460,0,towel_bar,,-0.0400,0.0300,1\n"
+                   "d.png,val,type1,s,f,0,1,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400,0.0450,0\n");
   ASSERT_EQ(val.doors.size(), 4u);
   EXPECT_EQ(val.doors[0], val.doors[1]);  // one view, one plane
   EXPECT_NE(val.doors[1], val.doors[2]);  // another plane
   EXPECT_NE(val.doors[0], val.doors[3]);  // another view
-  std::ofstream(dir / "manifest.csv")
-      << header << "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400,0.0450,door\n";
-  EXPECT_THROW(ensemble::read_split(dir, "val"), InputError);
+  EXPECT_THROW(folder.read_val(header + "a.png,val,type1,s,f,0,0,0,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400,0.0450,door\n"), InputError);
 }
 
 // Since session 23 the manifest records a hole's returns in front of the door (`glint_px`): with
@@ -408,13 +395,10 @@ TEST(HandleGeometryVeto, TheDoorEachCandidateCompetesFor) {
 // candidate) is never, and a value that is no count is an input error.
 TEST(HandleGeometryVeto, TheGlintCheckOnARecordedHole) {
   const ManifestFolder folder("doorsim_manifest_glint");
-  const std::filesystem::path& dir = folder.dir;
   const std::string header = kManifestHeaderToOpening + ",top_width_m,plane,glint_px\n";
-  std::ofstream(dir / "manifest.csv")
-      << header << "a.png,val,type1,s,f,0,0,0,specular,1.0,0,0,1,0.01,0.0800,0.1100,0.0000,0,knob,0.0600,-0.0400,,0,3\n"
-      << "b.png,val,type0,s,f,0,0,1,specular,1.0,0,0,1,0.40,0.0650,0.0950,0.0000,0,card_reader,0.0600,-0.0400,,0,0\n"
-      << "c.png,val,type1,s,f,0,0,2,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400,0.0450,0,\n";
-  const ensemble::LabelledImages val = ensemble::read_split(dir, "val");
+  const ensemble::LabelledImages val = folder.read_val(header + "a.png,val,type1,s,f,0,0,0,specular,1.0,0,0,1,0.01,0.0800,0.1100,0.0000,0,knob,0.0600,-0.0400,,0,3\n"
+                   "b.png,val,type0,s,f,0,0,1,specular,1.0,0,0,1,0.40,0.0650,0.0950,0.0000,0,card_reader,0.0600,-0.0400,,0,0\n"
+                   "c.png,val,type1,s,f,0,0,2,solid,1.0,0,0,1,0.01,0.0560,0.0550,0.0700,0,knob,0.0600,-0.0400,0.0450,0,\n");
   ASSERT_EQ(val.geometry.size(), 3u);
   EXPECT_EQ(val.geometry[0].glint_px, 3);
   EXPECT_EQ(val.geometry[1].glint_px, 0);
@@ -426,9 +410,7 @@ TEST(HandleGeometryVeto, TheGlintCheckOnARecordedHole) {
   EXPECT_FALSE(veto(val.geometry[0], 1));
   EXPECT_TRUE(veto(val.geometry[1], 1));
   EXPECT_FALSE(veto(val.geometry[2], 1));
-  std::ofstream(dir / "manifest.csv")
-      << header << "a.png,val,type1,s,f,0,0,0,specular,1.0,0,0,1,0.01,0.0800,0.1100,0.0000,0,knob,0.0600,-0.0400,,0,-2\n";
-  EXPECT_THROW(ensemble::read_split(dir, "val"), InputError);
+  EXPECT_THROW(folder.read_val(header + "a.png,val,type1,s,f,0,0,0,specular,1.0,0,0,1,0.01,0.0800,0.1100,0.0000,0,knob,0.0600,-0.0400,,0,-2\n"), InputError);
 }
 
 // `doorsim classify` with an ensemble that takes the candidates' sizes finds each image's size

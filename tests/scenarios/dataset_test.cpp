@@ -27,6 +27,16 @@ std::string read(const fs::path& p) {
   return s.str();
 }
 
+// A manifest row's cells. A solid candidate's glint_px, the last column, is empty, which getline
+// gives no cell for: it is added back.
+std::vector<std::string> manifest_cells(const std::string& line) {
+  std::vector<std::string> cell;
+  std::stringstream ss(line);
+  for (std::string x; std::getline(ss, x, ',');) cell.push_back(x);
+  if (!line.empty() && line.back() == ',') cell.emplace_back();
+  return cell;
+}
+
 fs::path write_config(const std::string& name, const std::string& text) {
   const fs::path p = fs::temp_directory_path() / name;
   std::ofstream(p) << text;
@@ -64,11 +74,7 @@ TEST(Dataset, LayoutLabelsDeterminismAndResume) {
   int rows = 0, handles = 0;
   while (std::getline(manifest, line)) {
     ++rows;
-    std::vector<std::string> cell;
-    std::stringstream ss(line);
-    for (std::string x; std::getline(ss, x, ',');) cell.push_back(x);
-    // A trailing empty glint_px (a solid candidate) is no cell for getline.
-    if (cell.size() == 23u) cell.emplace_back();
+    const std::vector<std::string> cell = manifest_cells(line);
     ASSERT_EQ(cell.size(), 24u) << line;
     // A hole's returns in front of the door (a chrome knob's glint): a count; blank for a solid.
     if (cell[8] == "specular") {
@@ -159,12 +165,9 @@ generated:
     *type0 = 0;
     perception::DetectorParams params;
     while (std::getline(manifest, line)) {
-      std::vector<std::string> cell;
-      std::stringstream ss(line);
-      for (std::string x; std::getline(ss, x, ',');) cell.push_back(x);
+      const std::vector<std::string> cell = manifest_cells(line);
       // Aimed from the map: a row of a door's scene records how far it lies beyond the map's
       // opening, and no handle lies beyond the check's tolerance.
-      if (cell.size() == 23u) cell.emplace_back();  // a solid's empty glint_px
       EXPECT_EQ(cell.size(), 24u) << line;
       if (cell.size() == 24u && cell[2] != "type0") {
         EXPECT_FALSE(cell[20].empty()) << line;

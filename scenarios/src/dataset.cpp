@@ -432,9 +432,23 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
       summary.counts[split][label]++;
     }
   }
+  // The detector the candidates came from, before the manifest (written last: a complete dataset).
+  if (config.detector_file.empty()) {
+    fs::remove(out / kDatasetDetectorFile);
+  } else {
+    std::ifstream in(config.detector_file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    write_text_atomically(out / kDatasetDetectorFile, text.str());
+  }
   write_text_atomically(out / "manifest.csv", manifest.str());
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
+}
+
+perception::DetectorParams dataset_detector_params(const fs::path& dataset) {
+  const fs::path file = dataset / kDatasetDetectorFile;
+  return fs::exists(file) ? perception::load_detector_params(file) : perception::DetectorParams{};
 }
 
 }  // namespace doorsim::scenarios

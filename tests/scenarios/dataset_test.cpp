@@ -227,11 +227,28 @@ TEST(Dataset, TheDetectorFileDecidesTheCandidates) {
   const DatasetSummary first = generate_dataset(c, b, 2);
   EXPECT_GT(specular_rows(a), 0);  // the chrome lever's hole, with the defaults
   EXPECT_EQ(specular_rows(b), 0);
+  // The dataset keeps its detector's parameters, for the ensemble's geometry checks and margins.
+  EXPECT_FALSE(fs::exists(a / kDatasetDetectorFile));
+  EXPECT_TRUE(dataset_detector_params(a).detect_specular);
+  EXPECT_EQ(read(b / kDatasetDetectorFile), "detect_specular: false\n");
+  EXPECT_FALSE(dataset_detector_params(b).detect_specular);
   EXPECT_EQ(generate_dataset(c, b, 2).views_resumed, first.views);
   std::ofstream(params) << "detect_specular: true\n";
   const DatasetSummary edited = generate_dataset(load_dataset_config(config), b, 2);
   EXPECT_EQ(edited.views_redone, first.views);
   EXPECT_EQ(read(a / "manifest.csv"), read(b / "manifest.csv"));  // the defaults' candidates again
+  EXPECT_TRUE(dataset_detector_params(b).detect_specular);
+  // Generated again without a detector file: the defaults, and no stale copy left behind.
+  generate_dataset(load_dataset_config(write_config("doorsim_ds_det_default.yaml", base)), b, 2);
+  EXPECT_FALSE(fs::exists(b / kDatasetDetectorFile));
+  // A dataset folder holding a bad detector file is an input error naming it, not the defaults.
+  std::ofstream(b / kDatasetDetectorFile) << "hole_split_width_m: -1\n";
+  try {
+    dataset_detector_params(b);
+    ADD_FAILURE() << "a bad detector.yaml was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("detector.yaml"), std::string::npos) << e.what();
+  }
   fs::remove_all(a);
   fs::remove_all(b);
 }

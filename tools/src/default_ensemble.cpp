@@ -46,8 +46,12 @@ ensemble::EnsembleEvaluation build_ensemble_file(const fs::path& config, const f
   const auto t0 = std::chrono::steady_clock::now();
   if (source) spdlog::info("ensemble: the stacking MLPs from {}, on the members of {}", config.string(), members_from.string());
   else spdlog::info("ensemble: training {} members and the stacking MLP from {}", c.members.size(), config.string());
-  // Margins for the pipeline as it runs: with the default detector parameters' geometry check.
-  const ensemble::DatasetSplits splits = ensemble::load_splits(dataset, scenarios::handle_geometry_veto({}));
+  // Margins for the pipeline as it runs: with the geometry checks of the detector the dataset's
+  // candidates came from (its detector.yaml, or the defaults).
+  const bool own_detector = fs::exists(dataset / scenarios::kDatasetDetectorFile);
+  if (own_detector) spdlog::info("ensemble: the geometry checks of {}", (dataset / scenarios::kDatasetDetectorFile).string());
+  const ensemble::DatasetSplits splits =
+      ensemble::load_splits(dataset, scenarios::handle_geometry_veto(scenarios::dataset_detector_params(dataset)));
   ensemble::EnsembleEvaluation ev;
   const ensemble::StackedEnsemble e = ensemble::build_ensemble(splits, c, &ev, source ? &source->members() : nullptr);
   e.save(out);
@@ -56,9 +60,10 @@ ensemble::EnsembleEvaluation build_ensemble_file(const fs::path& config, const f
     if (stem.size() > std::strlen(ext) && stem.compare(stem.size() - std::strlen(ext), std::strlen(ext), ext) == 0)
       stem.resize(stem.size() - std::strlen(ext));
   write_text_atomically(out.parent_path() / (stem + ".evaluation.md"),
-                        fmt::format("# Ensemble {}\n\nBuilt from {} on {} in {:.1f} s.\n\n{}", out.filename().string(),
-                                    config.string(), dataset.string(),
+                        fmt::format("# Ensemble {}\n\nBuilt from {} on {} in {:.1f} s, with the geometry checks of {}.\n\n{}",
+                                    out.filename().string(), config.string(), dataset.string(),
                                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                                    own_detector ? "the dataset's detector.yaml" : "the default detector",
                                     ev.markdown));
   return ev;
 }

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "doorsim/perception/detector_params.h"
+
 namespace doorsim::scenarios {
 
 struct DatasetConfig {
@@ -59,7 +61,8 @@ struct DatasetConfig {
   /// `detector: FILE` (a detector parameters file as for `detect --params` or a suite's
   /// `detector:`, relative to the config): the candidates are found with those parameters instead
   /// of the defaults, so an ensemble can be trained on what a run with them classifies. Its
-  /// contents are part of every view record's fingerprint. Empty: the defaults.
+  /// contents are part of every view record's fingerprint, and generate_dataset copies it to
+  /// OUT/detector.yaml (dataset_detector_params). Empty: the defaults.
   std::string detector_file;
 };
 
@@ -88,5 +91,15 @@ using Progress = std::function<void(int done, int total)>;
 /// counted in views_redone.
 DatasetSummary generate_dataset(const DatasetConfig& config, const std::filesystem::path& out, int jobs,
                                 const Progress& progress = {}, const std::string& program = "");
+
+/// The file in a dataset folder that holds the detector parameters its candidates were found
+/// with: a copy of the config's `detector:` file, absent when the config had none.
+inline constexpr const char* kDatasetDetectorFile = "detector.yaml";
+
+/// The detector parameters a dataset's candidates were found with (DIR/detector.yaml, or the
+/// defaults when it has none; a bad file is an InputError naming it). `ensemble` and `train`
+/// apply this detector's geometry checks to the dataset's candidates, margins included, so that
+/// they are those of a run with these parameters.
+perception::DetectorParams dataset_detector_params(const std::filesystem::path& dataset);
 
 }  // namespace doorsim::scenarios

@@ -103,14 +103,35 @@ void apply_one_handle_per_door(const perception::Detection& detection, const per
     const std::size_t j = it->second;
     if (edge(i) < edge(j) || (edge(i) == edge(j) && decisions[i].margin > decisions[j].margin)) it->second = i;
   }
+  // With one_handle_type0_lead_m, per plane the candidate nearest the edge of those the ensemble
+  // answered Type 0 though they are of a handle's size (classified: no veto, in the envelope).
+  std::map<int, std::size_t> nearest_type0;
+  if (params.one_handle_type0_lead_m > 0) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const ensemble::Decision& d = decisions[i];
+      if (d.type != 0 || !d.veto.empty() || !d.out_of_envelope.empty() || !std::isfinite(edge(i))) continue;
+      const auto [it, fresh] = nearest_type0.emplace(detection.candidates[i].plane_index, i);
+      if (!fresh && edge(i) < edge(it->second)) it->second = i;
+    }
+  }
   for (std::size_t i = 0; i < n; ++i) {
     ensemble::Decision& d = decisions[i];
     if (!d.is_handle()) continue;
-    const std::size_t j = kept.at(detection.candidates[i].plane_index);
-    if (j == i) continue;
-    door_context_veto(d, fmt::format("another {} on this door is nearer its edge (candidate {}, {:.0f} cm against {:.0f} cm)",
-                                     decisions[j].is_handle() ? "handle" : "unsure handle answer", j, edge(j) * 100.0,
-                                     edge(i) * 100.0));
+    const int plane = detection.candidates[i].plane_index;
+    const std::size_t j = kept.at(plane);
+    if (j != i) {
+      door_context_veto(d, fmt::format("another {} on this door is nearer its edge (candidate {}, {:.0f} cm against {:.0f} cm)",
+                                       decisions[j].is_handle() ? "handle" : "unsure handle answer", j, edge(j) * 100.0,
+                                       edge(i) * 100.0));
+      continue;
+    }
+    const auto t0 = nearest_type0.find(plane);
+    if (t0 != nearest_type0.end() && edge(t0->second) + params.one_handle_type0_lead_m <= edge(i)) {
+      door_context_veto(d, fmt::format("a candidate of a handle's size answered Type 0 is nearer this door's edge by {:.0f} cm "
+                                       "or more (candidate {}, {:.0f} cm against {:.0f} cm)",
+                                       params.one_handle_type0_lead_m * 100.0, t0->second, edge(t0->second) * 100.0,
+                                       edge(i) * 100.0));
+    }
   }
 }
 

@@ -237,10 +237,54 @@ TEST(OneHandlePerDoor, AnUnsureAnswerNearerTheEdgeStillClaimsTheDoor) {
   std::vector<ensemble::Decision> kept = base;
   scenarios::apply_one_handle_per_door(det, off, kept);
   EXPECT_TRUE(kept[0].is_handle());
-  // A Type 0 answer nearer the edge never competes.
+  // A Type 0 answer nearer the edge never competes (unless one_handle_type0_lead_m, below).
   std::vector<ensemble::Decision> type0 = {decision(2, true), decision(0, true)};
   scenarios::apply_one_handle_per_door(det, perception::DetectorParams{}, type0);
   EXPECT_TRUE(type0[0].is_handle());
+}
+
+// dev3's gen_0300805 (session 24): the door's lever, 13 cm from the edge, answered Type 0, and a
+// towel bar 34 cm from it accepted as Type 2. With one_handle_type0_lead_m the lever claims the
+// door: the bar is turned "unsure". Not a Type 0 answer less than the lead nearer, nor one of no
+// handle's size (the geometry check's reason) or outside the envelope, nor one on another plane.
+TEST(OneHandlePerDoor, AHandleSizedType0AnswerClearlyNearerTheEdgeClaimsTheDoor) {
+  perception::Detection det;
+  det.candidates = {candidate(0.30, 0.04, 0.077), candidate(0.126, 0.019, 0.089)};
+  det.candidates[0].edge_distance_m = 0.34;  // the bar
+  det.candidates[1].edge_distance_m = 0.13;  // the lever
+  const std::vector<ensemble::Decision> base = {decision(2, true), decision(0, true)};
+  perception::DetectorParams lead;
+  lead.one_handle_type0_lead_m = 0.15;
+  std::vector<ensemble::Decision> d = base;
+  scenarios::apply_one_handle_per_door(det, lead, d);
+  EXPECT_FALSE(d[0].is_handle());
+  EXPECT_TRUE(d[0].door_context);
+  EXPECT_NE(d[0].veto.find("answered Type 0 is nearer this door's edge by 15 cm or more (candidate 1, 13 cm against 34 cm)"),
+            std::string::npos) << d[0].veto;
+  EXPECT_EQ(d[1].label(), "type0");  // the lever is not accepted by it
+  EXPECT_FALSE(d[1].door_context);
+
+  std::vector<ensemble::Decision> off = base;  // the default: a Type 0 answer claims nothing
+  scenarios::apply_one_handle_per_door(det, perception::DetectorParams{}, off);
+  EXPECT_TRUE(off[0].is_handle());
+  perception::DetectorParams longer = lead;
+  longer.one_handle_type0_lead_m = 0.22;  // 21 cm nearer: not enough
+  std::vector<ensemble::Decision> short_lead = base;
+  scenarios::apply_one_handle_per_door(det, longer, short_lead);
+  EXPECT_TRUE(short_lead[0].is_handle());
+  std::vector<ensemble::Decision> small = base;
+  small[1].veto = "knob: 1.9 cm across < 3.0 cm";  // not classified: of no handle's size
+  scenarios::apply_one_handle_per_door(det, lead, small);
+  EXPECT_TRUE(small[0].is_handle());
+  std::vector<ensemble::Decision> far = base;
+  far[1].out_of_envelope = "0.76 m high";
+  scenarios::apply_one_handle_per_door(det, lead, far);
+  EXPECT_TRUE(far[0].is_handle());
+  perception::Detection other_plane = det;
+  other_plane.candidates[1].plane_index = 1;
+  std::vector<ensemble::Decision> apart = base;
+  scenarios::apply_one_handle_per_door(other_plane, lead, apart);
+  EXPECT_TRUE(apart[0].is_handle());
 }
 
 TEST(MissCause, TheCauseNearestToAFindWins) {

@@ -23,3 +23,4 @@ one_handle_counts_unsure: true
 knob_hole_min_glint_px: 1
 hole_glint_min_height_m: 0.03
 hole_glint_max_height_m: 0.15
+one_handle_type0_lead_m: 0.15

@@ -104,12 +104,18 @@ void apply_one_handle_per_door(const perception::Detection& detection, const per
     if (edge(i) < edge(j) || (edge(i) == edge(j) && decisions[i].margin > decisions[j].margin)) it->second = i;
   }
   // With one_handle_type0_lead_m, per plane the candidate nearest the edge of those the ensemble
-  // answered Type 0 though they are of a handle's size (classified: no veto, in the envelope).
+  // answered Type 0 though they are of a handle's size (classified: no veto, in the envelope) and
+  // stand off the edge as a handle's grasp point does. The side estimator starts its 1 cm steps
+  // 3 cm past a candidate's half width, so a narrow fragment touching the edge (the leaf's seam, a
+  // bar's post) measures 4 cm; a knob's or lever's grasp point is 5.5 cm or more from it (its
+  // backset; knobs measured 5 cm and more in 99% of the default dataset's train split).
+  constexpr double kClaimantMinEdge_m = 0.045;
   std::map<int, std::size_t> nearest_type0;
   if (params.one_handle_type0_lead_m > 0) {
     for (std::size_t i = 0; i < n; ++i) {
       const ensemble::Decision& d = decisions[i];
       if (d.type != 0 || !d.veto.empty() || !d.out_of_envelope.empty() || !std::isfinite(edge(i))) continue;
+      if (edge(i) < kClaimantMinEdge_m) continue;
       const auto [it, fresh] = nearest_type0.emplace(detection.candidates[i].plane_index, i);
       if (!fresh && edge(i) < edge(it->second)) it->second = i;
     }
@@ -125,12 +131,18 @@ void apply_one_handle_per_door(const perception::Detection& detection, const per
                                        edge(i) * 100.0));
       continue;
     }
+    // Only against an answer wider than tall (a towel bar; not a vertical pull bar, which stands
+    // as far from the edge as a deadbolt's thumbturn is near it), and from its near end: a
+    // horizontal pull reaches towards the edge, past the fittings there.
+    const perception::Candidate& c = detection.candidates[i];
+    if (c.extent_m.x() <= c.extent_m.y()) continue;
+    const double near_end_m = edge(i) - 0.5 * c.extent_m.x();
     const auto t0 = nearest_type0.find(plane);
-    if (t0 != nearest_type0.end() && edge(t0->second) + params.one_handle_type0_lead_m <= edge(i)) {
-      door_context_veto(d, fmt::format("a candidate of a handle's size answered Type 0 is nearer this door's edge by {:.0f} cm "
-                                       "or more (candidate {}, {:.0f} cm against {:.0f} cm)",
+    if (t0 != nearest_type0.end() && edge(t0->second) + params.one_handle_type0_lead_m <= near_end_m) {
+      door_context_veto(d, fmt::format("a candidate of a handle's size answered Type 0 is {:.0f} cm or more nearer this door's "
+                                       "edge than this answer's near end (candidate {}, {:.0f} cm against {:.0f} cm)",
                                        params.one_handle_type0_lead_m * 100.0, t0->second, edge(t0->second) * 100.0,
-                                       edge(i) * 100.0));
+                                       near_end_m * 100.0));
     }
   }
 }

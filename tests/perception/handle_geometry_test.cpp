@@ -134,7 +134,8 @@ TEST(HandleGeometry, LimitsLoadFromYamlAndBadOnesAreInputErrors) {
   EXPECT_FALSE(load_detector_params(write("one_handle_per_door: false\n")).one_handle_per_door);
   EXPECT_TRUE(DetectorParams{}.one_handle_counts_unsure);
   EXPECT_FALSE(load_detector_params(write("one_handle_counts_unsure: false\n")).one_handle_counts_unsure);
-  EXPECT_EQ(DetectorParams{}.one_handle_type0_lead_m, 0.0);  // off unless set
+  EXPECT_DOUBLE_EQ(DetectorParams{}.one_handle_type0_lead_m, 0.04);  // since session 24
+  EXPECT_EQ(load_detector_params(write("one_handle_type0_lead_m: 0\n")).one_handle_type0_lead_m, 0.0);  // off
   EXPECT_DOUBLE_EQ(load_detector_params(write("one_handle_type0_lead_m: 0.15\n")).one_handle_type0_lead_m, 0.15);
   EXPECT_THROW(load_detector_params(write("one_handle_type0_lead_m: -0.1\n")), doorsim::InputError);
   EXPECT_EQ(load_detector_params(write("border_margin_px: 5\n")).border_margin_px, 5);

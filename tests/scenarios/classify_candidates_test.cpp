@@ -237,16 +237,19 @@ TEST(OneHandlePerDoor, AnUnsureAnswerNearerTheEdgeStillClaimsTheDoor) {
   std::vector<ensemble::Decision> kept = base;
   scenarios::apply_one_handle_per_door(det, off, kept);
   EXPECT_TRUE(kept[0].is_handle());
-  // A Type 0 answer nearer the edge never competes (unless one_handle_type0_lead_m, below).
+  // A Type 0 answer nearer the edge than the bar's near end by less than one_handle_type0_lead_m
+  // does not compete (below).
   std::vector<ensemble::Decision> type0 = {decision(2, true), decision(0, true)};
   scenarios::apply_one_handle_per_door(det, perception::DetectorParams{}, type0);
   EXPECT_TRUE(type0[0].is_handle());
 }
 
 // dev3's gen_0300805 (session 24): the door's lever, 13 cm from the edge, answered Type 0, and a
-// towel bar 34 cm from it accepted as Type 2. With one_handle_type0_lead_m the lever claims the
-// door: the bar is turned "unsure". Not a Type 0 answer less than the lead nearer, nor one of no
-// handle's size (the geometry check's reason) or outside the envelope, nor one on another plane.
+// towel bar 30 cm wide centred 34 cm from it (its near end at 19 cm) accepted as Type 2. With
+// one_handle_type0_lead_m the lever claims the door: the bar is turned "unsure". Not a Type 0
+// answer less than the lead nearer than the bar's near end, nor one touching the edge, nor one of
+// no handle's size (the geometry check's reason) or outside the envelope, nor one on another
+// plane; nor against an answer taller than wide (a vertical pull bar).
 TEST(OneHandlePerDoor, AHandleSizedType0AnswerClearlyNearerTheEdgeClaimsTheDoor) {
   perception::Detection det;
   det.candidates = {candidate(0.30, 0.04, 0.077), candidate(0.126, 0.019, 0.089)};
@@ -254,21 +257,25 @@ TEST(OneHandlePerDoor, AHandleSizedType0AnswerClearlyNearerTheEdgeClaimsTheDoor)
   det.candidates[1].edge_distance_m = 0.13;  // the lever
   const std::vector<ensemble::Decision> base = {decision(2, true), decision(0, true)};
   perception::DetectorParams lead;
-  lead.one_handle_type0_lead_m = 0.15;
+  lead.one_handle_type0_lead_m = 0.04;
   std::vector<ensemble::Decision> d = base;
   scenarios::apply_one_handle_per_door(det, lead, d);
   EXPECT_FALSE(d[0].is_handle());
   EXPECT_TRUE(d[0].door_context);
-  EXPECT_NE(d[0].veto.find("answered Type 0 is nearer this door's edge by 15 cm or more (candidate 1, 13 cm against 34 cm)"),
+  EXPECT_NE(d[0].veto.find("answered Type 0 is 4 cm or more nearer this door's edge than this answer's near end (candidate 1, "
+                           "13 cm against 19 cm)"),
             std::string::npos) << d[0].veto;
   EXPECT_EQ(d[1].label(), "type0");  // the lever is not accepted by it
   EXPECT_FALSE(d[1].door_context);
 
-  std::vector<ensemble::Decision> off = base;  // the default: a Type 0 answer claims nothing
-  scenarios::apply_one_handle_per_door(det, perception::DetectorParams{}, off);
+  EXPECT_DOUBLE_EQ(perception::DetectorParams{}.one_handle_type0_lead_m, lead.one_handle_type0_lead_m);  // the default
+  perception::DetectorParams no_lead;
+  no_lead.one_handle_type0_lead_m = 0;  // off: a Type 0 answer claims nothing
+  std::vector<ensemble::Decision> off = base;
+  scenarios::apply_one_handle_per_door(det, no_lead, off);
   EXPECT_TRUE(off[0].is_handle());
   perception::DetectorParams longer = lead;
-  longer.one_handle_type0_lead_m = 0.22;  // 21 cm nearer: not enough
+  longer.one_handle_type0_lead_m = 0.07;  // 6 cm nearer than the bar's near end: not enough
   std::vector<ensemble::Decision> short_lead = base;
   scenarios::apply_one_handle_per_door(det, longer, short_lead);
   EXPECT_TRUE(short_lead[0].is_handle());
@@ -285,6 +292,25 @@ TEST(OneHandlePerDoor, AHandleSizedType0AnswerClearlyNearerTheEdgeClaimsTheDoor)
   std::vector<ensemble::Decision> apart = base;
   scenarios::apply_one_handle_per_door(other_plane, lead, apart);
   EXPECT_TRUE(apart[0].is_handle());
+  // A fragment touching the edge (the side estimator's nearest step for it, 4 cm) claims nothing.
+  perception::Detection seam = det;
+  seam.candidates[1] = candidate(0.01, 0.06, 0.05);
+  seam.candidates[1].edge_distance_m = 0.04;
+  std::vector<ensemble::Decision> at_edge = base;
+  scenarios::apply_one_handle_per_door(seam, lead, at_edge);
+  EXPECT_TRUE(at_edge[0].is_handle());
+  seam.candidates[1].edge_distance_m = 0.05;  // 5 cm off it, a knob's backset: it does
+  at_edge = base;
+  scenarios::apply_one_handle_per_door(seam, lead, at_edge);
+  EXPECT_FALSE(at_edge[0].is_handle());
+  // A vertical pull bar 22 cm from the edge, a thumbturn answered Type 0 at 6 cm: the bar stays.
+  perception::Detection pull = det;
+  pull.candidates[0] = candidate(0.03, 0.35, 0.07);
+  pull.candidates[0].edge_distance_m = 0.22;
+  pull.candidates[1].edge_distance_m = 0.06;
+  std::vector<ensemble::Decision> upright = base;
+  scenarios::apply_one_handle_per_door(pull, lead, upright);
+  EXPECT_TRUE(upright[0].is_handle());
 }
 
 TEST(MissCause, TheCauseNearestToAFindWins) {

@@ -108,13 +108,17 @@ struct DetectorParams {
   /// dev3 and two ensemble seeds, 118 false-positive views of 16,800 against 159, 5,526 handles
   /// against 5,542 (docs/ENSEMBLE.md).
   bool one_handle_counts_unsure = true;
-  /// … and a candidate of a handle's size that the ensemble answered Type 0 claims its door too
-  /// when it lies at least this much nearer the door's edge than a handle answer there, which
-  /// then becomes "unsure" (miss cause "door context"). A towel bar is taken where the door's
-  /// own lever, 10–20 cm nearer the edge, was answered Type 0 (session 24: 27 of dev, dev2 and
-  /// dev3's 43 towel-bar views, seed 2014); a knob's or lever's grasp point lies 6–22 cm from the
-  /// edge, a bar's centre at least half its length. 0: off (a Type 0 answer claims nothing).
-  double one_handle_type0_lead_m = 0.0;
+  /// … and a candidate of a handle's size that the ensemble answered Type 0 claims its door too,
+  /// against a handle answer wider than tall whose near end (grasp point less half its width)
+  /// lies at least this much farther from the door's edge; that answer becomes "unsure" (miss
+  /// cause "door context"). A towel bar is taken where the door's own lever, nearer the edge, was
+  /// answered Type 0 (27 of dev, dev2 and dev3's 43 towel-bar views, seed 2014). From the near
+  /// end, because a horizontal pull reaches towards the edge past the fittings there; not against
+  /// a vertical bar, which can stand 10–30 cm from the edge with a deadbolt's thumbturn at 6 cm;
+  /// and only a claimant off the edge as a handle's grasp point is (classify_candidates.cpp).
+  /// Since session 24: over dev, dev2 and dev3 and two ensemble seeds, 97 false-positive views of
+  /// 16,800 against 118, 5,498 handles against 5,526 (docs/ENSEMBLE.md). 0: off.
+  double one_handle_type0_lead_m = 0.04;
   /// The door opening from the map (door_opening.h), where the caller gives one (`run` always,
   /// for a scene with a door; `detect --door-opening`): a Type 1/2 answer whose grasp point lies
   /// more than door_opening_tolerance_m beyond either side of the opening becomes "unsure" (miss

@@ -438,7 +438,7 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
   } else {
     std::ifstream in(config.detector_file, std::ios::binary);
     std::ostringstream text;
-    text << in.rdbuf();
+    if (!(text << in.rdbuf())) throw InputError(config.detector_file, "detector", config.detector_file, "cannot be read");
     write_text_atomically(out / kDatasetDetectorFile, text.str());
   }
   write_text_atomically(out / "manifest.csv", manifest.str());

@@ -9,6 +9,7 @@
 
 #include "doorsim/perception/door_opening.h"
 #include "doorsim/perception/handle_geometry.h"
+#include "doorsim/scenarios/dataset.h"
 
 namespace doorsim::scenarios {
 namespace {
@@ -169,6 +170,10 @@ ensemble::HandleVeto handle_geometry_veto(const perception::DetectorParams& para
     // The door-opening check, where the manifest records the opening (since session 17).
     return !inside_opening(g.beyond_opening_m, params);
   };
+}
+
+ensemble::HandleVeto dataset_geometry_veto(const std::filesystem::path& dataset) {
+  return handle_geometry_veto(dataset_detector_params(dataset));
 }
 
 std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsemble& model,

@@ -9,6 +9,7 @@
 #include "doorsim/scenarios/candidate_sizes.h"
 #include "doorsim/perception/handle_geometry.h"
 #include "doorsim/scenarios/classify_candidates.h"
+#include "doorsim/scenarios/dataset.h"
 #include "doorsim/scenarios/miss_cause.h"
 #include "hand_made_decision.h"
 #include "synthetic_ensemble.h"
@@ -363,6 +364,23 @@ TEST(HandleGeometryVeto, TheSameCheckOnADatasetsRecordedGeometry) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("row 2"), std::string::npos) << e.what();
   }
+}
+
+// Session 24: the margins apply the checks of the detector the dataset was made with, its
+// detector.yaml (here one that lets knobs 1 cm across through), and the defaults' without one.
+TEST(HandleGeometryVeto, TheDatasetsDetectorFileSetsTheChecks) {
+  const ManifestFolder folder("doorsim_manifest_detector");
+  const std::filesystem::path& dir = folder.dir;
+  std::filesystem::remove(dir / scenarios::kDatasetDetectorFile);  // a failed run's leftover
+  ensemble::CandidateGeometry knob;
+  knob.extent_x_m = 0.02;  // 2 cm across: under the default knob_min_width_m, 3 cm
+  knob.extent_y_m = 0.05;
+  knob.extent_z_m = 0.06;
+  EXPECT_TRUE(scenarios::dataset_geometry_veto(dir)(knob, 1));  // no detector.yaml: the defaults
+  std::ofstream(dir / scenarios::kDatasetDetectorFile) << "knob_min_width_m: 0.01\n";
+  EXPECT_FALSE(scenarios::dataset_geometry_veto(dir)(knob, 1));
+  std::ofstream(dir / scenarios::kDatasetDetectorFile) << "knob_min_width_m: wide\n";
+  EXPECT_THROW(scenarios::dataset_geometry_veto(dir), InputError);
 }
 
 // Since session 10 the manifest records each candidate's door-edge distance: the margins are

@@ -51,7 +51,7 @@ ensemble::EnsembleEvaluation build_ensemble_file(const fs::path& config, const f
   const bool own_detector = fs::exists(dataset / scenarios::kDatasetDetectorFile);
   if (own_detector) spdlog::info("ensemble: the geometry checks of {}", (dataset / scenarios::kDatasetDetectorFile).string());
   const ensemble::DatasetSplits splits =
-      ensemble::load_splits(dataset, scenarios::handle_geometry_veto(scenarios::dataset_detector_params(dataset)));
+      ensemble::load_splits(dataset, scenarios::dataset_geometry_veto(dataset));
   ensemble::EnsembleEvaluation ev;
   const ensemble::StackedEnsemble e = ensemble::build_ensemble(splits, c, &ev, source ? &source->members() : nullptr);
   e.save(out);

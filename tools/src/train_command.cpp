@@ -12,7 +12,6 @@
 #include "doorsim/ensemble/model_file.h"
 #include "doorsim/ensemble/training_run.h"
 #include "doorsim/scenarios/classify_candidates.h"
-#include "doorsim/scenarios/dataset.h"
 #include <opencv2/imgcodecs.hpp>
 
 namespace doorsim::tools {
@@ -23,7 +22,7 @@ void run_protocol(const std::string& data, const std::vector<ensemble::ConfigRes
                   const std::string& out) {
   ensemble::ProtocolOptions o;
   o.seed = seed;
-  const ensemble::DatasetSplits splits = ensemble::load_splits(data, scenarios::handle_geometry_veto(scenarios::dataset_detector_params(data)));
+  const ensemble::DatasetSplits splits = ensemble::load_splits(data, scenarios::dataset_geometry_veto(data));
   const auto r = ensemble::run_ensemble_protocol(splits, grid, o, out, [](const std::string& stage) {
     std::fprintf(stderr, "doorsim: ensemble: %s\n", stage.c_str());
   });

@@ -3,6 +3,7 @@
 // handle-geometry check (perception/handle_geometry.h) on its measured extents, then the door
 // context (a door edge near it; one handle per door). What `run`, `detect --model` and the tests
 // use, so they decide alike.
+#include <filesystem>
 #include <vector>
 
 #include "doorsim/ensemble/ensemble_protocol.h"
@@ -54,5 +55,9 @@ void apply_operating_envelope(const perception::Detection& detection, std::vecto
 /// door_edge_max_distance_m) where the manifest records the edge distance (since session 10), and
 /// the door-opening check where it records the distance beyond the opening (since session 17).
 ensemble::HandleVeto handle_geometry_veto(const perception::DetectorParams& params);
+
+/// handle_geometry_veto with the detector a dataset's candidates came from (its detector.yaml, or
+/// the defaults: dataset_detector_params): what `ensemble` and `train --ensemble` apply.
+ensemble::HandleVeto dataset_geometry_veto(const std::filesystem::path& dataset);
 
 }  // namespace doorsim::scenarios

@@ -24,6 +24,20 @@ perception::Candidate candidate(double width_m, double height_m, double depth_m)
   return c;
 }
 
+// … with the distance the side estimator measured to its door edge.
+perception::Candidate candidate_at(double width_m, double height_m, double depth_m, double edge_m) {
+  perception::Candidate c = candidate(width_m, height_m, depth_m);
+  c.edge_distance_m = edge_m;
+  return c;
+}
+
+// Whether candidate 0 (the bar) is still an accepted handle once one handle per door has run.
+bool bar_accepted(const perception::Detection& det, const perception::DetectorParams& params,
+                  std::vector<ensemble::Decision> decisions) {
+  scenarios::apply_one_handle_per_door(det, params, decisions);
+  return decisions[0].is_handle();
+}
+
 // A dataset folder for a manifest written by hand, removed when the test ends (also on a failed
 // ASSERT).
 struct ManifestFolder {
@@ -203,9 +217,7 @@ TEST(OneHandlePerDoor, OnlyTheAnswerNearestItsDoorEdgeStaysAccepted) {
 // turned "unsure". A knob the geometry check vetoed does not; nor does any with the option off.
 TEST(OneHandlePerDoor, AnUnsureAnswerNearerTheEdgeStillClaimsTheDoor) {
   perception::Detection det;
-  det.candidates = {candidate(0.35, 0.03, 0.06), candidate(0.06, 0.06, 0.07)};
-  det.candidates[0].edge_distance_m = 0.27;  // the bar
-  det.candidates[1].edge_distance_m = 0.07;  // the knob
+  det.candidates = {candidate_at(0.35, 0.03, 0.06, 0.27) /* the bar */, candidate_at(0.06, 0.06, 0.07, 0.07) /* the knob */};
   const std::vector<ensemble::Decision> base = {decision(2, true), decision(1, false)};
   std::vector<ensemble::Decision> d = base;
   scenarios::apply_one_handle_per_door(det, perception::DetectorParams{}, d);
@@ -253,9 +265,7 @@ TEST(OneHandlePerDoor, AnUnsureAnswerNearerTheEdgeStillClaimsTheDoor) {
 // plane; nor against an answer taller than wide (a vertical pull bar).
 TEST(OneHandlePerDoor, AHandleSizedType0AnswerClearlyNearerTheEdgeClaimsTheDoor) {
   perception::Detection det;
-  det.candidates = {candidate(0.30, 0.04, 0.077), candidate(0.126, 0.019, 0.089)};
-  det.candidates[0].edge_distance_m = 0.34;  // the bar
-  det.candidates[1].edge_distance_m = 0.13;  // the lever
+  det.candidates = {candidate_at(0.30, 0.04, 0.077, 0.34) /* the bar */, candidate_at(0.126, 0.019, 0.089, 0.13) /* the lever */};
   const std::vector<ensemble::Decision> base = {decision(2, true), decision(0, true)};
   perception::DetectorParams lead;
   lead.one_handle_type0_lead_m = 0.04;
@@ -272,46 +282,30 @@ TEST(OneHandlePerDoor, AHandleSizedType0AnswerClearlyNearerTheEdgeClaimsTheDoor)
   EXPECT_DOUBLE_EQ(perception::DetectorParams{}.one_handle_type0_lead_m, lead.one_handle_type0_lead_m);  // the default
   perception::DetectorParams no_lead;
   no_lead.one_handle_type0_lead_m = 0;  // off: a Type 0 answer claims nothing
-  std::vector<ensemble::Decision> off = base;
-  scenarios::apply_one_handle_per_door(det, no_lead, off);
-  EXPECT_TRUE(off[0].is_handle());
+  EXPECT_TRUE(bar_accepted(det, no_lead, base));
   perception::DetectorParams longer = lead;
   longer.one_handle_type0_lead_m = 0.07;  // 6 cm nearer than the bar's near end: not enough
-  std::vector<ensemble::Decision> short_lead = base;
-  scenarios::apply_one_handle_per_door(det, longer, short_lead);
-  EXPECT_TRUE(short_lead[0].is_handle());
+  EXPECT_TRUE(bar_accepted(det, longer, base));
   std::vector<ensemble::Decision> small = base;
   small[1].veto = "knob: 1.9 cm across < 3.0 cm";  // not classified: of no handle's size
-  scenarios::apply_one_handle_per_door(det, lead, small);
-  EXPECT_TRUE(small[0].is_handle());
+  EXPECT_TRUE(bar_accepted(det, lead, small));
   std::vector<ensemble::Decision> far = base;
   far[1].out_of_envelope = "0.76 m high";
-  scenarios::apply_one_handle_per_door(det, lead, far);
-  EXPECT_TRUE(far[0].is_handle());
+  EXPECT_TRUE(bar_accepted(det, lead, far));
   perception::Detection other_plane = det;
   other_plane.candidates[1].plane_index = 1;
-  std::vector<ensemble::Decision> apart = base;
-  scenarios::apply_one_handle_per_door(other_plane, lead, apart);
-  EXPECT_TRUE(apart[0].is_handle());
+  EXPECT_TRUE(bar_accepted(other_plane, lead, base));
   // A fragment touching the edge (the side estimator's nearest step for it, 4 cm) claims nothing.
   perception::Detection seam = det;
-  seam.candidates[1] = candidate(0.01, 0.06, 0.05);
-  seam.candidates[1].edge_distance_m = 0.04;
-  std::vector<ensemble::Decision> at_edge = base;
-  scenarios::apply_one_handle_per_door(seam, lead, at_edge);
-  EXPECT_TRUE(at_edge[0].is_handle());
+  seam.candidates[1] = candidate_at(0.01, 0.06, 0.05, 0.04);
+  EXPECT_TRUE(bar_accepted(seam, lead, base));
   seam.candidates[1].edge_distance_m = 0.05;  // 5 cm off it, a knob's backset: it does
-  at_edge = base;
-  scenarios::apply_one_handle_per_door(seam, lead, at_edge);
-  EXPECT_FALSE(at_edge[0].is_handle());
+  EXPECT_FALSE(bar_accepted(seam, lead, base));
   // A vertical pull bar 22 cm from the edge, a thumbturn answered Type 0 at 6 cm: the bar stays.
   perception::Detection pull = det;
-  pull.candidates[0] = candidate(0.03, 0.35, 0.07);
-  pull.candidates[0].edge_distance_m = 0.22;
+  pull.candidates[0] = candidate_at(0.03, 0.35, 0.07, 0.22);
   pull.candidates[1].edge_distance_m = 0.06;
-  std::vector<ensemble::Decision> upright = base;
-  scenarios::apply_one_handle_per_door(pull, lead, upright);
-  EXPECT_TRUE(upright[0].is_handle());
+  EXPECT_TRUE(bar_accepted(pull, lead, base));
 }
 
 TEST(MissCause, TheCauseNearestToAFindWins) {

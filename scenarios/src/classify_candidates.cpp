@@ -80,6 +80,8 @@ void apply_one_handle_per_door(const perception::Detection& detection, const per
     const double e = detection.candidates[i].edge_distance_m;
     return std::isfinite(e) ? e : std::numeric_limits<double>::infinity();
   };
+  // Where a candidate ends towards the edge: its grasp point less half its width along the door.
+  const auto near_end = [&](std::size_t i) { return edge(i) - 0.5 * detection.candidates[i].extent_m.x(); };
   // What competes for a door: its handle answers and, with one_handle_counts_unsure, the Type 1/2
   // answers only their margin held back: a missed handle nearer the edge. The run's checks are
   // asked only of answers above the margin, so a fragment of no handle's size claims the door too
@@ -104,11 +106,11 @@ void apply_one_handle_per_door(const perception::Detection& detection, const per
     const std::size_t j = it->second;
     if (edge(i) < edge(j) || (edge(i) == edge(j) && decisions[i].margin > decisions[j].margin)) it->second = i;
   }
-  // With one_handle_type0_lead_m, per plane the candidate nearest the edge of those the ensemble
-  // answered Type 0 though they are of a handle's size (classified: no veto, in the envelope) and
-  // stand off the edge as a handle's grasp point does. The side estimator starts its 1 cm steps
-  // 3 cm past a candidate's half width, so a narrow fragment touching the edge (the leaf's seam, a
-  // bar's post) measures 4 cm; a knob's or lever's grasp point is 5.5 cm or more from it (its
+  // With one_handle_type0_lead_m, per plane the candidate that ends nearest the edge of those the
+  // ensemble answered Type 0 though they are of a handle's size (classified: no veto, in the
+  // envelope) and stand off the edge as a handle's grasp point does. The side estimator starts
+  // its 1 cm steps 3 cm past a candidate's half width, so a narrow fragment touching the edge (the
+  // leaf's seam, a bar's post) measures 4 cm; a knob's or lever's grasp point is 5.5 cm or more from it (its
   // backset; 99% of the default dataset's knob candidates, all splits, measure 5 cm or more).
   constexpr double kClaimantMinEdge_m = 0.045;
   std::map<int, std::size_t> nearest_type0;
@@ -118,7 +120,7 @@ void apply_one_handle_per_door(const perception::Detection& detection, const per
       if (d.type != 0 || !d.veto.empty() || !d.out_of_envelope.empty() || !std::isfinite(edge(i))) continue;
       if (edge(i) < kClaimantMinEdge_m) continue;
       const auto [it, fresh] = nearest_type0.emplace(detection.candidates[i].plane_index, i);
-      if (!fresh && edge(i) < edge(it->second)) it->second = i;
+      if (!fresh && near_end(i) < near_end(it->second)) it->second = i;
     }
   }
   for (std::size_t i = 0; i < n; ++i) {
@@ -133,16 +135,19 @@ void apply_one_handle_per_door(const perception::Detection& detection, const per
       continue;
     }
     // Only against an answer wider than tall (a towel bar; not a vertical pull bar, which stands
-    // as far from the edge as a deadbolt's thumbturn is near it), and from its near end: a
-    // horizontal pull reaches towards the edge, past the fittings there.
+    // as far from the edge as a deadbolt's thumbturn is near it), near end against near end: a
+    // horizontal pull reaches towards the edge, past the fittings there, and a lever reaches from
+    // its rose away from it (session 24 measured from the claimant's grasp point: dev3's
+    // gen_0300813 lever, 18.9 cm wide at 12.8 cm, then stood farther off than the towel bar's
+    // near end, 10.2 cm, and the bar was taken).
     const perception::Candidate& c = detection.candidates[i];
     if (c.extent_m.x() <= c.extent_m.y()) continue;
-    const double near_end_m = edge(i) - 0.5 * c.extent_m.x();
+    const double near_end_m = near_end(i);
     const auto t0 = nearest_type0.find(plane);
-    if (t0 != nearest_type0.end() && edge(t0->second) + params.one_handle_type0_lead_m <= near_end_m) {
-      door_context_veto(d, fmt::format("a candidate of a handle's size answered Type 0 is {:.0f} cm or more nearer this door's "
-                                       "edge than this answer's near end (candidate {}, {:.0f} cm against {:.0f} cm)",
-                                       params.one_handle_type0_lead_m * 100.0, t0->second, edge(t0->second) * 100.0,
+    if (t0 != nearest_type0.end() && near_end(t0->second) + params.one_handle_type0_lead_m <= near_end_m) {
+      door_context_veto(d, fmt::format("a candidate of a handle's size answered Type 0 ends {:.0f} cm or more nearer this "
+                                       "door's edge than this answer (candidate {}, near ends {:.0f} cm against {:.0f} cm)",
+                                       params.one_handle_type0_lead_m * 100.0, t0->second, near_end(t0->second) * 100.0,
                                        near_end_m * 100.0));
     }
   }

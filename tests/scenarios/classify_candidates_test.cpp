@@ -250,20 +250,22 @@ TEST(OneHandlePerDoor, AnUnsureAnswerNearerTheEdgeStillClaimsTheDoor) {
   std::vector<ensemble::Decision> kept = base;
   scenarios::apply_one_handle_per_door(det, off, kept);
   EXPECT_TRUE(kept[0].is_handle());
-  // A Type 0 answer nearer the edge than the bar's near end by less than one_handle_type0_lead_m
-  // does not compete (below).
-  std::vector<ensemble::Decision> type0 = {decision(2, true), decision(0, true)};
-  scenarios::apply_one_handle_per_door(det, perception::DetectorParams{}, type0);
-  EXPECT_TRUE(type0[0].is_handle());
+  // A Type 0 answer that ends nearer the edge than the bar by less than one_handle_type0_lead_m
+  // does not compete (below): the knob 6 cm across 9 cm from the edge ends at 6 cm, the bar at 9.5.
+  perception::Detection farther = det;
+  farther.candidates[1].edge_distance_m = 0.09;
+  EXPECT_TRUE(bar_accepted(farther, perception::DetectorParams{}, {decision(2, true), decision(0, true)}));
 }
 
 // dev3's gen_0300805 (session 24): the door's lever, 13 cm from the edge, answered Type 0, and a
 // towel bar 30 cm wide centred 34 cm from it (its near end at 19 cm) accepted as Type 2. With
 // one_handle_type0_lead_m the lever claims the door: the bar is turned "unsure". Not a Type 0
-// answer less than the lead nearer than the bar's near end, nor one touching the edge, nor one of
+// answer that ends less than the lead nearer the edge than the bar, nor one touching the edge, nor one of
 // no handle's size (the geometry check's reason) or outside the envelope, nor one on another
 // plane; nor against an answer taller than wide (a vertical pull bar).
 TEST(OneHandlePerDoor, AHandleSizedType0AnswerClearlyNearerTheEdgeClaimsTheDoor) {
+  // dev3's gen_0300805: the bar 30 cm wide centred 34 cm from the edge (near end 19 cm), the lever
+  // 12.6 cm wide with its grasp point 13 cm from it (near end 7 cm).
   perception::Detection det;
   det.candidates = {candidate_at(0.30, 0.04, 0.077, 0.34) /* the bar */, candidate_at(0.126, 0.019, 0.089, 0.13) /* the lever */};
   const std::vector<ensemble::Decision> base = {decision(2, true), decision(0, true)};
@@ -273,8 +275,8 @@ TEST(OneHandlePerDoor, AHandleSizedType0AnswerClearlyNearerTheEdgeClaimsTheDoor)
   scenarios::apply_one_handle_per_door(det, lead, d);
   EXPECT_FALSE(d[0].is_handle());
   EXPECT_TRUE(d[0].door_context);
-  EXPECT_NE(d[0].veto.find("answered Type 0 is 4 cm or more nearer this door's edge than this answer's near end (candidate 1, "
-                           "13 cm against 19 cm)"),
+  EXPECT_NE(d[0].veto.find("answered Type 0 ends 4 cm or more nearer this door's edge than this answer (candidate 1, "
+                           "near ends 7 cm against 19 cm)"),
             std::string::npos) << d[0].veto;
   EXPECT_EQ(d[1].label(), "type0");  // the lever is not accepted by it
   EXPECT_FALSE(d[1].door_context);
@@ -284,7 +286,7 @@ TEST(OneHandlePerDoor, AHandleSizedType0AnswerClearlyNearerTheEdgeClaimsTheDoor)
   no_lead.one_handle_type0_lead_m = 0;  // off: a Type 0 answer claims nothing
   EXPECT_TRUE(bar_accepted(det, no_lead, base));
   perception::DetectorParams longer = lead;
-  longer.one_handle_type0_lead_m = 0.07;  // 6 cm nearer than the bar's near end: not enough
+  longer.one_handle_type0_lead_m = 0.13;  // the lever ends 12 cm nearer than the bar: not enough
   EXPECT_TRUE(bar_accepted(det, longer, base));
   std::vector<ensemble::Decision> small = base;
   small[1].veto = "knob: 1.9 cm across < 3.0 cm";  // not classified: of no handle's size
@@ -306,6 +308,24 @@ TEST(OneHandlePerDoor, AHandleSizedType0AnswerClearlyNearerTheEdgeClaimsTheDoor)
   pull.candidates[0] = candidate_at(0.03, 0.35, 0.07, 0.22);
   pull.candidates[1].edge_distance_m = 0.06;
   EXPECT_TRUE(bar_accepted(pull, lead, base));
+}
+
+TEST(OneHandlePerDoor, TheType0ClaimantIsTheOneThatEndsNearestTheEdge) {
+  // dev3's gen_0300813: a towel bar 46.6 cm wide centred 33.5 cm from the edge (near end 10.2 cm);
+  // the lever's grasp point 12.8 cm from it, the lever 18.9 cm wide (near end 3.4 cm). Beside them a
+  // fitting 2 cm wide at 8 cm (near end 7 cm): its grasp point is the nearer one, but it ends
+  // farther from the edge. Session 24 measured from the claimant's grasp point: the lever then
+  // stood 16.8 cm off against the bar's 10.2, and the bar was taken in 6 of the scene's 10 views.
+  perception::Detection det;
+  det.candidates = {candidate_at(0.466, 0.042, 0.086, 0.335) /* the bar */, candidate_at(0.02, 0.03, 0.02, 0.08) /* the fitting */};
+  std::vector<ensemble::Decision> d = {decision(2, true), decision(0, true)};
+  const perception::DetectorParams params;
+  EXPECT_TRUE(bar_accepted(det, params, d));  // the fitting alone ends 3.2 cm nearer: < 4 cm
+  det.candidates.push_back(candidate_at(0.189, 0.03, 0.054, 0.128));  // the lever: 6.8 cm nearer
+  d.push_back(decision(0, true));
+  scenarios::apply_one_handle_per_door(det, params, d);
+  EXPECT_FALSE(d[0].is_handle());
+  EXPECT_NE(d[0].veto.find("(candidate 2, near ends 3 cm against 10 cm)"), std::string::npos) << d[0].veto;
 }
 
 TEST(MissCause, TheCauseNearestToAFindWins) {

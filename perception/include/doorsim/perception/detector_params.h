@@ -109,15 +109,17 @@ struct DetectorParams {
   /// against 5,542 (docs/ENSEMBLE.md).
   bool one_handle_counts_unsure = true;
   /// … and a candidate of a handle's size that the ensemble answered Type 0 claims its door too,
-  /// against a handle answer wider than tall whose near end (grasp point less half its width)
-  /// lies at least this much farther from the door's edge; that answer becomes "unsure" (miss
-  /// cause "door context"). A towel bar is taken where the door's own lever, nearer the edge, was
-  /// answered Type 0 (27 of dev, dev2 and dev3's 43 towel-bar views, seed 2014). From the near
-  /// end, because a horizontal pull reaches towards the edge past the fittings there; not against
-  /// a vertical bar, which can stand 10–30 cm from the edge with a deadbolt's thumbturn at 6 cm;
-  /// and only a claimant off the edge as a handle's grasp point is (classify_candidates.cpp).
-  /// Since session 24: over dev, dev2 and dev3 and two ensemble seeds, 97 false-positive views of
-  /// 16,800 against 118, 5,498 handles against 5,526 (docs/ENSEMBLE.md). 0: off.
+  /// against a handle answer wider than tall whose near end lies at least this much farther from
+  /// the door's edge than the claimant's (a near end: the grasp point less half the width); that
+  /// answer becomes "unsure" (miss cause "door context"). A towel bar is taken where the door's own
+  /// lever, nearer the edge, was answered Type 0 (27 of dev, dev2 and dev3's 43 towel-bar views,
+  /// seed 2014). Near end against near end, because a horizontal pull reaches towards the edge past
+  /// the fittings there, and a lever reaches from its rose away from it; not against a vertical
+  /// bar, which can stand 10–30 cm from the edge with a deadbolt's thumbturn at 6 cm; and only a
+  /// claimant off the edge as a handle's grasp point is (classify_candidates.cpp). Session 24
+  /// (from the claimant's grasp point): over dev, dev2 and dev3 and two ensemble seeds, 97
+  /// false-positive views of 16,800 against 118, 5,498 handles against 5,526. Session 25 (from its
+  /// near end): 68 and 5,472 (docs/ENSEMBLE.md). 0: off.
   double one_handle_type0_lead_m = 0.04;
   /// The door opening from the map (door_opening.h), where the caller gives one (`run` always,
   /// for a scene with a door; `detect --door-opening`): a Type 1/2 answer whose grasp point lies

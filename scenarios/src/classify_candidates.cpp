@@ -110,8 +110,9 @@ void apply_one_handle_per_door(const perception::Detection& detection, const per
   // ensemble answered Type 0 though they are of a handle's size (classified: no veto, in the
   // envelope) and stand off the edge as a handle's grasp point does. The side estimator starts
   // its 1 cm steps 3 cm past a candidate's half width, so a narrow fragment touching the edge (the
-  // leaf's seam, a bar's post) measures 4 cm; a knob's or lever's grasp point is 5.5 cm or more from it (its
-  // backset; 99% of the default dataset's knob candidates, all splits, measure 5 cm or more).
+  // leaf's seam, a bar's post) measures 4 cm; a knob's or lever's grasp point is 5.5 cm or more
+  // from it (its backset; 99% of the default dataset's knob candidates, all splits, measure 5 cm
+  // or more).
   constexpr double kClaimantMinEdge_m = 0.045;
   std::map<int, std::size_t> nearest_type0;
   if (params.one_handle_type0_lead_m > 0) {

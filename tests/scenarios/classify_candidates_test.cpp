@@ -260,9 +260,9 @@ TEST(OneHandlePerDoor, AnUnsureAnswerNearerTheEdgeStillClaimsTheDoor) {
 // dev3's gen_0300805 (session 24): the door's lever, 13 cm from the edge, answered Type 0, and a
 // towel bar 30 cm wide centred 34 cm from it (its near end at 19 cm) accepted as Type 2. With
 // one_handle_type0_lead_m the lever claims the door: the bar is turned "unsure". Not a Type 0
-// answer that ends less than the lead nearer the edge than the bar, nor one touching the edge, nor one of
-// no handle's size (the geometry check's reason) or outside the envelope, nor one on another
-// plane; nor against an answer taller than wide (a vertical pull bar).
+// answer that ends less than the lead nearer the edge than the bar, nor one touching the edge,
+// nor one of no handle's size (the geometry check's reason) or outside the envelope, nor one on
+// another plane; nor against an answer taller than wide (a vertical pull bar).
 TEST(OneHandlePerDoor, AHandleSizedType0AnswerClearlyNearerTheEdgeClaimsTheDoor) {
   // dev3's gen_0300805: the bar 30 cm wide centred 34 cm from the edge (near end 19 cm), the lever
   // 12.6 cm wide with its grasp point 13 cm from it (near end 7 cm).
@@ -314,8 +314,8 @@ TEST(OneHandlePerDoor, TheType0ClaimantIsTheOneThatEndsNearestTheEdge) {
   // dev3's gen_0300813: a towel bar 46.6 cm wide centred 33.5 cm from the edge (near end 10.2 cm);
   // the lever's grasp point 12.8 cm from it, the lever 18.9 cm wide (near end 3.4 cm). Beside them a
   // fitting 2 cm wide at 8 cm (near end 7 cm): its grasp point is the nearer one, but it ends
-  // farther from the edge. Session 24 measured from the claimant's grasp point: the lever then
-  // stood 16.8 cm off against the bar's 10.2, and the bar was taken in 6 of the scene's 10 views.
+  // farther from the edge. Session 24 measured from the claimant's grasp point: the lever's, 12.8
+  // cm, and the 4 cm lead lay beyond the bar's near end, and the bar was taken in 6 of 10 views.
   perception::Detection det;
   det.candidates = {candidate_at(0.466, 0.042, 0.086, 0.335) /* the bar */, candidate_at(0.02, 0.03, 0.02, 0.08) /* the fitting */};
   std::vector<ensemble::Decision> d = {decision(2, true), decision(0, true)};

@@ -143,12 +143,13 @@ void apply_one_handle_per_door(const perception::Detection& detection, const per
     // near end, 10.2 cm, and the bar was taken).
     const perception::Candidate& c = detection.candidates[i];
     if (c.extent_m.x() <= c.extent_m.y()) continue;
-    const double near_end_m = near_end(i);
     const auto t0 = nearest_type0.find(plane);
-    if (t0 != nearest_type0.end() && near_end(t0->second) + params.one_handle_type0_lead_m <= near_end_m) {
+    if (t0 == nearest_type0.end()) continue;
+    const double claimant_near_m = near_end(t0->second), near_end_m = near_end(i);
+    if (claimant_near_m + params.one_handle_type0_lead_m <= near_end_m) {
       door_context_veto(d, fmt::format("a candidate of a handle's size answered Type 0 ends {:.0f} cm or more nearer this "
                                        "door's edge than this answer (candidate {}, near ends {:.0f} cm against {:.0f} cm)",
-                                       params.one_handle_type0_lead_m * 100.0, t0->second, near_end(t0->second) * 100.0,
+                                       params.one_handle_type0_lead_m * 100.0, t0->second, claimant_near_m * 100.0,
                                        near_end_m * 100.0));
     }
   }

@@ -10,8 +10,8 @@ namespace doorsim::ensemble {
 std::string ClassifierSpec::name() const {
   switch (family) {
     case ClassifierFamily::kKnn: return fmt::format("KNN-{}", parameter);
-    case ClassifierFamily::kSvmLinear: return "SVM-LIN";
-    case ClassifierFamily::kSvmRbf: return "SVM-RBF";
+    case ClassifierFamily::kSvmLinear: return balanced ? "SVM-LIN-BAL" : "SVM-LIN";
+    case ClassifierFamily::kSvmRbf: return balanced ? "SVM-RBF-BAL" : "SVM-RBF";
     case ClassifierFamily::kAdaDiscrete: return fmt::format("ADA-DSC-{}", parameter);
     case ClassifierFamily::kAdaReal: return fmt::format("ADA-REAL-{}", parameter);
     case ClassifierFamily::kRandomTrees: return fmt::format("RT-{}", parameter);
@@ -31,6 +31,10 @@ const std::vector<ClassifierSpec>& thesis_classifiers() {
 
 std::optional<ClassifierSpec> classifier_from_name(const std::string& name) {
   for (const auto& s : thesis_classifiers()) {
+    if (s.name() == name) return s;
+  }
+  for (const auto family : {ClassifierFamily::kSvmLinear, ClassifierFamily::kSvmRbf}) {
+    const ClassifierSpec s{family, 0, true};
     if (s.name() == name) return s;
   }
   return std::nullopt;
@@ -66,9 +70,11 @@ BinaryClassifier BinaryClassifier::train(const ClassifierSpec& spec, const cv::M
       // the model on every row with the pair chosen.
       const SvmKernel kernel = rbf ? SvmKernel::kRbf : SvmKernel::kLinear;
       const SvmParameters best = search_svm_parameters(kernel, samples, labels, svm_c_values(kernel),
-                                                       svm_gamma_values(kernel, samples.cols), 3, seed, groups);
+                                                       svm_gamma_values(kernel, samples.cols), 3, seed, groups,
+                                                       spec.balanced);
       svm->setC(best.c);
       if (rbf) svm->setGamma(best.gamma);
+      if (spec.balanced) svm->setClassWeights(balanced_class_weights(labels));
       svm->train(data);
       spdlog::debug("svm: {} trained with C {} gamma {:.4g} on {} rows: {} support vectors", spec.name(), best.c,
                     best.gamma, samples.rows, svm->getSupportVectors().rows);

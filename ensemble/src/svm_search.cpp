@@ -25,6 +25,15 @@ std::vector<double> svm_gamma_values(SvmKernel kernel, int dims) {
   return {0.1 / d, 1.0 / d, 10.0 / d};
 }
 
+cv::Mat balanced_class_weights(const cv::Mat& labels) {
+  CV_Assert(labels.type() == CV_32S);
+  int count[2] = {0, 0};
+  for (int i = 0; i < labels.rows; ++i) count[labels.at<int>(i) != 0]++;
+  cv::Mat w(2, 1, CV_64F);
+  for (int c = 0; c < 2; ++c) w.at<double>(c) = count[c] ? labels.rows / (2.0 * count[c]) : 1.0;
+  return w;
+}
+
 namespace {
 using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
@@ -46,7 +55,7 @@ class LookupKernel : public cv::ml::SVM::Kernel {
 
 SvmParameters search_svm_parameters(SvmKernel kernel, const cv::Mat& samples, const cv::Mat& labels,
                                     const std::vector<double>& c_values, const std::vector<double>& gamma_values,
-                                    int folds, std::uint64_t seed, const std::vector<int>& groups) {
+                                    int folds, std::uint64_t seed, const std::vector<int>& groups, bool balanced) {
   CV_Assert(samples.type() == CV_32F && labels.type() == CV_32S && samples.rows == labels.rows);
   if (c_values.empty() || gamma_values.empty() || folds < 2) throw std::invalid_argument("search_svm_parameters: empty grid");
   const int n = samples.rows;
@@ -76,14 +85,18 @@ SvmParameters search_svm_parameters(SvmKernel kernel, const cv::Mat& samples, co
       y.push_back(labels.at<int>(i));
     }
   }
+  const cv::Mat weights = balanced_class_weights(labels);
+  const double weight[2] = {balanced ? weights.at<double>(0) : 1.0, balanced ? weights.at<double>(1) : 1.0};
   SvmParameters best;
   best.errors = std::numeric_limits<int>::max();
+  best.loss = std::numeric_limits<double>::infinity();
   RowMajor k_matrix;
   const auto lookup = cv::makePtr<LookupKernel>(kernel == SvmKernel::kRbf ? k_matrix : gram);
   for (double gamma : gamma_values) {
     if (kernel == SvmKernel::kRbf) k_matrix = (sq_dist * static_cast<float>(-gamma)).array().exp().matrix();
     for (double c : c_values) {
       int errors = 0;
+      double loss = 0;
       for (int f = 0; f < folds; ++f) {
         if (idx_held[f].empty() || idx_train[f].empty()) continue;
         auto svm = cv::ml::SVM::create();
@@ -91,6 +104,7 @@ SvmParameters search_svm_parameters(SvmKernel kernel, const cv::Mat& samples, co
         svm->setCustomKernel(lookup);
         svm->setC(c);
         svm->setTermCriteria(svm_termination());
+        if (balanced) svm->setClassWeights(weights);
         cv::Mat y_fold = y_train[f];
         double lo = 0, hi = 0;
         cv::minMaxLoc(y_fold, &lo, &hi);
@@ -101,11 +115,16 @@ SvmParameters search_svm_parameters(SvmKernel kernel, const cv::Mat& samples, co
           svm->train(cv::ml::TrainData::create(idx_train[f], cv::ml::ROW_SAMPLE, y_fold));
           svm->predict(idx_held[f], predicted);
         }
-        for (int i = 0; i < predicted.rows; ++i) errors += std::lround(predicted.at<float>(i)) != y_held[f].at<int>(i);
+        for (int i = 0; i < predicted.rows; ++i) {
+          const int truth = y_held[f].at<int>(i);
+          if (std::lround(predicted.at<float>(i)) == truth) continue;
+          errors++;
+          loss += weight[truth != 0];
+        }
       }
       spdlog::debug("svm search: C {} gamma {:.4g}: {} errors on {} inner folds of {} rows", c, gamma, errors, folds, n);
       // Grids ascend, so a strict improvement keeps the smaller C and γ on ties.
-      if (errors < best.errors) best = {c, gamma, errors};
+      if (loss < best.loss) best = {c, gamma, errors, loss};
     }
   }
   return best;

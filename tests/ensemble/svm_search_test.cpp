@@ -146,3 +146,69 @@ TEST(SvmSearch, TheSolverConvergesOnThousandsOfOverlappingRows) {
       linear_svm_predictions(X, y, c, {cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 2000, 1e-4}, held);
   EXPECT_LT(agreement(capped, reference), 0.98) << "C " << c;
 }
+
+namespace {
+// One positive row in `every` (a type's few handles among the thousands of rows against it), the
+// classes overlapping: an SVM that counts every row alike gives the positives up.
+void rare_positives(int n, int every, std::uint64_t seed, cv::Mat& X, cv::Mat& y) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<float> g(0.0f, 1.0f);
+  X.create(n, 6, CV_32F);
+  y.create(n, 1, CV_32S);
+  for (int i = 0; i < n; ++i) {
+    const int label = i % every == 0;
+    y.at<int>(i) = label;
+    for (int j = 0; j < 6; ++j) X.at<float>(i, j) = g(rng) + (j < 2 ? 1.2f * static_cast<float>(label) : 0.0f);
+  }
+}
+
+double recall_of_ones(const BinaryClassifier& c, const cv::Mat& X, const cv::Mat& y) {
+  const cv::Mat p = c.predict(X);
+  int ones = 0, found = 0;
+  for (int i = 0; i < y.rows; ++i) {
+    if (y.at<int>(i) != 1) continue;
+    ones++;
+    found += p.at<int>(i) == 1;
+  }
+  return static_cast<double>(found) / ones;
+}
+}  // namespace
+
+TEST(BalancedSvm, WeightsAreRowsOverTwiceEachClass) {
+  cv::Mat y(10, 1, CV_32S, cv::Scalar(0));
+  y.at<int>(3) = 1;
+  y.at<int>(7) = 1;
+  const cv::Mat w = balanced_class_weights(y);
+  ASSERT_EQ(w.rows, 2);
+  EXPECT_DOUBLE_EQ(w.at<double>(0), 10.0 / 16.0);
+  EXPECT_DOUBLE_EQ(w.at<double>(1), 10.0 / 4.0);
+  const cv::Mat none = balanced_class_weights(cv::Mat(4, 1, CV_32S, cv::Scalar(0)));
+  EXPECT_DOUBLE_EQ(none.at<double>(1), 1.0);  // no positive rows: weight 1, not a division by 0
+}
+
+TEST(BalancedSvm, NamesRoundTripAndStayOutOfTheThesisGrid) {
+  for (const std::string name : {"SVM-LIN-BAL", "SVM-RBF-BAL"}) {
+    const auto s = classifier_from_name(name);
+    ASSERT_TRUE(s) << name;
+    EXPECT_TRUE(s->balanced);
+    EXPECT_EQ(s->name(), name);
+  }
+  EXPECT_FALSE(classifier_from_name("SVM-LIN")->balanced);
+  EXPECT_FALSE(classifier_from_name("KNN-3-BAL"));
+  for (const auto& s : thesis_classifiers()) EXPECT_FALSE(s.balanced) << s.name();
+}
+
+// The reason for the balanced form: with one positive in 12, the plain SVM (and its search, which
+// counts raw errors) answers "no" to most positives; weighting the classes finds most of them.
+TEST(BalancedSvm, FindsRarePositivesThePlainSvmGivesUp) {
+  cv::Mat X, y, held, held_y;
+  rare_positives(1200, 12, 11, X, y);
+  rare_positives(2400, 12, 12, held, held_y);
+  for (const std::string family : {"SVM-LIN", "SVM-RBF"}) {
+    const auto plain = BinaryClassifier::train(*classifier_from_name(family), X, y, 3);
+    const auto balanced = BinaryClassifier::train(*classifier_from_name(family + "-BAL"), X, y, 3);
+    const double r_plain = recall_of_ones(plain, held, held_y), r_balanced = recall_of_ones(balanced, held, held_y);
+    EXPECT_LT(r_plain, 0.35) << family;
+    EXPECT_GT(r_balanced, 0.6) << family;
+  }
+}

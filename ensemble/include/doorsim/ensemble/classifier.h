@@ -16,12 +16,18 @@ enum class ClassifierFamily { kKnn, kSvmLinear, kSvmRbf, kAdaDiscrete, kAdaReal,
 struct ClassifierSpec {
   ClassifierFamily family = ClassifierFamily::kKnn;
   int parameter = 3;  ///< k for KNN, tree depth for AdaBoost and random trees, unused for SVMs
-  /// The thesis's abbreviation: KNN-3, SVM-LIN, SVM-RBF, ADA-DSC-2, ADA-REAL-5, RT-7.
+  /// SVMs only (not in the thesis): each class's C scaled by N / (2 · its rows), and the
+  /// parameter search scored on the balanced error, so a type's few positives weigh as much as
+  /// the thousands of rows against it. Named with "-BAL" (SVM-LIN-BAL, SVM-RBF-BAL).
+  bool balanced = false;
+  /// The thesis's abbreviation: KNN-3, SVM-LIN, SVM-RBF, ADA-DSC-2, ADA-REAL-5, RT-7 (and the
+  /// balanced SVMs' SVM-LIN-BAL, SVM-RBF-BAL).
   std::string name() const;
 };
 
 /// The 13 classifiers of the thesis grid, in its table order.
 const std::vector<ClassifierSpec>& thesis_classifiers();
+/// A thesis classifier or a balanced SVM by name; nullopt for anything else.
 std::optional<ClassifierSpec> classifier_from_name(const std::string& name);
 
 /// A trained binary classifier. `samples` N×D CV_32F, `labels` N×1 CV_32S of 0/1.

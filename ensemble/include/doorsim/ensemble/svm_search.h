@@ -20,7 +20,14 @@ struct SvmParameters {
   double c = 1.0;
   double gamma = 1.0;  ///< unused for the linear kernel
   int errors = 0;      ///< misclassified held-out rows over all inner folds, for the chosen pair
+  /// What the search minimized: `errors`, or (balanced) each error weighted by its class's
+  /// balanced_class_weights entry.
+  double loss = 0;
 };
+
+/// Per class (labels 0/1) N / (2 · that class's rows): as cv::ml::SVM::setClassWeights takes them
+/// (each class's C multiplied by its weight), a 2×1 CV_64F. A class with no rows weighs 1.
+cv::Mat balanced_class_weights(const cv::Mat& labels);
 
 /// The SMO solver's stopping rule, for the search's fits and the final model alike: 20,000
 /// iterations, KKT tolerance 1e-4. Until session 12 the cap was 2,000, where the solver stopped
@@ -41,9 +48,11 @@ std::vector<double> svm_gamma_values(SvmKernel kernel, int dims);
 /// `samples` N×D CV_32F, `labels` N×1 CV_32S of 0/1 with both classes present. Inner folds are
 /// grouped and stratified (grouped_stratified_folds; `groups` empty or with fewer groups than
 /// folds: each row its own group), deterministic from `seed`; ties go to the smaller γ, then the
-/// smaller C (the smoother model).
+/// smaller C (the smoother model). `balanced`: the fits weigh the classes by
+/// balanced_class_weights, and the pair is chosen on the weighted errors (the balanced error).
 SvmParameters search_svm_parameters(SvmKernel kernel, const cv::Mat& samples, const cv::Mat& labels,
                                     const std::vector<double>& c_values, const std::vector<double>& gamma_values,
-                                    int folds, std::uint64_t seed, const std::vector<int>& groups = {});
+                                    int folds, std::uint64_t seed, const std::vector<int>& groups = {},
+                                    bool balanced = false);
 
 }  // namespace doorsim::ensemble

@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <sstream>
+#include <stdexcept>
+
 #include "doorsim/ensemble/svm_search.h"
 
 namespace doorsim::ensemble {
@@ -38,6 +41,28 @@ std::optional<ClassifierSpec> classifier_from_name(const std::string& name) {
     if (s.name() == name) return s;
   }
   return std::nullopt;
+}
+
+cv::Ptr<cv::ml::SVM> without_uncompressed_support_vectors(const cv::Ptr<cv::ml::SVM>& svm) {
+  cv::FileStorage out(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+  svm->write(out);
+  std::istringstream in(out.releaseAndGetString());
+  // OpenCV writes the model's keys at column 0 and a key's block indented under it: drop the two
+  // uncompressed_* keys and their blocks, keep every other line as written.
+  std::string kept, line;
+  bool dropping = false;
+  while (std::getline(in, line)) {
+    const bool key = !line.empty() && line[0] != ' ';
+    if (key) dropping = line.rfind("uncompressed_sv_total:", 0) == 0 || line.rfind("uncompressed_support_vectors:", 0) == 0;
+    if (!dropping) kept += line + "\n";
+  }
+  cv::FileStorage back(kept, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+  auto compact = cv::ml::SVM::create();
+  compact->read(back.root());
+  if (!compact->isTrained() || compact->getSupportVectors().rows != svm->getSupportVectors().rows) {
+    throw std::runtime_error("linear SVM: the model did not read back without its uncompressed support vectors");
+  }
+  return compact;
 }
 
 BinaryClassifier BinaryClassifier::train(const ClassifierSpec& spec, const cv::Mat& samples, const cv::Mat& labels,
@@ -76,6 +101,7 @@ BinaryClassifier BinaryClassifier::train(const ClassifierSpec& spec, const cv::M
       if (rbf) svm->setGamma(best.gamma);
       if (spec.balanced) svm->setClassWeights(balanced_class_weights(labels));
       svm->train(data);
+      if (!rbf) svm = without_uncompressed_support_vectors(svm);
       spdlog::debug("svm: {} trained with C {} gamma {:.4g} on {} rows: {} support vectors", spec.name(), best.c,
                     best.gamma, samples.rows, svm->getSupportVectors().rows);
       c.model_ = svm;

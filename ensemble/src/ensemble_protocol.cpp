@@ -4,6 +4,8 @@
 #include <tbb/parallel_for.h>
 #include <yaml-cpp/yaml.h>
 
+#include <opencv2/core.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -49,7 +51,7 @@ std::optional<MemberSpec> member_from_id(const std::string& id) {
 EnsembleConfig load_ensemble_config(const fs::path& file) {
   const YamlNode root = YamlNode::load_file(file);
   root.allow_only({"members", "hidden_layers", "folds", "min_precision", "seed", "size_inputs", "nested_margins", "kind_margins",
-                   "one_handle_margins", "repeats", "pca_solver", "note"});
+                   "one_handle_margins", "repeats", "pca_solver", "mirror_handles", "note"});
   EnsembleConfig c;
   const YamlNode members = root["members"];
   if (!members.is_sequence() || members.size() == 0) members.fail("expected a list of member ids like T1-HOG-75-SVM-RBF");
@@ -72,6 +74,7 @@ EnsembleConfig load_ensemble_config(const fs::path& file) {
   c.one_handle_margins = root.boolean_or("one_handle_margins", c.one_handle_margins);
   c.kind_margins = *kind_margins_from_string(root.choice_or("kind_margins", to_string(c.kind_margins), {"none", "separate", "shared", "stricter", "significant"}));
   c.repeats = root.integer_or("repeats", c.repeats, 1, 10);
+  c.mirror_handles = root.boolean_or("mirror_handles", c.mirror_handles);
   c.pca_solver = *pca_solver_from_string(root.choice_or("pca_solver", to_string(c.pca_solver), {"exact", "leading"}));
   c.note = root.string_or("note", "");
   return c;
@@ -93,6 +96,7 @@ std::string ensemble_config_yaml(const EnsembleConfig& config) {
   if (config.one_handle_margins) y << YAML::Key << "one_handle_margins" << YAML::Value << true;
   if (config.kind_margins != KindMargins::kNone) y << YAML::Key << "kind_margins" << YAML::Value << to_string(config.kind_margins);
   if (config.repeats > 1) y << YAML::Key << "repeats" << YAML::Value << config.repeats;
+  if (config.mirror_handles) y << YAML::Key << "mirror_handles" << YAML::Value << true;
   if (config.pca_solver == PcaSolver::kLeading) y << YAML::Key << "pca_solver" << YAML::Value << to_string(config.pca_solver);
   y << YAML::EndMap;
   return std::string(y.c_str()) + "\n";
@@ -289,6 +293,28 @@ std::string margin_basis_markdown(const StackedEnsemble& ensemble, const Stacked
   return md;
 }
 
+LabelledSet with_mirrored_handles(const LabelledSet& set) {
+  LabelledSet out = set;
+  out.sizes = set.sizes.clone();  // its own rows to append to (a cv::Mat copy shares them)
+  const auto copy_row = [](auto& column, std::size_t i) {
+    if (column.size() > i) column.push_back(column[i]);
+  };
+  for (std::size_t i = 0; i < set.images.size(); ++i) {
+    if (set.types.at(i) == 0) continue;
+    cv::Mat mirrored;
+    cv::flip(set.images[i], mirrored, 1);
+    out.images.push_back(mirrored);
+    out.types.push_back(set.types[i]);
+    copy_row(out.vetoed, i);
+    copy_row(out.groups, i);
+    copy_row(out.off_grasp, i);
+    copy_row(out.doors, i);
+    copy_row(out.edge_m, i);
+    if (!set.sizes.empty()) out.sizes.push_back(set.sizes.row(static_cast<int>(i)));
+  }
+  return out;
+}
+
 StackedEnsemble build_ensemble(const DatasetSplits& splits, const EnsembleConfig& config, EnsembleEvaluation* evaluation,
                                const MemberBank* trained) {
   require_stack_groups(splits, config.folds);
@@ -296,7 +322,9 @@ StackedEnsemble build_ensemble(const DatasetSplits& splits, const EnsembleConfig
   if (trained && trained->pca_solver() != config.pca_solver) {
     throw std::invalid_argument("the trained members' PCAs were fitted by another pca_solver than the configuration's");
   }
-  MemberBank bank = trained ? *trained : MemberBank::train(config.members, splits.train, config.seed, config.pca_solver);
+  MemberBank bank = trained ? *trained
+                            : MemberBank::train(config.members, config.mirror_handles ? with_mirrored_handles(splits.train) : splits.train,
+                                                config.seed, config.pca_solver);
   const cv::Mat stack_scores = bank.scores(splits.stack.images);
   StackedEnsemble::Options o;
   o.hidden_layers = config.hidden_layers;

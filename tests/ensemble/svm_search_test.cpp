@@ -212,3 +212,28 @@ TEST(BalancedSvm, FindsRarePositivesThePlainSvmGivesUp) {
     EXPECT_GT(r_balanced, 0.6) << family;
   }
 }
+
+// OpenCV keeps a linear SVM's training support vectors beside the one vector it classifies with,
+// and writes them: a third of the default ensemble's file. The member drops them and must still
+// be the same decision function, bit for bit.
+TEST(LinearSvm, DropsItsUncompressedSupportVectorsAndDecidesTheSame) {
+  cv::Mat X, y, held, held_y;
+  overlapping(600, 8, 21, X, y);
+  overlapping(400, 8, 22, held, held_y);
+  const BinaryClassifier member = BinaryClassifier::train(*classifier_from_name("SVM-LIN"), X, y, 5);
+  const auto svm = member.model().dynamicCast<cv::ml::SVM>();
+  EXPECT_EQ(svm->getUncompressedSupportVectors().rows, 0);
+  EXPECT_EQ(svm->getSupportVectors().rows, 1);
+  auto plain = cv::ml::SVM::create();
+  plain->setType(cv::ml::SVM::C_SVC);
+  plain->setKernel(cv::ml::SVM::LINEAR);
+  plain->setC(svm->getC());
+  plain->setTermCriteria(svm_termination());
+  plain->train(cv::ml::TrainData::create(X, cv::ml::ROW_SAMPLE, y));
+  ASSERT_GT(plain->getUncompressedSupportVectors().rows, 50);  // what OpenCV would have written
+  cv::Mat ours, theirs;
+  svm->predict(held, ours, cv::ml::StatModel::RAW_OUTPUT);
+  plain->predict(held, theirs, cv::ml::StatModel::RAW_OUTPUT);
+  ASSERT_EQ(ours.rows, theirs.rows);
+  for (int i = 0; i < ours.rows; ++i) EXPECT_EQ(ours.at<float>(i), theirs.at<float>(i)) << i;
+}

@@ -123,7 +123,49 @@ TEST(EnsembleConfig, BadConfigsNameTheKey) {
     EXPECT_EQ(c.repeats, 3);
     EXPECT_NE(ensemble::ensemble_config_yaml(c).find("repeats: 3"), std::string::npos);  // written back as read
   }
+  {
+    std::ofstream(p) << "members: [T1-HOG-75-SVM-RBF-BAL, T0-HOG-75-KNN-3, T2-COV-85-SVM-LIN-BAL]\nmirror_handles: true\n";
+    const ensemble::EnsembleConfig c = ensemble::load_ensemble_config(p);
+    EXPECT_TRUE(c.mirror_handles);
+    EXPECT_TRUE(c.members[0].classifier.balanced);
+    EXPECT_FALSE(c.members[1].classifier.balanced);
+    const std::string yaml = ensemble::ensemble_config_yaml(c);
+    EXPECT_NE(yaml.find("mirror_handles: true"), std::string::npos);
+    EXPECT_NE(yaml.find("T2-COV-85-SVM-LIN-BAL"), std::string::npos);
+  }
+  EXPECT_NE(error_of("members: [T1-HOG-75-SVM-RBF, T0-HOG-75-KNN-3, T2-COV-85-KNN-3]\nmirror_handles: 2\n").find("mirror_handles"),
+            std::string::npos);
   fs::remove(p);
+}
+
+// mirror_handles: every Type 1/2 image gains its left-right mirror image, with its type and
+// scene variant (so grouped folds keep the pair together); Type 0 images stay single.
+TEST(MirroredHandles, EachHandleImageGainsItsMirrorInItsGroup) {
+  ensemble::LabelledSet set;
+  for (int i = 0; i < 4; ++i) {
+    cv::Mat img(6, 6, CV_8UC1, cv::Scalar(0));
+    img.at<uchar>(i, 0) = 255;  // a mark on the left edge: mirrored, it is on the right
+    set.images.push_back(img);
+    set.types.push_back(i % 3);
+    set.groups.push_back(10 + i);
+    set.off_grasp.push_back(i == 3);
+  }
+  set.sizes = cv::Mat(4, 2, CV_32F, cv::Scalar(0.5f));
+  const ensemble::LabelledSet m = ensemble::with_mirrored_handles(set);
+  ASSERT_EQ(m.images.size(), 6u);  // types 0, 1, 2, 0: images 1 and 2 mirrored
+  ASSERT_EQ(m.types.size(), 6u);
+  ASSERT_EQ(m.groups.size(), 6u);
+  ASSERT_EQ(m.off_grasp.size(), 6u);
+  ASSERT_EQ(m.sizes.rows, 6);
+  EXPECT_EQ(set.sizes.rows, 4);  // the original is left as it was
+  EXPECT_EQ(m.types[4], 1);
+  EXPECT_EQ(m.types[5], 2);
+  EXPECT_EQ(m.groups[4], 11);
+  EXPECT_EQ(m.groups[5], 12);
+  EXPECT_EQ(m.images[4].at<uchar>(1, 5), 255);
+  EXPECT_EQ(m.images[4].at<uchar>(1, 0), 0);
+  EXPECT_EQ(m.images[1].at<uchar>(1, 0), 255);  // the original image untouched
+  EXPECT_TRUE(m.vetoed.empty());                // an empty column stays empty
 }
 
 }  // namespace

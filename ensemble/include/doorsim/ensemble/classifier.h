@@ -52,6 +52,12 @@ class BinaryClassifier {
   int training_rows_ = 0;
 };
 
+/// A trained linear SVM read back without the support vectors it was trained with: OpenCV keeps
+/// them beside the one compressed vector it classifies with (w), and writes them too — 3,000–4,000
+/// rows of 469 values for the default's HOG members, a third of its file. The same decision
+/// function, bit for bit (the same w, ρ and α written and read exactly).
+cv::Ptr<cv::ml::SVM> without_uncompressed_support_vectors(const cv::Ptr<cv::ml::SVM>& svm);
+
 /// An untrained model of the family's cv::ml class, to read a saved one into.
 cv::Ptr<cv::ml::StatModel> empty_classifier(ClassifierFamily family);
 

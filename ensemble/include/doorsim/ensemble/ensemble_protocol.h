@@ -38,12 +38,21 @@ struct EnsembleConfig {
   bool one_handle_margins = false;  ///< StackedEnsemble::Options::one_handle_margins (and the test split's operating point)
   KindMargins kind_margins = KindMargins::kNone;  ///< `kind_margins: none | separate | shared`
   int repeats = 1;              ///< StackedEnsemble::Options::repeats (1–10)
+  /// `mirror_handles: true`: the members also train on every Type 1/2 training image mirrored
+  /// left to right (with_mirrored_handles) — a door of the other hand, seen from the mirrored
+  /// approach. The stacking split and the margins see only the images as rendered.
+  bool mirror_handles = false;
   /// `pca_solver: leading` (default `exact`): the members' PCAs by subspace iteration
   /// (PcaSolver; about 4 minutes less per build of the default configuration).
   PcaSolver pca_solver = PcaSolver::kExact;
   std::string note;  ///< where the choice came from
 };
 EnsembleConfig load_ensemble_config(const std::filesystem::path& file);
+/// `set` with a left-right mirrored copy of each Type 1/2 image appended (same type, group and
+/// door, the other fields as the original's): what `mirror_handles` trains the members on. The
+/// dataset has both door hands and approaches from both sides (lateral ±, yaw ±), so a mirrored
+/// handle is one the design space holds; Type 0 are left as they are (the rows that cost most).
+LabelledSet with_mirrored_handles(const LabelledSet& set);
 std::string ensemble_config_yaml(const EnsembleConfig& config);
 
 /// The three splits of a `doorsim dataset` folder, images loaded.

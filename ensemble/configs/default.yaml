@@ -27,6 +27,11 @@
 # (`one_handle_margins`): a Type 1/2 answer on a door where another, nearer its edge, claims the
 # door. On the default dataset the margins come out the same with seeds 2014 and 2015 (no such
 # answer set them); the test split's operating point applies the check too.
+# Since session 26 the members also train on each Type 1/2 training image mirrored left to right
+# (`mirror_handles`): a door of the other hand, seen from the mirrored approach. Chosen on dev, dev2
+# and dev3 over seeds 2014 and 2015: 84 false-positive views of 16,800 against 68, 6,009 handles
+# against 5,472; with seed 2014 (this file's) 35 against 36 and 2,874 against 2,728
+# (docs/ENSEMBLE.md, "Session 26").
 note: "HOG-75-SVM-LIN + COV-75-SVM-RBF per type, among the protocol's equivalent configurations (docs/ENSEMBLE.md)"
 members:
   - T0-HOG-75-SVM-LIN
@@ -41,3 +46,4 @@ min_precision: 0.995
 seed: 2014
 kind_margins: significant
 one_handle_margins: true
+mirror_handles: true

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +15,7 @@
 
 #include "doorsim/core/atomic_write.h"
 #include "doorsim/core/data_dir.h"
+#include "doorsim/core/hash.h"
 #include "doorsim/core/input_error.h"
 #include "doorsim/core/yaml_node.h"
 #include "doorsim/ensemble/cross_validation.h"
@@ -51,7 +53,7 @@ std::optional<MemberSpec> member_from_id(const std::string& id) {
 EnsembleConfig load_ensemble_config(const fs::path& file) {
   const YamlNode root = YamlNode::load_file(file);
   root.allow_only({"members", "hidden_layers", "folds", "min_precision", "seed", "size_inputs", "nested_margins", "kind_margins",
-                   "one_handle_margins", "repeats", "pca_solver", "mirror_handles", "note"});
+                   "one_handle_margins", "repeats", "pca_solver", "mirror_handles", "mirror_shift_px", "note"});
   EnsembleConfig c;
   const YamlNode members = root["members"];
   if (!members.is_sequence() || members.size() == 0) members.fail("expected a list of member ids like T1-HOG-75-SVM-RBF");
@@ -75,6 +77,8 @@ EnsembleConfig load_ensemble_config(const fs::path& file) {
   c.kind_margins = *kind_margins_from_string(root.choice_or("kind_margins", to_string(c.kind_margins), {"none", "separate", "shared", "stricter", "significant"}));
   c.repeats = root.integer_or("repeats", c.repeats, 1, 10);
   c.mirror_handles = root.boolean_or("mirror_handles", c.mirror_handles);
+  c.mirror_shift_px = root.integer_or("mirror_shift_px", c.mirror_shift_px, 0, 20);
+  if (c.mirror_shift_px > 0 && !c.mirror_handles) root.fail_key("mirror_shift_px", "shifts the mirrored copies: needs mirror_handles: true");
   c.pca_solver = *pca_solver_from_string(root.choice_or("pca_solver", to_string(c.pca_solver), {"exact", "leading"}));
   c.note = root.string_or("note", "");
   return c;
@@ -97,6 +101,7 @@ std::string ensemble_config_yaml(const EnsembleConfig& config) {
   if (config.kind_margins != KindMargins::kNone) y << YAML::Key << "kind_margins" << YAML::Value << to_string(config.kind_margins);
   if (config.repeats > 1) y << YAML::Key << "repeats" << YAML::Value << config.repeats;
   if (config.mirror_handles) y << YAML::Key << "mirror_handles" << YAML::Value << true;
+  if (config.mirror_shift_px > 0) y << YAML::Key << "mirror_shift_px" << YAML::Value << config.mirror_shift_px;
   if (config.pca_solver == PcaSolver::kLeading) y << YAML::Key << "pca_solver" << YAML::Value << to_string(config.pca_solver);
   y << YAML::EndMap;
   return std::string(y.c_str()) + "\n";
@@ -293,7 +298,7 @@ std::string margin_basis_markdown(const StackedEnsemble& ensemble, const Stacked
   return md;
 }
 
-LabelledSet with_mirrored_handles(const LabelledSet& set) {
+LabelledSet with_mirrored_handles(const LabelledSet& set, int shift_px, std::uint64_t seed) {
   LabelledSet out = set;
   out.sizes = set.sizes.clone();  // its own rows to append to (a cv::Mat copy shares them)
   const auto copy_row = [](auto& column, std::size_t i) {
@@ -303,6 +308,14 @@ LabelledSet with_mirrored_handles(const LabelledSet& set) {
     if (set.types.at(i) == 0) continue;
     cv::Mat mirrored;
     cv::flip(set.images[i], mirrored, 1);
+    if (shift_px > 0) {
+      const auto offset = [&](std::uint64_t axis) {
+        return static_cast<int>(hash_of(seed, i, axis) % static_cast<std::uint64_t>(2 * shift_px + 1)) - shift_px;
+      };
+      const int dx = offset(1), dy = offset(2);
+      const cv::Mat move = (cv::Mat_<double>(2, 3) << 1, 0, dx, 0, 1, dy);
+      cv::warpAffine(mirrored.clone(), mirrored, move, mirrored.size(), cv::INTER_NEAREST, cv::BORDER_REPLICATE);
+    }
     out.images.push_back(mirrored);
     out.types.push_back(set.types[i]);
     copy_row(out.vetoed, i);
@@ -323,7 +336,8 @@ StackedEnsemble build_ensemble(const DatasetSplits& splits, const EnsembleConfig
     throw std::invalid_argument("the trained members' PCAs were fitted by another pca_solver than the configuration's");
   }
   MemberBank bank = trained ? *trained
-                            : MemberBank::train(config.members, config.mirror_handles ? with_mirrored_handles(splits.train) : splits.train,
+                            : MemberBank::train(config.members, config.mirror_handles ? with_mirrored_handles(splits.train, config.mirror_shift_px, config.seed)
+                                                                      : splits.train,
                                                 config.seed, config.pca_solver);
   const cv::Mat stack_scores = bank.scores(splits.stack.images);
   StackedEnsemble::Options o;

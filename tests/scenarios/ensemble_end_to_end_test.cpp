@@ -5,6 +5,7 @@
 #include "file_bytes.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,8 @@
 #include "doorsim/core/input_error.h"
 #include "doorsim/ensemble/ensemble_protocol.h"
 #include "doorsim/scenarios/dataset.h"
+
+#include <opencv2/core.hpp>
 
 namespace doorsim {
 namespace {
@@ -135,6 +138,8 @@ TEST(EnsembleConfig, BadConfigsNameTheKey) {
   }
   EXPECT_NE(error_of("members: [T1-HOG-75-SVM-RBF, T0-HOG-75-KNN-3, T2-COV-85-KNN-3]\nmirror_handles: 2\n").find("mirror_handles"),
             std::string::npos);
+  EXPECT_NE(error_of("members: [T1-HOG-75-SVM-RBF, T0-HOG-75-KNN-3, T2-COV-85-KNN-3]\nmirror_shift_px: 2\n").find("mirror_shift_px"),
+            std::string::npos);  // shifts only the mirrored copies
   fs::remove(p);
 }
 
@@ -166,6 +171,26 @@ TEST(MirroredHandles, EachHandleImageGainsItsMirrorInItsGroup) {
   EXPECT_EQ(m.images[4].at<uchar>(1, 0), 0);
   EXPECT_EQ(m.images[1].at<uchar>(1, 0), 255);  // the original image untouched
   EXPECT_TRUE(m.vetoed.empty());                // an empty column stays empty
+
+  // mirror_shift_px: the mirrored copies move by at most S pixels each way, the same every time.
+  cv::Mat dot(21, 21, CV_8UC1, cv::Scalar(0));
+  dot.at<uchar>(10, 10) = 255;
+  ensemble::LabelledSet dots;
+  for (int i = 0; i < 40; ++i) {
+    dots.images.push_back(dot);
+    dots.types.push_back(1);
+  }
+  const ensemble::LabelledSet a = ensemble::with_mirrored_handles(dots, 3, 7), b = ensemble::with_mirrored_handles(dots, 3, 7);
+  int moved = 0;
+  for (int i = 40; i < 80; ++i) {
+    cv::Point at;
+    cv::minMaxLoc(a.images[i], nullptr, nullptr, nullptr, &at);
+    EXPECT_LE(std::abs(at.x - 10), 3);
+    EXPECT_LE(std::abs(at.y - 10), 3);
+    moved += at != cv::Point(10, 10);
+    EXPECT_EQ(cv::countNonZero(a.images[i] != b.images[i]), 0);
+  }
+  EXPECT_GT(moved, 30);  // (1 − 1/49) of them on average
 }
 
 }  // namespace

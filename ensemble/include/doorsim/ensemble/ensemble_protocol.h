@@ -42,6 +42,11 @@ struct EnsembleConfig {
   /// left to right (with_mirrored_handles) — a door of the other hand, seen from the mirrored
   /// approach. The stacking split and the margins see only the images as rendered.
   bool mirror_handles = false;
+  /// `mirror_shift_px: S` (0–20, default 0; needs mirror_handles): each mirrored copy is also
+  /// moved by a whole-pixel offset drawn uniformly from [−S, S] in x and y (deterministic from the
+  /// seed and the row), the border replicated: the candidate's grasp point, which centres the
+  /// image, is found a few pixels off in a run.
+  int mirror_shift_px = 0;
   /// `pca_solver: leading` (default `exact`): the members' PCAs by subspace iteration
   /// (PcaSolver; about 4 minutes less per build of the default configuration).
   PcaSolver pca_solver = PcaSolver::kExact;
@@ -52,7 +57,8 @@ EnsembleConfig load_ensemble_config(const std::filesystem::path& file);
 /// door, the other fields as the original's): what `mirror_handles` trains the members on. The
 /// dataset has both door hands and approaches from both sides (lateral ±, yaw ±), so a mirrored
 /// handle is one the design space holds; Type 0 are left as they are (the rows that cost most).
-LabelledSet with_mirrored_handles(const LabelledSet& set);
+/// `shift_px` > 0: each copy also shifted as `mirror_shift_px` says, offsets from `seed`.
+LabelledSet with_mirrored_handles(const LabelledSet& set, int shift_px = 0, std::uint64_t seed = 1);
 std::string ensemble_config_yaml(const EnsembleConfig& config);
 
 /// The three splits of a `doorsim dataset` folder, images loaded.

@@ -101,7 +101,6 @@ BinaryClassifier BinaryClassifier::train(const ClassifierSpec& spec, const cv::M
       if (rbf) svm->setGamma(best.gamma);
       if (spec.balanced) svm->setClassWeights(balanced_class_weights(labels));
       svm->train(data);
-      if (!rbf) svm = without_uncompressed_support_vectors(svm);
       spdlog::debug("svm: {} trained with C {} gamma {:.4g} on {} rows: {} support vectors", spec.name(), best.c,
                     best.gamma, samples.rows, svm->getSupportVectors().rows);
       c.model_ = svm;
@@ -129,6 +128,12 @@ BinaryClassifier BinaryClassifier::train(const ClassifierSpec& spec, const cv::M
       break;
     }
   }
+  return c;
+}
+
+BinaryClassifier BinaryClassifier::for_storage() const {
+  BinaryClassifier c = *this;
+  if (spec_.family == ClassifierFamily::kSvmLinear) c.model_ = without_uncompressed_support_vectors(model_.dynamicCast<cv::ml::SVM>());
   return c;
 }
 

@@ -335,10 +335,10 @@ StackedEnsemble build_ensemble(const DatasetSplits& splits, const EnsembleConfig
   if (trained && trained->pca_solver() != config.pca_solver) {
     throw std::invalid_argument("the trained members' PCAs were fitted by another pca_solver than the configuration's");
   }
-  MemberBank bank = trained ? *trained
-                            : MemberBank::train(config.members, config.mirror_handles ? with_mirrored_handles(splits.train, config.mirror_shift_px, config.seed)
-                                                                      : splits.train,
-                                                config.seed, config.pca_solver);
+  const auto training_rows = [&] {
+    return config.mirror_handles ? with_mirrored_handles(splits.train, config.mirror_shift_px, config.seed) : splits.train;
+  };
+  MemberBank bank = trained ? *trained : MemberBank::train(config.members, training_rows(), config.seed, config.pca_solver);
   const cv::Mat stack_scores = bank.scores(splits.stack.images);
   StackedEnsemble::Options o;
   o.hidden_layers = config.hidden_layers;

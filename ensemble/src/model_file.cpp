@@ -50,7 +50,7 @@ TrainedModel TrainedModel::train(const std::vector<cv::Mat>& images, const std::
   m.reduction_ = FeatureReduction::fit(X, retained_variance);
   cv::Mat y(static_cast<int>(types.size()), 1, CV_32S);
   for (std::size_t i = 0; i < types.size(); ++i) y.at<int>(static_cast<int>(i)) = types[i] == type ? 1 : 0;
-  m.model_ = BinaryClassifier::train(spec, m.reduction_.apply(X), y, seed).model();
+  m.model_ = BinaryClassifier::train(spec, m.reduction_.apply(X), y, seed).for_storage().model();
   return m;
 }
 

@@ -62,7 +62,9 @@ MemberBank MemberBank::train(const std::vector<MemberSpec>& specs, const Labelle
     std::uint64_t h = 0;
     for (char ch : specs[m].id()) h = mix64(h ^ static_cast<unsigned char>(ch));
     bank.models_[m] =
-        BinaryClassifier::train(specs[m].classifier, reduced[bank.reduction_of_[m]], y, hash_of(seed, h), train.groups).model();
+        BinaryClassifier::train(specs[m].classifier, reduced[bank.reduction_of_[m]], y, hash_of(seed, h), train.groups)
+            .for_storage()
+            .model();
   });
   return bank;
 }

@@ -220,8 +220,9 @@ TEST(LinearSvm, DropsItsUncompressedSupportVectorsAndDecidesTheSame) {
   cv::Mat X, y, held, held_y;
   overlapping(600, 8, 21, X, y);
   overlapping(400, 8, 22, held, held_y);
-  const BinaryClassifier member = BinaryClassifier::train(*classifier_from_name("SVM-LIN"), X, y, 5);
-  const auto svm = member.model().dynamicCast<cv::ml::SVM>();
+  const BinaryClassifier trained = BinaryClassifier::train(*classifier_from_name("SVM-LIN"), X, y, 5);
+  EXPECT_GT(trained.model().dynamicCast<cv::ml::SVM>()->getUncompressedSupportVectors().rows, 50);  // as trained
+  const auto svm = trained.for_storage().model().dynamicCast<cv::ml::SVM>();
   EXPECT_EQ(svm->getUncompressedSupportVectors().rows, 0);
   EXPECT_EQ(svm->getSupportVectors().rows, 1);
   auto plain = cv::ml::SVM::create();

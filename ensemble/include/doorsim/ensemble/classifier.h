@@ -37,6 +37,10 @@ class BinaryClassifier {
   /// whole groups (scene variants) on one side, like every other fold.
   static BinaryClassifier train(const ClassifierSpec& spec, const cv::Mat& samples, const cv::Mat& labels,
                                 std::uint64_t seed, const std::vector<int>& groups = {});
+  /// The same classifier as it is kept in a file: a linear SVM without the support vectors it
+  /// was trained with (without_uncompressed_support_vectors); any other, itself. Cross-validation
+  /// folds, which are never kept, skip it.
+  BinaryClassifier for_storage() const;
   /// Predicted labels (N×1 CV_32S of 0/1): score > 0.
   cv::Mat predict(const cv::Mat& samples) const;
   /// Scores (N×1 CV_32F) in [−1, 1], positive for class 1; see classifier_scores.

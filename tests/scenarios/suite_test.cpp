@@ -556,7 +556,9 @@ TEST(Gates, RecallLowerBoundAndPerKindAndFinish) {
   int failed = 0;
   for (const auto& c : r.scenarios[0].gates) {
     failed += !c.pass;
-    if (!c.pass) EXPECT_EQ(c.gate, "by_kind.knob.min_recall") << c.reason;
+    if (!c.pass) {
+      EXPECT_EQ(c.gate, "by_kind.knob.min_recall") << c.reason;
+    }
   }
   EXPECT_EQ(failed, 1);
   // By finish, with the lower bound.

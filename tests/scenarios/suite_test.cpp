@@ -492,7 +492,7 @@ TEST(Suite, ReproduceCommandCarriesTheDoorPriorJointsAndTheCalibration) {
 }
 
 HandleOutcome outcome(const std::string& kind, const std::string& finish, bool found) {
-  return {"f_" + kind, kind, finish, found, found ? "" : "not detected"};
+  return {"f_" + kind, kind, finish, found, found ? "" : "not detected", ""};
 }
 
 // Views by hand: each handle outcome also counted in the view's totals.

@@ -5,6 +5,7 @@
 
 #include "doorsim/ensemble/classifier.h"
 #include "doorsim/ensemble/cross_validation.h"
+#include "doorsim/ensemble/metrics.h"
 #include "doorsim/ensemble/svm_search.h"
 
 using namespace doorsim::ensemble;
@@ -164,13 +165,9 @@ void rare_positives(int n, int every, std::uint64_t seed, cv::Mat& X, cv::Mat& y
 
 double recall_of_ones(const BinaryClassifier& c, const cv::Mat& X, const cv::Mat& y) {
   const cv::Mat p = c.predict(X);
-  int ones = 0, found = 0;
-  for (int i = 0; i < y.rows; ++i) {
-    if (y.at<int>(i) != 1) continue;
-    ones++;
-    found += p.at<int>(i) == 1;
-  }
-  return static_cast<double>(found) / ones;
+  Confusion counts;
+  for (int i = 0; i < y.rows; ++i) counts.add(y.at<int>(i) == 1, p.at<int>(i) == 1);
+  return compute_metrics(counts).tpr;
 }
 }  // namespace
 

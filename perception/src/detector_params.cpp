@@ -51,6 +51,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"side_max_line_tilt_deg", &p.side_max_line_tilt_rad, 0.5, 45.0, kDeg},
       {"side_max_edge_distance_m", &p.side_max_edge_distance_m, 0.02, 2.0, 1.0},
       {"door_edge_max_distance_m", &p.door_edge_max_distance_m, 0.02, 2.0, 1.0},
+      {"knob_max_edge_distance_m", &p.knob_max_edge_distance_m, 0.0, 2.0, 1.0},
       {"door_opening_tolerance_m", &p.door_opening_tolerance_m, 0.0, 2.0, 1.0},
       {"one_handle_type0_lead_m", &p.one_handle_type0_lead_m, 0.0, 2.0, 1.0},
       {"side_min_step_m", &p.side_min_step_m, 0.002, 0.2, 1.0},

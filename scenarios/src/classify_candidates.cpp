@@ -21,9 +21,16 @@ void door_context_veto(ensemble::Decision& d, std::string why) {
   d.veto = std::move(why);
 }
 
-// The door-context check's test: a door edge found within door_edge_max_distance_m (NaN: none).
-bool door_edge_near(double edge_m, const perception::DetectorParams& params) {
-  return std::isfinite(edge_m) && edge_m <= params.door_edge_max_distance_m;
+// The door-context check's limit for an answer of type t: door_edge_max_distance_m, and for a
+// knob (Type 1) knob_max_edge_distance_m where that is set and nearer.
+double door_edge_limit_m(int type, const perception::DetectorParams& params) {
+  const double knob = params.knob_max_edge_distance_m;
+  return type == 1 && knob > 0.0 ? std::min(knob, params.door_edge_max_distance_m) : params.door_edge_max_distance_m;
+}
+
+// The door-context check's test: a door edge found within that limit (NaN: none).
+bool door_edge_near(double edge_m, int type, const perception::DetectorParams& params) {
+  return std::isfinite(edge_m) && edge_m <= door_edge_limit_m(type, params);
 }
 
 // The door-opening check's test: the grasp point no farther than the tolerance beyond the opening
@@ -64,9 +71,11 @@ void apply_door_edge(const perception::Detection& detection, const perception::D
   for (std::size_t i = 0; i < decisions.size() && i < detection.candidates.size(); ++i) {
     ensemble::Decision& d = decisions[i];
     const double edge_m = detection.candidates[i].edge_distance_m;
-    if (!d.is_handle() || door_edge_near(edge_m, params)) continue;
-    door_context_veto(d, std::isfinite(edge_m) ? fmt::format("the door edge {:.0f} cm away > door_edge_max_distance_m {:.0f} cm",
-                                                             edge_m * 100.0, params.door_edge_max_distance_m * 100.0)
+    if (!d.is_handle() || door_edge_near(edge_m, d.type, params)) continue;
+    const double limit_m = door_edge_limit_m(d.type, params);
+    const char* key = limit_m < params.door_edge_max_distance_m ? "knob_max_edge_distance_m" : "door_edge_max_distance_m";
+    door_context_veto(d, std::isfinite(edge_m) ? fmt::format("the door edge {:.0f} cm away > {} {:.0f} cm", edge_m * 100.0,
+                                                             key, limit_m * 100.0)
                                                : fmt::format("no door edge within {:.0f} cm (side_max_edge_distance_m)",
                                                              params.side_max_edge_distance_m * 100.0));
   }
@@ -173,7 +182,7 @@ ensemble::HandleVeto handle_geometry_veto(const perception::DetectorParams& para
     c.glint_px = g.glint_px;
     if (!perception::implausible_handle_geometry(c, type, params).empty()) return true;
     // The door-context check, where the manifest records the edge distance (since session 10).
-    if (params.require_door_edge && g.edge_recorded && !door_edge_near(g.edge_distance_m, params)) return true;
+    if (params.require_door_edge && g.edge_recorded && !door_edge_near(g.edge_distance_m, type, params)) return true;
     // The door-opening check, where the manifest records the opening (since session 17).
     return !inside_opening(g.beyond_opening_m, params);
   };

@@ -148,5 +148,8 @@ TEST(HandleGeometry, LimitsLoadFromYamlAndBadOnesAreInputErrors) {
     EXPECT_NE(std::string(e.what()).find("door_edge_max_distance_m"), std::string::npos);
   }
   EXPECT_THROW(load_detector_params(write("knob_max_height_m: 0.02\n")), doorsim::InputError);  // < knob_min_width_m
+  EXPECT_THROW(load_detector_params(write("knob_max_edge_distance_m: -0.1\n")), doorsim::InputError);
+  EXPECT_THROW(load_detector_params(write("knob_max_edge_distance_m: near\n")), doorsim::InputError);
+  EXPECT_DOUBLE_EQ(load_detector_params(write("knob_max_edge_distance_m: 0.15\n")).knob_max_edge_distance_m, 0.15);
   std::filesystem::remove_all(dir);
 }

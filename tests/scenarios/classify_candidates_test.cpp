@@ -128,6 +128,47 @@ TEST(DoorEdgeCheck, AHandleAnswerWithNoDoorEdgeNearBecomesUnsure) {
   EXPECT_TRUE(kept[2].is_handle());
 }
 
+// A knob's grasp point is its spindle, at the backset (6–7 cm) from the latch edge: with
+// knob_max_edge_distance_m a Type 1 answer whose edge is farther (a door stop 25 cm off) becomes
+// "unsure" with the key in the reason, a lever's (Type 2) answer at that distance stays, and a
+// knob at 7 cm stays; the limit never loosens door_edge_max_distance_m.
+TEST(DoorEdgeCheck, AKnobAnswerFartherFromTheEdgeThanABacksetBecomesUnsure) {
+  perception::Detection det;
+  det.candidates = {candidate(0.05, 0.05, 0.06), candidate(0.04, 0.04, 0.09), candidate(0.15, 0.03, 0.06),
+                    candidate(0.05, 0.05, 0.06)};
+  det.candidates[0].edge_distance_m = 0.07;  // a knob at its backset
+  det.candidates[1].edge_distance_m = 0.25;  // a door stop mid-leaf
+  det.candidates[2].edge_distance_m = 0.25;  // a lever's grip reaching away from its rose
+  det.candidates[3].edge_distance_m = 0.35;  // a knob-sized fitting 35 cm off
+  const std::vector<ensemble::Decision> base = {decision(1, true), decision(1, true), decision(2, true), decision(1, true)};
+  std::vector<ensemble::Decision> d = base;
+  perception::DetectorParams params;
+  params.knob_max_edge_distance_m = 0.12;
+  scenarios::apply_door_edge(det, params, d);
+  EXPECT_TRUE(d[0].is_handle());
+  EXPECT_FALSE(d[1].is_handle());
+  EXPECT_TRUE(d[1].door_context);
+  EXPECT_NE(d[1].veto.find("25 cm away > knob_max_edge_distance_m 12 cm"), std::string::npos) << d[1].veto;
+  EXPECT_TRUE(d[2].is_handle());
+  EXPECT_FALSE(d[3].is_handle());
+
+  perception::DetectorParams off;  // 0: only door_edge_max_distance_m, 40 cm
+  off.knob_max_edge_distance_m = 0.0;
+  std::vector<ensemble::Decision> o = base;
+  scenarios::apply_door_edge(det, off, o);
+  EXPECT_TRUE(o[1].is_handle());
+  EXPECT_TRUE(o[3].is_handle());
+
+  perception::DetectorParams loose;  // never farther than door_edge_max_distance_m
+  loose.knob_max_edge_distance_m = 0.60;
+  loose.door_edge_max_distance_m = 0.30;
+  std::vector<ensemble::Decision> l = base;
+  scenarios::apply_door_edge(det, loose, l);
+  EXPECT_TRUE(l[1].is_handle());
+  EXPECT_FALSE(l[3].is_handle());
+  EXPECT_NE(l[3].veto.find("35 cm away > door_edge_max_distance_m 30 cm"), std::string::npos) << l[3].veto;
+}
+
 // The map's door opening, 90 cm wide, 1 m ahead across B's y: a lever 5 cm inside its latch edge
 // stays a handle; a towel bar on the wall 17 cm past it, and a thermostat 60 cm past the other
 // side, become "unsure" with the reason; a Type 0 answer is left alone; with the check off, all stay.
@@ -418,6 +459,19 @@ TEST(HandleGeometryVeto, TheDoorContextCheckOnARecordedEdgeDistance) {
   EXPECT_FALSE(veto(val.geometry[0], 1));
   EXPECT_TRUE(veto(val.geometry[1], 1));
   EXPECT_TRUE(veto(val.geometry[2], 1));
+  // The margins see the knob limit as the run does: a knob-sized answer 25 cm from the edge is
+  // vetoed as Type 1 but not as Type 2.
+  ensemble::CandidateGeometry mid = val.geometry[0];
+  mid.edge_distance_m = 0.25;
+  params.knob_max_edge_distance_m = 0.12;
+  EXPECT_TRUE(scenarios::handle_geometry_veto(params)(mid, 1));
+  EXPECT_FALSE(scenarios::handle_geometry_veto(params)(val.geometry[0], 1));
+  params.knob_max_edge_distance_m = 0.0;
+  EXPECT_FALSE(scenarios::handle_geometry_veto(params)(mid, 1));
+  mid.extent_x_m = 0.15;  // a lever's width: the knob limit does not apply to Type 2
+  params.knob_max_edge_distance_m = 0.12;
+  EXPECT_FALSE(scenarios::handle_geometry_veto(params)(mid, 2));
+  params.knob_max_edge_distance_m = 0.0;
   params.require_door_edge = false;
   EXPECT_FALSE(scenarios::handle_geometry_veto(params)(val.geometry[1], 1));
   ensemble::CandidateGeometry old = val.geometry[1];

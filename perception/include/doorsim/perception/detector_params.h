@@ -94,6 +94,11 @@ struct DetectorParams {
   bool require_door_edge = true;
   /// … that edge at most this far from the grasp point along the plane, m (≤ side_max_edge_distance_m).
   double door_edge_max_distance_m = 0.40;
+  /// … and for a Type 1 (knob) answer at most this far (0: door_edge_max_distance_m). A knob's
+  /// grasp point is its spindle, at the backset from the latch edge (5.5–7.5 cm in the generator,
+  /// 6–7 cm in DESIGN.md); a knob-sized fitting farther off (a door stop, a card reader, a coat
+  /// hook) is not a knob. Where the limit comes from: docs/ENSEMBLE.md, "Session 27".
+  double knob_max_edge_distance_m = 0.0;
   /// A door face has one handle: of several handle answers on one plane, only the one nearest
   /// its door edge is accepted, the others become "unsure" (a towel bar or a second fitting near a
   /// door's handle is farther from the edge than the handle: a bar's centre at least half its

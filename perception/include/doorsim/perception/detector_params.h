@@ -97,8 +97,12 @@ struct DetectorParams {
   /// … and for a Type 1 (knob) answer at most this far (0: door_edge_max_distance_m). A knob's
   /// grasp point is its spindle, at the backset from the latch edge (5.5–7.5 cm in the generator,
   /// 6–7 cm in DESIGN.md); a knob-sized fitting farther off (a door stop, a card reader, a coat
-  /// hook) is not a knob. Where the limit comes from: docs/ENSEMBLE.md, "Session 27".
-  double knob_max_edge_distance_m = 0.0;
+  /// hook) is not a knob. 0.12 since session 27: of the generated training designs' Type 1
+  /// candidates with a door edge found, 95% measure 6–9 cm and 16 of 533 more than 12 cm (an edge
+  /// found elsewhere), against 70 of 103 door stops, 62 of 108 key cylinders, 22 of 37 coat hooks.
+  /// Over dev, dev2, dev3 and two ensemble seeds: 79 false-positive views of 16,800 against 84,
+  /// 5,978 handles against 6,009 (docs/ENSEMBLE.md, "Session 27").
+  double knob_max_edge_distance_m = 0.12;
   /// A door face has one handle: of several handle answers on one plane, only the one nearest
   /// its door edge is accepted, the others become "unsure" (a towel bar or a second fitting near a
   /// door's handle is farther from the edge than the handle: a bar's centre at least half its

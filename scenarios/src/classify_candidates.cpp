@@ -29,9 +29,7 @@ double door_edge_limit_m(int type, const perception::DetectorParams& params) {
 }
 
 // The door-context check's test: a door edge found within that limit (NaN: none).
-bool door_edge_near(double edge_m, int type, const perception::DetectorParams& params) {
-  return std::isfinite(edge_m) && edge_m <= door_edge_limit_m(type, params);
-}
+bool door_edge_within(double edge_m, double limit_m) { return std::isfinite(edge_m) && edge_m <= limit_m; }
 
 // The door-opening check's test: the grasp point no farther than the tolerance beyond the opening
 // (NaN, no opening known: passes).
@@ -71,8 +69,9 @@ void apply_door_edge(const perception::Detection& detection, const perception::D
   for (std::size_t i = 0; i < decisions.size() && i < detection.candidates.size(); ++i) {
     ensemble::Decision& d = decisions[i];
     const double edge_m = detection.candidates[i].edge_distance_m;
-    if (!d.is_handle() || door_edge_near(edge_m, d.type, params)) continue;
+    if (!d.is_handle()) continue;
     const double limit_m = door_edge_limit_m(d.type, params);
+    if (door_edge_within(edge_m, limit_m)) continue;
     const char* key = limit_m < params.door_edge_max_distance_m ? "knob_max_edge_distance_m" : "door_edge_max_distance_m";
     door_context_veto(d, std::isfinite(edge_m) ? fmt::format("the door edge {:.0f} cm away > {} {:.0f} cm", edge_m * 100.0,
                                                              key, limit_m * 100.0)
@@ -182,7 +181,7 @@ ensemble::HandleVeto handle_geometry_veto(const perception::DetectorParams& para
     c.glint_px = g.glint_px;
     if (!perception::implausible_handle_geometry(c, type, params).empty()) return true;
     // The door-context check, where the manifest records the edge distance (since session 10).
-    if (params.require_door_edge && g.edge_recorded && !door_edge_near(g.edge_distance_m, type, params)) return true;
+    if (params.require_door_edge && g.edge_recorded && !door_edge_within(g.edge_distance_m, door_edge_limit_m(type, params))) return true;
     // The door-opening check, where the manifest records the opening (since session 17).
     return !inside_opening(g.beyond_opening_m, params);
   };

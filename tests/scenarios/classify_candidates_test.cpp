@@ -86,6 +86,17 @@ TEST(HandleGeometryVeto, OnlyAcceptedHandlesWithoutAHandlesSizeBecomeUnsure) {
   EXPECT_TRUE(kept[1].is_handle());
 }
 
+namespace {
+
+// The decisions after the door-edge check with these parameters.
+std::vector<ensemble::Decision> after_door_edge(const perception::Detection& det, const perception::DetectorParams& params,
+                                                std::vector<ensemble::Decision> decisions) {
+  scenarios::apply_door_edge(det, params, decisions);
+  return decisions;
+}
+
+}  // namespace
+
 // A towel bar in the middle of a leaf is a pull bar's shape: what tells them apart is that a
 // handle sits by the door's edge.
 TEST(DoorEdgeCheck, AHandleAnswerWithNoDoorEdgeNearBecomesUnsure) {
@@ -115,16 +126,14 @@ TEST(DoorEdgeCheck, AHandleAnswerWithNoDoorEdgeNearBecomesUnsure) {
 
   perception::DetectorParams near;
   near.door_edge_max_distance_m = 0.30;
-  std::vector<ensemble::Decision> n = base;
-  scenarios::apply_door_edge(det, near, n);
+  const std::vector<ensemble::Decision> n = after_door_edge(det, near, base);
   EXPECT_TRUE(n[0].is_handle());
   EXPECT_FALSE(n[1].is_handle());
   EXPECT_NE(n[1].veto.find("37 cm away > door_edge_max_distance_m 30 cm"), std::string::npos) << n[1].veto;
 
   perception::DetectorParams off;
   off.require_door_edge = false;
-  std::vector<ensemble::Decision> kept = base;
-  scenarios::apply_door_edge(det, off, kept);
+  const std::vector<ensemble::Decision> kept = after_door_edge(det, off, base);
   EXPECT_TRUE(kept[2].is_handle());
 }
 
@@ -141,10 +150,9 @@ TEST(DoorEdgeCheck, AKnobAnswerFartherFromTheEdgeThanABacksetBecomesUnsure) {
   det.candidates[2].edge_distance_m = 0.25;  // a lever's grip reaching away from its rose
   det.candidates[3].edge_distance_m = 0.35;  // a knob-sized fitting 35 cm off
   const std::vector<ensemble::Decision> base = {decision(1, true), decision(1, true), decision(2, true), decision(1, true)};
-  std::vector<ensemble::Decision> d = base;
   perception::DetectorParams params;
   params.knob_max_edge_distance_m = 0.12;
-  scenarios::apply_door_edge(det, params, d);
+  const std::vector<ensemble::Decision> d = after_door_edge(det, params, base);
   EXPECT_TRUE(d[0].is_handle());
   EXPECT_FALSE(d[1].is_handle());
   EXPECT_TRUE(d[1].door_context);
@@ -154,16 +162,14 @@ TEST(DoorEdgeCheck, AKnobAnswerFartherFromTheEdgeThanABacksetBecomesUnsure) {
 
   perception::DetectorParams off;  // 0: only door_edge_max_distance_m, 40 cm
   off.knob_max_edge_distance_m = 0.0;
-  std::vector<ensemble::Decision> o = base;
-  scenarios::apply_door_edge(det, off, o);
+  const std::vector<ensemble::Decision> o = after_door_edge(det, off, base);
   EXPECT_TRUE(o[1].is_handle());
   EXPECT_TRUE(o[3].is_handle());
 
   perception::DetectorParams loose;  // never farther than door_edge_max_distance_m
   loose.knob_max_edge_distance_m = 0.60;
   loose.door_edge_max_distance_m = 0.30;
-  std::vector<ensemble::Decision> l = base;
-  scenarios::apply_door_edge(det, loose, l);
+  const std::vector<ensemble::Decision> l = after_door_edge(det, loose, base);
   EXPECT_TRUE(l[1].is_handle());
   EXPECT_FALSE(l[3].is_handle());
   EXPECT_NE(l[3].veto.find("35 cm away > door_edge_max_distance_m 30 cm"), std::string::npos) << l[3].veto;

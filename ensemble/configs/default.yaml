@@ -32,6 +32,12 @@
 # and dev3 over seeds 2014 and 2015: 84 false-positive views of 16,800 against 68, 6,009 handles
 # against 5,472; with seed 2014 (this file's) 35 against 36 and 2,874 against 2,728
 # (docs/ENSEMBLE.md, "Session 26").
+# Since session 28 the dataset's val split, which sets the margins, holds the knob-sized look-alikes
+# near the handle (scenes/generators/knob_negatives.yaml) and the detector takes knobs from 2.5 cm
+# across. Chosen on dev, dev2 and dev3 over seeds 2014 and 2015 by the operating point's own promise:
+# the only configuration measured whose accepted answers keep precision 0.995 on doors val never saw
+# (0.9953 / 0.9954, against the session-27 default's 0.9886 / 0.9855): 19 false-positive views of
+# 16,800 against 79, 4,052 handles against 5,978 (docs/ENSEMBLE.md, "Session 28").
 note: "HOG-75-SVM-LIN + COV-75-SVM-RBF per type, among the protocol's equivalent configurations (docs/ENSEMBLE.md)"
 members:
   - T0-HOG-75-SVM-LIN

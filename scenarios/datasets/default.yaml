@@ -9,7 +9,11 @@
 # trained on it lets through a fifth of the catalogue-trained one's false-positive views
 # (docs/ENSEMBLE.md, session 8). The generated val range grew from 100 to 400 seeds in session
 # 18: the margins are chosen on val's answers, and with 250 answers per type a precision of 0.995
-# could not be told from 0.98, so the margins moved with every change of a few images.
+# could not be told from 0.98, so the margins moved with every change of a few images. Since
+# session 28 val's designs come from scenes/generators/knob_negatives.yaml (the default design
+# space with door stops, card readers, thumbturns and key cylinders four times as often, near the
+# handle): the default val's margins promised a precision of 0.995 and gave 0.986-0.989 on the dev
+# suites; with this val and knobs from 2.5 cm across they give 0.995 (docs/ENSEMBLE.md).
 seed: 2026
 sensor: xtion
 head: door_prior
@@ -28,6 +32,7 @@ splits:
   test: [dark_walnut, narrow_pine]
 generated:
   config: default
+  val_config: knob_negatives
   train: [100000, 100399]
   val: [200000, 200399]
   test: [211000, 211099]

@@ -44,7 +44,7 @@ TEST(HandleGeometry, AReflectiveKnobMayBeTallerThanWideButALeverIsTooWideForAKno
 TEST(HandleGeometry, WhatTheSafetySuitesFalsePositivesWereIsRejected) {
   const DetectorParams p;
   // Measured extents of accepted "knobs" that were not (safety suite, before the check).
-  EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSolid, 0.005, 0.098, 0.092), 1, p).find("across < 3.0 cm"),
+  EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSolid, 0.005, 0.098, 0.092), 1, p).find("across < 2.5 cm"),
             std::string::npos);  // a sliver at the plane's edge
   EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSolid, 0.023, 0.032, 0.061), 1, p), "");   // coat hook
   EXPECT_NE(implausible_handle_geometry(candidate(CandidateKind::kSpecular, 0.014, 0.030, 0.0), 1, p), "");  // small blob

@@ -434,7 +434,7 @@ TEST(HandleGeometryVeto, TheDatasetsDetectorFileSetsTheChecks) {
   const std::filesystem::path& dir = folder.dir;
   std::filesystem::remove(dir / scenarios::kDatasetDetectorFile);  // a failed run's leftover
   ensemble::CandidateGeometry knob;
-  knob.extent_x_m = 0.02;  // 2 cm across: under the default knob_min_width_m, 3 cm
+  knob.extent_x_m = 0.02;  // 2 cm across: under the default knob_min_width_m, 2.5 cm
   knob.extent_y_m = 0.05;
   knob.extent_z_m = 0.06;
   EXPECT_TRUE(scenarios::dataset_geometry_veto(dir)(knob, 1));  // no detector.yaml: the defaults

@@ -169,7 +169,9 @@ struct DetectorParams {
   /// reason), and those out of the operating envelope. True: images for them too (the dataset
   /// builder, so that training data keeps every candidate).
   bool images_for_unclassified = false;
-  double knob_min_width_m = 0.03;    ///< Type 1: the smaller in-plane side at least this
+  /// Type 1: the smaller in-plane side at least this. 3 cm until session 28; 2.5 cm since, with
+  /// a val split that holds the knob-sized look-alikes (docs/ENSEMBLE.md, "Session 28").
+  double knob_min_width_m = 0.025;
   double knob_max_width_m = 0.13;    ///< Type 1: at most this wide (horizontal, in the door plane)
   /// Type 1 solid (organized clouds): the cluster's outermost layer, top_layer_m deep, at least
   /// this across on its smaller side (the "thumbturn check", session 19). A knob's ball or grip

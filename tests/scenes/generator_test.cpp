@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <set>
 
@@ -93,23 +94,34 @@ TEST(Generator, DrawsTheWholeDesignSpace) {
   EXPECT_EQ(handle_finishes, (std::set<std::string>{"matte", "painted", "brushed", "chrome", "dark"}));
 }
 
+// How many fixtures of each kind 300 scenes of `c` hold.
+std::map<std::string, int> fixtures_drawn(const GeneratorConfig& c) {
+  std::map<std::string, int> n;
+  for (int seed = 0; seed < 300; ++seed)
+    for (const auto& f : generate_scene(c, 7000 + seed).spec.fixtures) ++n[f.kind];
+  return n;
+}
+
+// Of those, the ones of `kinds` together.
+int drawn_of(const std::map<std::string, int>& drawn, std::initializer_list<const char*> kinds) {
+  int total = 0;
+  for (const char* k : kinds) {
+    const auto it = drawn.find(k);
+    total += it == drawn.end() ? 0 : it->second;
+  }
+  return total;
+}
+
 // Session 28: the default dataset's val split (the margins' basis) is drawn from knob_negatives:
 // the knob-sized look-alikes that dev's knob false positives were (door stops, card readers) four
 // times as often per scene as in the default design space, while the towel bars and handrails
 // that hold the Type 2 margin keep about their number per scene.
 TEST(Generator, TheKnobNegativesConfigDrawsKnobSizedLookAlikesMoreOften) {
-  const GeneratorConfig base = resolve_generator_config("default");
-  const GeneratorConfig knob = resolve_generator_config("knob_negatives");
-  const auto count = [](const GeneratorConfig& c) {
-    std::map<std::string, int> n;
-    for (int seed = 0; seed < 300; ++seed)
-      for (const auto& f : generate_scene(c, 7000 + seed).spec.fixtures) ++n[f.kind];
-    return n;
-  };
-  std::map<std::string, int> b = count(base), k = count(knob);
-  EXPECT_GT(k["door_stop"] + k["card_reader"], 3 * (b["door_stop"] + b["card_reader"]));
-  EXPECT_GT(k["deadbolt_thumbturn"] + k["key_cylinder"], 2 * (b["deadbolt_thumbturn"] + b["key_cylinder"]));
-  const int bars_base = b["towel_bar"] + b["handrail"], bars_knob = k["towel_bar"] + k["handrail"];
+  const std::map<std::string, int> b = fixtures_drawn(resolve_generator_config("default"));
+  const std::map<std::string, int> k = fixtures_drawn(resolve_generator_config("knob_negatives"));
+  EXPECT_GT(drawn_of(k, {"door_stop", "card_reader"}), 3 * drawn_of(b, {"door_stop", "card_reader"}));
+  EXPECT_GT(drawn_of(k, {"deadbolt_thumbturn", "key_cylinder"}), 2 * drawn_of(b, {"deadbolt_thumbturn", "key_cylinder"}));
+  const int bars_base = drawn_of(b, {"towel_bar", "handrail"}), bars_knob = drawn_of(k, {"towel_bar", "handrail"});
   EXPECT_GT(bars_knob, bars_base / 2);
   EXPECT_LT(bars_knob, 2 * bars_base);
 }

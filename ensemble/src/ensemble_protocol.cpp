@@ -107,7 +107,7 @@ std::string ensemble_config_yaml(const EnsembleConfig& config) {
   return std::string(y.c_str()) + "\n";
 }
 
-DatasetSplits load_splits(const fs::path& dataset, const HandleVeto& veto) {
+DatasetSplits load_splits(const fs::path& dataset, const HandleVeto& veto, bool height) {
   DatasetSplits s;
   const auto load = [&](const std::string& split, LabelledSet& set, std::vector<std::string>* names) {
     const LabelledImages li = read_split(dataset, split);
@@ -132,7 +132,7 @@ DatasetSplits load_splits(const fs::path& dataset, const HandleVeto& veto) {
         size_inputs_row(g.specular, g.extent_x_m, g.extent_y_m, g.extent_z_m, set.sizes.ptr<float>(static_cast<int>(i)));
       }
     }
-    set.images = read_images(dataset, li.files);
+    set.images = height ? read_images_with_height(dataset, li.files) : read_images(dataset, li.files);
     if (names) *names = li.files;
   };
   load("train", s.train, nullptr);

@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 
@@ -13,6 +14,21 @@ constexpr int kCovWindow = 99;
 constexpr int kCovFeatures = 8;
 // Keeps covariances of flat regions (a white hole, a black door) positive definite.
 constexpr double kCovRegularizer = 1e-4;
+
+// The channel a feature reads: the shadow image (a CV_8UC1 input, or a CV_8UC2's first channel) or
+// the height image (a CV_8UC2's second).
+cv::Mat channel_for(const cv::Mat& image, FeatureKind kind) {
+  if (uses_height(kind)) {
+    if (image.type() != CV_8UC2) throw std::invalid_argument(to_string(kind) + " needs the candidate's height image (a two-channel input)");
+    cv::Mat height;
+    cv::extractChannel(image, height, 1);
+    return height;
+  }
+  if (image.type() != CV_8UC2) return image;
+  cv::Mat shadow;
+  cv::extractChannel(image, shadow, 0);
+  return shadow;
+}
 
 cv::Mat resized(const cv::Mat& image, int size) {
   CV_Assert(image.type() == CV_8UC1 && !image.empty());
@@ -29,12 +45,26 @@ std::string to_string(FeatureKind kind) {
     case FeatureKind::kHog: return "HOG";
     case FeatureKind::kCovariance: return "COV";
     case FeatureKind::kCannyPixels: return "PIX";
+    case FeatureKind::kHeightHog: return "HOGH";
+    case FeatureKind::kHeightCovariance: return "COVH";
   }
   return "?";
 }
 
+bool uses_height(FeatureKind kind) { return kind == FeatureKind::kHeightHog || kind == FeatureKind::kHeightCovariance; }
+
+cv::Mat candidate_channels(const cv::Mat& shadow, const cv::Mat& height) {
+  if (shadow.type() != CV_8UC1 || height.type() != CV_8UC1 || shadow.size() != height.size()) {
+    throw std::invalid_argument("a candidate's shadow and height images must both be 8-bit grey and of one size");
+  }
+  cv::Mat both;
+  cv::merge(std::vector<cv::Mat>{shadow, height}, both);
+  return both;
+}
+
 std::optional<FeatureKind> feature_from_string(const std::string& name) {
-  for (FeatureKind k : {FeatureKind::kHog, FeatureKind::kCovariance, FeatureKind::kCannyPixels}) {
+  for (FeatureKind k : {FeatureKind::kHog, FeatureKind::kCovariance, FeatureKind::kCannyPixels, FeatureKind::kHeightHog,
+                        FeatureKind::kHeightCovariance}) {
     if (to_string(k) == name) return k;
   }
   return std::nullopt;
@@ -42,8 +72,10 @@ std::optional<FeatureKind> feature_from_string(const std::string& name) {
 
 int feature_length(FeatureKind kind) {
   switch (kind) {
-    case FeatureKind::kHog: return 8100;
-    case FeatureKind::kCovariance: return 36 * kCovFeatures * (kCovFeatures + 1) / 2;
+    case FeatureKind::kHog:
+    case FeatureKind::kHeightHog: return 8100;
+    case FeatureKind::kCovariance:
+    case FeatureKind::kHeightCovariance: return 36 * kCovFeatures * (kCovFeatures + 1) / 2;
     case FeatureKind::kCannyPixels: return 100 * 100;
   }
   return 0;
@@ -58,10 +90,13 @@ cv::Mat feature_matrix(const std::vector<cv::Mat>& images, FeatureKind kind) {
 }
 
 cv::Mat extract_features(const cv::Mat& image, FeatureKind kind) {
+  const cv::Mat one = channel_for(image, kind);
   switch (kind) {
-    case FeatureKind::kHog: return hog_features(image);
-    case FeatureKind::kCovariance: return covariance_features(image);
-    case FeatureKind::kCannyPixels: return canny_pixel_features(image);
+    case FeatureKind::kHog:
+    case FeatureKind::kHeightHog: return hog_features(one);
+    case FeatureKind::kCovariance:
+    case FeatureKind::kHeightCovariance: return covariance_features(one);
+    case FeatureKind::kCannyPixels: return canny_pixel_features(one);
   }
   return {};
 }

@@ -83,6 +83,10 @@ cv::Mat MemberBank::scores(const std::vector<cv::Mat>& images) const {
   return out;
 }
 
+bool MemberBank::needs_height() const {
+  return std::any_of(specs_.begin(), specs_.end(), [](const MemberSpec& s) { return uses_height(s.feature); });
+}
+
 MemberBank MemberBank::subset(const std::vector<int>& which) const {
   MemberBank b;
   b.pca_solver_ = pca_solver_;

@@ -4,6 +4,7 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <fstream>
@@ -277,6 +278,26 @@ std::vector<cv::Mat> read_images(const fs::path& dataset, const std::vector<std:
   return images;
 }
 
+fs::path height_image_path(const std::string& file) { return fs::path("height") / file; }
+
+std::vector<cv::Mat> read_images_with_height(const fs::path& dataset, const std::vector<std::string>& files) {
+  std::vector<cv::Mat> images = read_images(dataset, files);
+  std::vector<cv::Mat> heights(files.size());
+  tbb::parallel_for(std::size_t{0}, files.size(), [&](std::size_t i) {
+    const fs::path file = dataset / height_image_path(files[i]);
+    if (fs::exists(file)) heights[i] = cv::imread(file.string(), cv::IMREAD_GRAYSCALE);  // else: no decoder warning
+  });
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (heights[i].empty() || heights[i].size() != images[i].size()) {
+      throw InputError((dataset / "manifest.csv").string(), "image", "'" + files[i] + "'",
+                       "no height image " + (dataset / height_image_path(files[i])).string() +
+                           " of its size: members that read the height image need a dataset made with `height_images: true`");
+    }
+    images[i] = candidate_channels(images[i], heights[i]);
+  }
+  return images;
+}
+
 std::vector<ConfigResult> run_grid(const fs::path& dataset, const Grid& grid, const fs::path& out, int jobs,
                                    const TrainProgress& progress) {
   const LabelledImages train = read_split(dataset, "train");
@@ -286,7 +307,8 @@ std::vector<ConfigResult> run_grid(const fs::path& dataset, const Grid& grid, co
   }
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::max(1, jobs));
   // Features once per kind, for every training image.
-  const std::vector<cv::Mat> images = read_images(dataset, train.files);
+  const bool height = std::any_of(grid.features.begin(), grid.features.end(), uses_height);
+  const std::vector<cv::Mat> images = height ? read_images_with_height(dataset, train.files) : read_images(dataset, train.files);
   std::map<FeatureKind, cv::Mat> features;
   for (FeatureKind k : grid.features) features[k] = feature_matrix(images, k);
   // One fold assignment for every problem, whole scene variants to folds (their views are

@@ -34,10 +34,9 @@ CandidateImages candidate_images(const ImageView* view, const CloudB* unorganize
   const Eigen::Isometry3d X_FB = X_BF.inverse();
   CandidateImages img;
   img.shadow = cv::Mat(size, size, CV_8UC1, cv::Scalar(255));
-  if (params.extra_images) {
-    img.height = cv::Mat(size, size, CV_8UC1, cv::Scalar(0));
-    img.hole = cv::Mat(size, size, CV_8UC1, cv::Scalar(0));
-  }
+  const bool height = params.extra_images || params.height_image;
+  if (height) img.height = cv::Mat(size, size, CV_8UC1, cv::Scalar(0));
+  if (params.extra_images) img.hole = cv::Mat(size, size, CV_8UC1, cv::Scalar(0));
   const double top = std::max(top_m, 0.02);
   auto paint = [&](const Eigen::Vector3d& p_B, double spacing_m) {
     const Eigen::Vector3d f = X_FB * p_B;
@@ -47,7 +46,7 @@ CandidateImages candidate_images(const ImageView* view, const CloudB* unorganize
     const int half = std::clamp(static_cast<int>(spacing_m / scale + 0.5), 0, 3);
     const double sd = -f.z();  // height above the plane, towards the robot
     if (std::abs(sd) <= params.image_plane_band_m) splat(img.shadow, x, y, half, 0, false);
-    if (params.extra_images && sd > -params.image_plane_band_m) {
+    if (height && sd > -params.image_plane_band_m) {
       const double value = std::clamp(sd / top, 0.0, 1.0) * 254.0 + 1.0;
       splat(img.height, x, y, half, static_cast<unsigned char>(value), true);
     }

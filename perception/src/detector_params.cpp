@@ -92,7 +92,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"side_hough_threshold", &p.side_hough_threshold, 1, 1000},
       {"image_size_px", &p.image_size_px, 16, 1024},
   };
-  std::vector<std::string> keys = {"border_gate", "detect_specular", "door_opening_gate", "extra_images", "geometry_gate", "images_for_unclassified",
+  std::vector<std::string> keys = {"border_gate", "detect_specular", "door_opening_gate", "extra_images", "geometry_gate", "height_image", "images_for_unclassified",
                                    "one_handle_counts_unsure", "one_handle_per_door", "operating_envelope", "require_door_edge"};
   for (const auto& n : numbers) keys.push_back(n.key);
   for (const auto& n : integers) keys.push_back(n.key);
@@ -103,6 +103,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
   for (const auto& n : integers) *n.value = root.integer_or(n.key, *n.value, n.lo, n.hi);
   p.detect_specular = root.boolean_or("detect_specular", p.detect_specular);
   p.extra_images = root.boolean_or("extra_images", p.extra_images);
+  p.height_image = root.boolean_or("height_image", p.height_image);
   p.geometry_gate = root.boolean_or("geometry_gate", p.geometry_gate);
   p.images_for_unclassified = root.boolean_or("images_for_unclassified", p.images_for_unclassified);
   p.operating_envelope = root.boolean_or("operating_envelope", p.operating_envelope);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <stdexcept>
 
 #include "doorsim/perception/door_opening.h"
 #include "doorsim/perception/handle_geometry.h"
@@ -205,7 +206,10 @@ std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsem
   for (std::size_t i = 0; i < detection.candidates.size(); ++i) {
     const auto& c = detection.candidates[i];
     if (!c.out_of_envelope.empty() || !c.implausible.empty() || c.shadow_image.empty()) continue;
-    images.push_back(c.shadow_image);
+    if (model.needs_height() && c.height_image.empty()) {
+      throw std::invalid_argument("this ensemble's members read the height image: the detector must make it (height_image: true)");
+    }
+    images.push_back(model.needs_height() ? ensemble::candidate_channels(c.shadow_image, c.height_image) : c.shadow_image);
     classified.push_back(i);
   }
   std::vector<ensemble::Decision> decisions(detection.candidates.size());

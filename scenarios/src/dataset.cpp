@@ -21,6 +21,7 @@
 #include "doorsim/core/image_write.h"
 #include "doorsim/core/input_error.h"
 #include "doorsim/core/yaml_node.h"
+#include "doorsim/ensemble/training_run.h"
 #include "doorsim/perception/handle_detector.h"
 #include "doorsim/perception/handle_geometry.h"
 #include "doorsim/robot_model/base_pose.h"
@@ -69,6 +70,7 @@ std::string config_text(const DatasetConfig& c) {
                               c.lateral_max_m, c.yaw_min_deg, c.yaw_max_deg, c.head_jitter_deg, c.generator,
                               c.head_door_prior, c.extrinsics_angle_deg, c.extrinsics_offset_m, c.max_type0_per_view);
   if (c.type0_plausible_first) t += " type0_plausible_first";  // absent: the fingerprints of older configs
+  if (c.height_images) t += " height_images";
   if (!c.train_generator.empty()) t += " train_generator " + c.train_generator;  // absent: as before
   if (!c.val_generator.empty()) t += " val_generator " + c.val_generator;
   for (const auto& [k, v] : c.views_per_variant) t += fmt::format(" views {} {}", k, v);
@@ -107,7 +109,7 @@ DatasetConfig load_dataset_config(const fs::path& file) {
   const YamlNode root = YamlNode::load_file(file);
   if (!root.is_map()) root.fail("a dataset config must be a YAML map");
   root.allow_only({"seed", "sensor", "variants_per_scene", "views_per_variant", "envelope", "splits", "scenes", "generated",
-                   "head", "extrinsics_error", "max_type0_per_view", "type0_plausible_first", "detector"});
+                   "head", "extrinsics_error", "max_type0_per_view", "type0_plausible_first", "height_images", "detector"});
   DatasetConfig c;
   c.source_file = file.string();
   c.seed = static_cast<std::uint64_t>(root.number_or("seed", static_cast<double>(c.seed), 0, 9.0e15));
@@ -171,6 +173,7 @@ DatasetConfig load_dataset_config(const fs::path& file) {
   }
   c.max_type0_per_view = root.integer_or("max_type0_per_view", 0, 0, 1000);
   c.type0_plausible_first = root.boolean_or("type0_plausible_first", false);
+  c.height_images = root.boolean_or("height_images", false);
   if (root.has("detector")) {
     const std::string name = root.string_or("detector", "");
     const fs::path params = file.parent_path() / name;
@@ -277,12 +280,18 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
   }
   fs::create_directories(out / ".views");
   for (const char* split : {"train", "val", "test"})
-    for (const char* label : {"type0", "type1", "type2"}) fs::create_directories(out / split / label);
+    for (const char* label : {"type0", "type1", "type2"}) {
+      fs::create_directories(out / split / label);
+      if (config.height_images) fs::create_directories(out / ensemble::height_image_path(std::string(split) + "/" + label));
+    }
   // What a killed run was writing when it died: never published, never needed.
   remove_orphan_temporaries(out);
   remove_orphan_temporaries(out / ".views");
   for (const char* split : {"train", "val", "test"})
-    for (const char* label : {"type0", "type1", "type2"}) remove_orphan_temporaries(out / split / label);
+    for (const char* label : {"type0", "type1", "type2"}) {
+      remove_orphan_temporaries(out / split / label);
+      if (config.height_images) remove_orphan_temporaries(out / ensemble::height_image_path(std::string(split) + "/" + label));
+    }
 
   DatasetSummary summary;
   summary.views = total_views;
@@ -293,6 +302,7 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
   perception::DetectorParams params =
       config.detector_file.empty() ? perception::DetectorParams{} : perception::load_detector_params(config.detector_file);
   params.images_for_unclassified = true;
+  params.height_image = params.height_image || config.height_images;
   const perception::HandleDetector detector(params);
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::max(1, jobs));
   tbb::parallel_for(std::size_t{0}, tasks.size(), [&](std::size_t ti) {
@@ -315,7 +325,10 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
       // the view runs again.
       ++redone;
       std::error_code ec;
-      for (const auto& image : images) fs::remove(out / image, ec);
+      for (const auto& image : images) {
+        fs::remove(out / image, ec);
+        fs::remove(out / ensemble::height_image_path(image), ec);  // a height_images dataset's
+      }
       fs::remove(file, ec);
       todo.push_back(k);
     }
@@ -391,6 +404,7 @@ DatasetSummary generate_dataset(const DatasetConfig& config, const fs::path& out
         const std::string name = fmt::format("{}_v{}_{:06d}_c{}.png", t.scene, t.variant, view_index, c);
         const fs::path rel = fs::path(t.split) / label / name;
         write_image_atomically(out / rel, det.candidates[c].shadow_image);
+        if (config.height_images) write_image_atomically(out / ensemble::height_image_path(rel.string()), det.candidates[c].height_image);
         const Eigen::Vector3d& e = det.candidates[c].extent_m;
         const double edge_m = det.candidates[c].edge_distance_m;
         const std::string beyond =

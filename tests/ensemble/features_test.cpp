@@ -45,6 +45,34 @@ TEST(Features, DifferentImagesDifferentFeatures) {
   }
 }
 
+// HOGH and COVH read a candidate's height image, the second channel of a two-channel input; the
+// shadow features read the first, so a two-channel input gives them what the shadow image alone
+// does. A shadow image alone cannot give a height feature.
+TEST(Features, HeightFeaturesReadTheSecondChannel) {
+  const cv::Mat shadow = lever_image();
+  cv::Mat knob(150, 150, CV_8UC1, cv::Scalar(1)), bar(150, 150, CV_8UC1, cv::Scalar(1));
+  cv::circle(knob, {75, 75}, 20, cv::Scalar(255), cv::FILLED);
+  cv::rectangle(bar, {40, 70}, {110, 80}, cv::Scalar(200), cv::FILLED);
+  const cv::Mat a = candidate_channels(shadow, knob), b = candidate_channels(shadow, bar);
+  ASSERT_EQ(a.type(), CV_8UC2);
+  for (FeatureKind k : {FeatureKind::kHeightHog, FeatureKind::kHeightCovariance}) {
+    EXPECT_TRUE(uses_height(k));
+    EXPECT_EQ(feature_from_string(to_string(k)), k);
+    const cv::Mat f = extract_features(a, k);
+    EXPECT_EQ(f.cols, feature_length(k)) << to_string(k);
+    EXPECT_TRUE(cv::checkRange(f)) << to_string(k);
+    EXPECT_GT(cv::norm(f, extract_features(b, k)), 1e-3) << to_string(k);  // the heights differ
+    EXPECT_THROW(extract_features(shadow, k), std::invalid_argument) << to_string(k);
+  }
+  EXPECT_EQ(cv::norm(extract_features(a, FeatureKind::kHeightHog), hog_features(knob)), 0.0);
+  for (FeatureKind k : {FeatureKind::kHog, FeatureKind::kCovariance, FeatureKind::kCannyPixels}) {
+    EXPECT_FALSE(uses_height(k));
+    EXPECT_EQ(cv::norm(extract_features(a, k), extract_features(shadow, k)), 0.0) << to_string(k);
+    EXPECT_EQ(cv::norm(extract_features(a, k), extract_features(b, k)), 0.0) << to_string(k);
+  }
+  EXPECT_THROW(candidate_channels(shadow, cv::Mat(10, 10, CV_8UC1, cv::Scalar(0))), std::invalid_argument);
+}
+
 TEST(Covariance, SpdBeforeTheLogAndTheMappingRoundTrips) {
   // Random SPD matrices: log then exp returns them, and vec/unvec is exact and norm-preserving.
   std::mt19937 rng(3);

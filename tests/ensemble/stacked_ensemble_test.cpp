@@ -309,6 +309,62 @@ TEST(StackedEnsemble, SizeInputsSeparateWhatTheImagesCannot) {
   EXPECT_FLOAT_EQ(row[3], 0.0f);
 }
 
+// Members of the height image (HOGH) see what the shadow image cannot: here every shadow image is
+// the same noise, and only the height images tell a knob's dome from a lever's bar. The file keeps
+// what the members read; classifying such an ensemble on shadow images alone is an error.
+TEST(StackedEnsemble, HeightMembersSeparateWhatTheShadowImagesCannot) {
+  const auto with_heights = [](int n, std::uint64_t seed) {
+    LabelledSet s = testing::synthetic_images(n, seed);
+    for (int i = 0; i < n; ++i) {
+      cv::Mat shadow(150, 150, CV_8UC1);
+      cv::randu(shadow, cv::Scalar(0), cv::Scalar(256));  // cv::theRNG: the same on every run of the test
+      s.images[i] = candidate_channels(shadow, s.images[i]);  // the drawn shape as the height image
+    }
+    return s;
+  };
+  cv::theRNG().state = 2027;
+  const LabelledSet train = with_heights(90, 1), stack = with_heights(90, 2), test = with_heights(60, 3);
+  const auto specs_of = [](FeatureKind f) {
+    std::vector<MemberSpec> specs;
+    for (int t = 0; t < 3; ++t) specs.push_back({t, f, 0.85, *classifier_from_name("SVM-LIN")});
+    return specs;
+  };
+  StackedEnsemble::Options o;
+  o.hidden_layers = 1;
+  o.folds = 3;
+  o.min_precision = 0.95;
+  const auto build = [&](FeatureKind f) {
+    MemberBank bank = MemberBank::train(specs_of(f), train, 7);
+    const cv::Mat scores = bank.scores(stack.images);
+    return StackedEnsemble::assemble(std::move(bank), stack, scores, o, "cafe");
+  };
+  const auto correct = [&](const StackedEnsemble& e) {
+    const auto d = e.classify(test.images);
+    int n = 0;
+    for (std::size_t i = 0; i < d.size(); ++i) n += d[i].type == test.types[i];
+    return n;
+  };
+  const StackedEnsemble shadow = build(FeatureKind::kHog), height = build(FeatureKind::kHeightHog);
+  EXPECT_FALSE(shadow.needs_height());
+  EXPECT_TRUE(height.needs_height());
+  EXPECT_LE(correct(shadow), 35);  // noise: about a third right
+  EXPECT_GE(correct(height), 57);
+  std::vector<cv::Mat> shadows;
+  for (const cv::Mat& m : test.images) {
+    cv::Mat first;
+    cv::extractChannel(m, first, 0);
+    shadows.push_back(first);
+  }
+  EXPECT_THROW(height.classify(shadows), std::invalid_argument);
+  const fs::path file = fs::temp_directory_path() / "doorsim_ensemble_height.yml.gz";
+  height.save(file);
+  const StackedEnsemble back = StackedEnsemble::load(file);
+  EXPECT_TRUE(back.needs_height());
+  EXPECT_EQ(back.members().specs()[1].id(), "T1-HOGH-85-SVM-LIN");
+  EXPECT_EQ(correct(back), correct(height));
+  fs::remove(file);
+}
+
 // The evaluation says what holds each margin up: the wrong answers ranked highest, with the right
 // answers above each; vetoed answers are left out, as the margins leave them.
 TEST(StackedEnsemble, TheMarginReportListsTheWrongAnswersRankedHighest) {

@@ -6,9 +6,12 @@
 #include <fstream>
 #include <cstdio>
 #include <map>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "doorsim/core/input_error.h"
+#include "doorsim/ensemble/training_run.h"
 #include "doorsim/scenarios/dataset.h"
 #include "doorsim/scenarios/dataset_label.h"
 #include "doorsim/perception/candidate.h"
@@ -300,6 +303,56 @@ generated:
   EXPECT_EQ(val_hard.views, first.views);
   EXPECT_EQ(rows_of(b, "train"), train_before);
   EXPECT_NE(rows_of(a, "val"), rows_of(b, "val"));  // val: three towel bars by each handle
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+// `height_images: true`: every candidate's height image beside its shadow image under height/, of
+// its size, with the handle above its door; the shadow images and the manifest are those of the
+// same config without it, and the ensemble reads both as one two-channel image.
+TEST(Dataset, HeightImagesAreWrittenBesideTheShadowImages) {
+  const fs::path a = fs::temp_directory_path() / "doorsim_ds_shadow_only", b = fs::temp_directory_path() / "doorsim_ds_height";
+  fs::remove_all(a);
+  fs::remove_all(b);
+  generate_dataset(load_dataset_config(write_config("doorsim_ds_shadow_only.yaml", kSmall)), a, 2);
+  const DatasetConfig c = load_dataset_config(write_config("doorsim_ds_height.yaml", kSmall + "height_images: true\n"));
+  EXPECT_TRUE(c.height_images);
+  generate_dataset(c, b, 2);
+  EXPECT_EQ(read(a / "manifest.csv"), read(b / "manifest.csv"));
+  EXPECT_FALSE(fs::exists(a / "height"));
+  int raised = 0, handles = 0;
+  for (const char* split : {"train", "val", "test"}) {
+    const ensemble::LabelledImages li = ensemble::read_split(b, split);
+    ASSERT_FALSE(li.files.empty()) << split;
+    const std::vector<cv::Mat> both = ensemble::read_images_with_height(b, li.files);
+    for (std::size_t i = 0; i < li.files.size(); ++i) {
+      EXPECT_EQ(read(a / li.files[i]), read(b / li.files[i])) << li.files[i];  // the shadow image as before
+      const cv::Mat height = cv::imread((b / ensemble::height_image_path(li.files[i])).string(), cv::IMREAD_UNCHANGED);
+      ASSERT_EQ(height.type(), CV_8UC1) << li.files[i];
+      const cv::Mat shadow = cv::imread((b / li.files[i]).string(), cv::IMREAD_GRAYSCALE);
+      ASSERT_EQ(height.size(), shadow.size());
+      ASSERT_EQ(both[i].type(), CV_8UC2);
+      cv::Mat channel;
+      cv::extractChannel(both[i], channel, 1);
+      EXPECT_EQ(cv::norm(channel, height, cv::NORM_INF), 0.0);
+      cv::extractChannel(both[i], channel, 0);
+      EXPECT_EQ(cv::norm(channel, shadow, cv::NORM_INF), 0.0);
+      if (li.types[i] != 0 && !li.geometry.empty() && !li.geometry[i].specular) {
+        ++handles;
+        // A solid handle stands above its door: pixels well above the door's own height (1).
+        raised += cv::countNonZero(height > 128) > 20;
+      }
+    }
+  }
+  EXPECT_GT(handles, 0);
+  EXPECT_EQ(raised, handles);
+  // A dataset without them cannot feed the height members: an input error naming the image.
+  try {
+    ensemble::read_images_with_height(a, ensemble::read_split(a, "val").files);
+    ADD_FAILURE() << "height images read from a dataset without them";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("height_images: true"), std::string::npos) << e.what();
+  }
   fs::remove_all(a);
   fs::remove_all(b);
 }

@@ -1,15 +1,34 @@
 // doorsim classify: the stacked ensemble on candidate (shadow) images.
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 
 #include "commands.h"
 #include "default_ensemble.h"
 #include "doorsim/core/input_error.h"
+#include "doorsim/ensemble/training_run.h"
 #include "doorsim/scenarios/candidate_sizes.h"
 
 namespace doorsim::tools {
+namespace {
+namespace fs = std::filesystem;
+
+// A shadow image's height image, for an ensemble whose members read it: beside it in a `detect`
+// folder (shadow_NN.png, height_NN.png), or under height/ in a `dataset` folder (the manifest up
+// to three folders above the image).
+fs::path height_image_for(const fs::path& shadow) {
+  const std::string name = shadow.filename().string();
+  if (name.rfind("shadow_", 0) == 0) return shadow.parent_path() / ("height_" + name.substr(7));
+  fs::path dir = fs::absolute(shadow).parent_path();
+  for (int up = 0; up < 3 && !dir.empty(); ++up, dir = dir.parent_path()) {
+    if (fs::exists(dir / "manifest.csv")) return dir / ensemble::height_image_path(fs::relative(fs::absolute(shadow), dir).generic_string());
+  }
+  return {};
+}
+
+}  // namespace
 
 void add_classify_command(CLI::App& app, Runner& run) {
   auto model = std::make_shared<std::string>();
@@ -27,6 +46,16 @@ void add_classify_command(CLI::App& app, Runner& run) {
       for (const auto& f : *images) {
         cv::Mat m = cv::imread(f, cv::IMREAD_GRAYSCALE);
         if (m.empty()) throw InputError(f, "", "", "not a readable image");
+        if (e.needs_height()) {
+          const fs::path h = height_image_for(f);
+          const cv::Mat height = h.empty() ? cv::Mat() : cv::imread(h.string(), cv::IMREAD_GRAYSCALE);
+          if (height.empty() || height.size() != m.size()) {
+            throw InputError(f, "height image", h.string(),
+                             "this ensemble's members read the height image: classify images of a `doorsim detect` folder "
+                             "(height_NN.png beside shadow_NN.png) or of a dataset made with `height_images: true`");
+          }
+          m = ensemble::candidate_channels(m, height);
+        }
         mats.push_back(m);
       }
       const auto decisions = e.classify(mats, e.needs_sizes() ? scenarios::candidate_sizes(*images) : cv::Mat());

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <optional>
@@ -51,7 +52,9 @@ ensemble::EnsembleEvaluation build_ensemble_file(const fs::path& config, const f
   const bool own_detector = fs::exists(dataset / scenarios::kDatasetDetectorFile);
   if (own_detector) spdlog::info("ensemble: the geometry checks of {}", (dataset / scenarios::kDatasetDetectorFile).string());
   const ensemble::DatasetSplits splits =
-      ensemble::load_splits(dataset, scenarios::dataset_geometry_veto(dataset));
+      ensemble::load_splits(dataset, scenarios::dataset_geometry_veto(dataset),
+                            std::any_of(c.members.begin(), c.members.end(),
+                                        [](const ensemble::MemberSpec& m) { return ensemble::uses_height(m.feature); }));
   ensemble::EnsembleEvaluation ev;
   const ensemble::StackedEnsemble e = ensemble::build_ensemble(splits, c, &ev, source ? &source->members() : nullptr);
   e.save(out);

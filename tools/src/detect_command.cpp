@@ -218,6 +218,10 @@ void add_detect_command(CLI::App& app, Runner& run) {
         params.envelope_max_height_m = b[1];
       }
       params.extra_images = params.extra_images || a->extra_images;
+      std::optional<ensemble::StackedEnsemble> model;
+      if (!a->model.empty()) model = load_model_or_default(a->model == "default" ? "" : a->model, false, 2);
+      // A model whose members read the height image classifies on it: the detector makes it.
+      params.height_image = params.height_image || (model && model->needs_height());
       const perception::HandleDetector detector(params);
       std::optional<perception::DoorOpening> opening;
       if (!a->door_opening.empty()) {
@@ -228,8 +232,6 @@ void add_detect_command(CLI::App& app, Runner& run) {
         }
         opening = perception::door_opening_from(o[0], o[1], o[2], o[3]);
       }
-      std::optional<ensemble::StackedEnsemble> model;
-      if (!a->model.empty()) model = load_model_or_default(a->model == "default" ? "" : a->model, false, 2);
       const auto classified = [&](const perception::Detection& det) -> std::optional<Classified> {
         if (!model) return std::nullopt;
         return classify(*model, det, params, opening);

@@ -114,8 +114,9 @@ int run_evaluate(const EvaluateArgs& a) {
   if (!a.intrinsics.empty()) K_given = perception::parse_intrinsics(a.intrinsics);
   perception::DetectorParams params;
   if (!a.params.empty()) params = perception::load_detector_params(a.params);
-  const perception::HandleDetector detector(params);
   const ensemble::StackedEnsemble model = load_model_or_default(a.model == "default" ? "" : a.model, false, 2);
+  params.height_image = params.height_image || model.needs_height();  // what its members read
+  const perception::HandleDetector detector(params);
 
   const fs::path out = a.out;
   fs::create_directories(out);

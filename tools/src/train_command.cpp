@@ -105,7 +105,9 @@ void add_train_command(CLI::App& app, Runner& run) {
         const ensemble::LabelledImages split = ensemble::read_split(*data, "train");
         // Every image must load (an unreadable one is an InputError naming the manifest and the
         // image), as the grid's folds require: none is trained on as an empty matrix.
-        const std::vector<cv::Mat> images = ensemble::read_images(*data, split.files);
+        const std::vector<cv::Mat> images = ensemble::uses_height(best->feature)
+                                                ? ensemble::read_images_with_height(*data, split.files)
+                                                : ensemble::read_images(*data, split.files);
         const auto model = ensemble::TrainedModel::train(images, split.types, t, best->feature, best->retained_variance,
                                                          best->classifier, g.seed,
                                                          ensemble::file_hash(std::filesystem::path(*data) / "manifest.csv"));

@@ -75,7 +75,9 @@ using HandleVeto = std::function<bool(const CandidateGeometry& geometry, int typ
 /// With `veto`, each split's LabelledSet::vetoed is filled from the manifest's extents (a
 /// manifest without them: none), so that the safety margins are chosen, and the operating point
 /// evaluated, for the pipeline as it runs: margins and geometry check together.
-DatasetSplits load_splits(const std::filesystem::path& dataset, const HandleVeto& veto = {});
+/// `height`: each image with its height image as a second channel (read_images_with_height), for
+/// members that read it.
+DatasetSplits load_splits(const std::filesystem::path& dataset, const HandleVeto& veto = {}, bool height = false);
 
 /// The test-split evaluation, laid out like thesis table 9.1, plus the safety operating point.
 struct EnsembleEvaluation {

@@ -7,7 +7,13 @@
 //          each mapped to a vector space by the matrix logarithm (the tangent space of the SPD
 //          manifold at the identity): 36 values each, 1296 in all.
 //   PIX  — the pixels of a 100×100 Canny edge image: 10,000 values.
-// Input: a CV_8UC1 image of any size (resized as each feature needs). Output: 1×N CV_32F.
+//   HOGH, COVH — HOG and COV of the candidate's height image (thesis 5.2.7's "depth handle image":
+//          each point's height above the door plane, 0 … the candidate's top), which the thesis
+//          found 30% better than binary images for solid handles but could not make for
+//          specular ones; here a hole's height image is its door and its glint.
+// Input: a CV_8UC1 shadow image of any size (resized as each feature needs), or a CV_8UC2 image
+// whose channels are the shadow and the height image (candidate_channels); the height features
+// need the second. Output: 1×N CV_32F.
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
@@ -15,9 +21,14 @@
 
 namespace doorsim::ensemble {
 
-enum class FeatureKind { kHog, kCovariance, kCannyPixels };
+enum class FeatureKind { kHog, kCovariance, kCannyPixels, kHeightHog, kHeightCovariance };
 
-std::string to_string(FeatureKind kind);  ///< "HOG", "COV", "PIX"
+std::string to_string(FeatureKind kind);  ///< "HOG", "COV", "PIX", "HOGH", "COVH"
+/// Whether the feature is of the height image (a CV_8UC2 input's second channel).
+bool uses_height(FeatureKind kind);
+/// A candidate's two images as one CV_8UC2 input: channel 0 the shadow, 1 the height image (both
+/// CV_8UC1, the same size; else std::invalid_argument).
+cv::Mat candidate_channels(const cv::Mat& shadow, const cv::Mat& height);
 std::optional<FeatureKind> feature_from_string(const std::string& name);
 int feature_length(FeatureKind kind);
 

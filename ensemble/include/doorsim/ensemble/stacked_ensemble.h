@@ -57,7 +57,9 @@ struct MemberSpec {
 std::string member_ids(const std::vector<MemberSpec>& specs);
 
 struct LabelledSet {
-  std::vector<cv::Mat> images;  ///< CV_8UC1 candidate (shadow) images
+  /// CV_8UC1 candidate (shadow) images, or CV_8UC2 shadow and height (candidate_channels) for
+  /// members that read the height image.
+  std::vector<cv::Mat> images;
   std::vector<int> types;       ///< 0, 1, 2
   /// Per image: whether a Type t answer for it is turned "unsure" by a check outside the
   /// ensemble (the handle-geometry check on the candidate's extents). Empty: never.
@@ -97,8 +99,11 @@ class MemberBank {
   /// Trains every member on all of `train`; parallel over members, deterministic from `seed`.
   static MemberBank train(const std::vector<MemberSpec>& specs, const LabelledSet& train, std::uint64_t seed,
                           PcaSolver pca_solver = PcaSolver::kExact);
-  /// N×M CV_32F scores in [−1, 1] (positive: the member's type), one column per member.
+  /// N×M CV_32F scores in [−1, 1] (positive: the member's type), one column per member. With
+  /// needs_height(), every image is a candidate's two channels (candidate_channels).
   cv::Mat scores(const std::vector<cv::Mat>& images) const;
+  /// Whether a member reads the height image (HOGH, COVH): the images must then have both channels.
+  bool needs_height() const;
   /// The members at `which`, in that order (sharing the trained models).
   MemberBank subset(const std::vector<int>& which) const;
   const std::vector<MemberSpec>& specs() const { return specs_; }
@@ -219,6 +224,8 @@ class StackedEnsemble {
   std::vector<Decision> classify_scores(const cv::Mat& member_scores, const cv::Mat& sizes = {}) const;
   /// N×3: the mean of the fold MLPs' outputs (what classify_scores decides on).
   cv::Mat outputs(const cv::Mat& member_scores, const cv::Mat& sizes = {}) const;
+  /// Whether classify needs each candidate's height image too (MemberBank::needs_height).
+  bool needs_height() const { return members_.needs_height(); }
   /// Whether the MLPs take the candidates' sizes besides the member scores.
   bool size_inputs() const { return size_inputs_; }
   /// Whether classify needs the candidates' sizes: for the MLPs' inputs, or the kind for margins.

@@ -72,6 +72,12 @@ LabelledImages read_split(const std::filesystem::path& dataset, const std::strin
 /// The images (grayscale) of `files`, relative to `dataset`, read in parallel; an unreadable one
 /// is an InputError naming it.
 std::vector<cv::Mat> read_images(const std::filesystem::path& dataset, const std::vector<std::string>& files);
+/// Where a dataset keeps a candidate's height image (a `height_images: true` dataset): under
+/// `height/`, at the shadow image's path ("height/train/type1/….png").
+std::filesystem::path height_image_path(const std::string& file);
+/// read_images with each shadow image's height image as its second channel (candidate_channels);
+/// a missing one is an InputError naming it and saying how to make it.
+std::vector<cv::Mat> read_images_with_height(const std::filesystem::path& dataset, const std::vector<std::string>& files);
 
 struct ConfigResult {
   int type = 0;

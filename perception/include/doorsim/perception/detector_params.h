@@ -144,6 +144,10 @@ struct DetectorParams {
   double image_scale_m_per_px = 0.0025;  ///< 150 px = 37.5 cm
   double image_plane_band_m = 0.015;     ///< points this close to the plane are door (black)
   bool extra_images = false;             ///< also the depth-height and hole images
+  /// Also the height image (without the hole image): what an ensemble whose members read it
+  /// (StackedEnsemble::needs_height) classifies on. `run`, `detect` and `evaluate` set it for such
+  /// a model, `dataset` for `height_images: true`; extra_images implies it.
+  bool height_image = false;
   /// Reflective patches (reflective_patches.cpp): a region without returns, enclosed in the image
   /// and ringed by a plane, into which a square this wide fits (a chrome push plate, a glass
   /// panel) is door the sensor cannot see, not a shadow: the shadow image paints it black, as

@@ -58,6 +58,10 @@ struct DatasetConfig {
   /// size (those the handle-geometry check lets through as Type 1 or 2, which a run classifies),
   /// then the rest (which a run answers without the classifier), each group in seeded order.
   bool type0_plausible_first = false;
+  /// `height_images: true`: each candidate's height image (DetectorParams::height_image) is written
+  /// too, at OUT/height/ + its shadow image's path (ensemble::height_image_path), for members that
+  /// read it (HOGH, COVH). The shadow images are the same either way.
+  bool height_images = false;
   /// `detector: FILE` (a detector parameters file as for `detect --params` or a suite's
   /// `detector:`, relative to the config): the candidates are found with those parameters instead
   /// of the defaults, so an ensemble can be trained on what a run with them classifies. Its

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <mutex>
@@ -22,7 +23,8 @@ void run_protocol(const std::string& data, const std::vector<ensemble::ConfigRes
                   const std::string& out) {
   ensemble::ProtocolOptions o;
   o.seed = seed;
-  const ensemble::DatasetSplits splits = ensemble::load_splits(data, scenarios::dataset_geometry_veto(data));
+  const bool height = std::any_of(grid.begin(), grid.end(), [](const ensemble::ConfigResult& c) { return ensemble::uses_height(c.feature); });
+  const ensemble::DatasetSplits splits = ensemble::load_splits(data, scenarios::dataset_geometry_veto(data), height);
   const auto r = ensemble::run_ensemble_protocol(splits, grid, o, out, [](const std::string& stage) {
     std::fprintf(stderr, "doorsim: ensemble: %s\n", stage.c_str());
   });

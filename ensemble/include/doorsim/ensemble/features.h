@@ -7,10 +7,13 @@
 //          each mapped to a vector space by the matrix logarithm (the tangent space of the SPD
 //          manifold at the identity): 36 values each, 1296 in all.
 //   PIX  — the pixels of a 100×100 Canny edge image: 10,000 values.
-//   HOGH, COVH — HOG and COV of the candidate's height image (thesis 5.2.7's "depth handle image":
-//          each point's height above the door plane, 0 … the candidate's top), which the thesis
-//          found 30% better than binary images for solid handles but could not make for
-//          specular ones; here a hole's height image is its door and its glint.
+//   HOGH — HOG of the candidate's height image (thesis 5.2.7's "depth handle image": each point's
+//          height above the door plane, 0 … the candidate's top), which the thesis found 30%
+//          better than binary images for solid handles but could not make for specular ones
+//          (here a hole's height image is its door and its glint): a 96 px window, otherwise as
+//          HOG, 4356 values. The height image is smooth where the shadow image has edges; at
+//          128 px its PCA kept 657 axes for 75% (22.6 MB in the file), at 96 px fewer.
+//   COVH — COV of the height image.
 // Input: a CV_8UC1 shadow image of any size (resized as each feature needs), or a CV_8UC2 image
 // whose channels are the shadow and the height image (candidate_channels); the height features
 // need the second. Output: 1×N CV_32F.
@@ -37,6 +40,7 @@ cv::Mat extract_features(const cv::Mat& image, FeatureKind kind);
 cv::Mat feature_matrix(const std::vector<cv::Mat>& images, FeatureKind kind);
 
 cv::Mat hog_features(const cv::Mat& image);
+cv::Mat height_hog_features(const cv::Mat& image);  ///< HOGH: HOG in a 96 px window
 cv::Mat covariance_features(const cv::Mat& image);
 cv::Mat canny_pixel_features(const cv::Mat& image);
 

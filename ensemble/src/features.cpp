@@ -72,8 +72,8 @@ std::optional<FeatureKind> feature_from_string(const std::string& name) {
 
 int feature_length(FeatureKind kind) {
   switch (kind) {
-    case FeatureKind::kHog: return 8100;
-    case FeatureKind::kHeightHog: return 4356;
+    case FeatureKind::kHog:
+    case FeatureKind::kHeightHog: return 8100;
     case FeatureKind::kCovariance:
     case FeatureKind::kHeightCovariance: return 36 * kCovFeatures * (kCovFeatures + 1) / 2;
     case FeatureKind::kCannyPixels: return 100 * 100;
@@ -92,8 +92,8 @@ cv::Mat feature_matrix(const std::vector<cv::Mat>& images, FeatureKind kind) {
 cv::Mat extract_features(const cv::Mat& image, FeatureKind kind) {
   const cv::Mat one = channel_for(image, kind);
   switch (kind) {
-    case FeatureKind::kHog: return hog_features(one);
-    case FeatureKind::kHeightHog: return height_hog_features(one);
+    case FeatureKind::kHog:
+    case FeatureKind::kHeightHog: return hog_features(one);
     case FeatureKind::kCovariance:
     case FeatureKind::kHeightCovariance: return covariance_features(one);
     case FeatureKind::kCannyPixels: return canny_pixel_features(one);
@@ -105,13 +105,6 @@ cv::Mat hog_features(const cv::Mat& image) {
   static const cv::HOGDescriptor hog({128, 128}, {16, 16}, {8, 8}, {8, 8}, 9);
   std::vector<float> values;
   hog.compute(resized(image, 128), values);
-  return cv::Mat(values, true).reshape(1, 1);
-}
-
-cv::Mat height_hog_features(const cv::Mat& image) {
-  static const cv::HOGDescriptor hog({96, 96}, {16, 16}, {8, 8}, {8, 8}, 9);
-  std::vector<float> values;
-  hog.compute(resized(image, 96), values);
   return cv::Mat(values, true).reshape(1, 1);
 }
 

@@ -1,7 +1,8 @@
 // Classifying one candidate with the default ensemble (features, normalization + PCA, binary
 // members, MLP), on one core. Target: <= 3 ms median. Run:
 //   build/tests/bench/classify_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-// The default ensemble must exist (`doorsim ensemble`); without it the benchmark reports an error.
+// The default ensemble must exist (`doorsim ensemble`; DOORSIM_ENSEMBLE names another); without it the
+// benchmark reports an error.
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
@@ -17,6 +18,7 @@ using namespace doorsim;
 
 struct Candidates {
   std::vector<cv::Mat> images;
+  std::vector<cv::Mat> with_height;  ///< shadow and height image (candidate_channels), for height members
   std::vector<cv::Mat> sizes;  ///< 1×kSizeInputs each, for an ensemble with size_inputs
 };
 
@@ -27,9 +29,11 @@ const Candidates& candidate_images() {
     const sim::Frame& f = bench::typical_frame();
     perception::DetectorParams params;
     params.images_for_unclassified = true;
+    params.height_image = true;
     Candidates out;
     for (const auto& c : perception::HandleDetector(params).detect(*f.cloud_C, f.X_BC, f.intrinsics).candidates) {
       out.images.push_back(c.shadow_image);
+      out.with_height.push_back(ensemble::candidate_channels(c.shadow_image, c.height_image));
       cv::Mat size(1, ensemble::kSizeInputs, CV_32F);
       ensemble::size_inputs_row(c.kind == perception::CandidateKind::kSpecular, c.extent_m.x(), c.extent_m.y(), c.extent_m.z(),
                                 size.ptr<float>(0));
@@ -56,7 +60,8 @@ void BM_ClassifyOneCandidate(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     const std::size_t k = i++ % candidates.images.size();
-    const auto d = e.classify({candidates.images[k]}, candidates.sizes[k]);
+    // A model of the height image classifies both channels (the detector makes the height image only for it).
+    const auto d = e.classify({e.needs_height() ? candidates.with_height[k] : candidates.images[k]}, candidates.sizes[k]);
     benchmark::DoNotOptimize(d.data());
   }
   state.counters["members"] = static_cast<double>(e.members().specs().size());

@@ -19,9 +19,12 @@ namespace {
 using namespace doorsim;
 
 
+// Arg 1: with the height image too, as for a model whose members read it (7_images_ms is its cost).
 void BM_DetectFull(benchmark::State& state) {
   const sim::Frame& f = bench::typical_frame();
-  const perception::HandleDetector detector;
+  perception::DetectorParams params;
+  params.height_image = state.range(0) != 0;
+  const perception::HandleDetector detector(params);
   perception::StageTimes sum;
   for (auto _ : state) {
     const perception::Detection d = detector.detect(*f.cloud_C, f.X_BC, f.intrinsics);
@@ -43,7 +46,7 @@ void BM_DetectFull(benchmark::State& state) {
   state.counters["6_side_ms"] = sum.side / n;
   state.counters["7_images_ms"] = sum.images / n;
 }
-BENCHMARK(BM_DetectFull)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DetectFull)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_HeightBand(benchmark::State& state) {
   const sim::Frame& f = bench::typical_frame();

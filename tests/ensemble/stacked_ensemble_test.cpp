@@ -348,7 +348,7 @@ TEST(StackedEnsemble, HeightMembersSeparateWhatTheShadowImagesCannot) {
   EXPECT_FALSE(shadow.needs_height());
   EXPECT_TRUE(height.needs_height());
   EXPECT_LE(correct(shadow), 35);  // noise: about a third right
-  EXPECT_GE(correct(height), 50);  // 55 of 60 when written
+  EXPECT_GE(correct(height), 50);  // at least 57 of 60 when written
   std::vector<cv::Mat> shadows;
   for (const cv::Mat& m : test.images) {
     cv::Mat first;

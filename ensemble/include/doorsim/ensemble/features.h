@@ -10,9 +10,8 @@
 //   HOGH — HOG of the candidate's height image (thesis 5.2.7's "depth handle image": each point's
 //          height above the door plane, 0 … the candidate's top), which the thesis found 30%
 //          better than binary images for solid handles but could not make for specular ones
-//          (here a hole's height image is its door and its glint): a 96 px window, otherwise as
-//          HOG, 4356 values. The height image is smooth where the shadow image has edges; at
-//          128 px its PCA kept 657 axes for 75% (22.6 MB in the file), at 96 px fewer.
+//          (here a hole's height image is its door and its glint): 8100 values as HOG. (In a
+//          96 px window, 4356 values, it found fewer handles on dev: docs/ENSEMBLE.md, session 30.)
 //   COVH — COV of the height image.
 // Input: a CV_8UC1 shadow image of any size (resized as each feature needs), or a CV_8UC2 image
 // whose channels are the shadow and the height image (candidate_channels); the height features
@@ -40,7 +39,6 @@ cv::Mat extract_features(const cv::Mat& image, FeatureKind kind);
 cv::Mat feature_matrix(const std::vector<cv::Mat>& images, FeatureKind kind);
 
 cv::Mat hog_features(const cv::Mat& image);
-cv::Mat height_hog_features(const cv::Mat& image);  ///< HOGH: HOG in a 96 px window
 cv::Mat covariance_features(const cv::Mat& image);
 cv::Mat canny_pixel_features(const cv::Mat& image);
 

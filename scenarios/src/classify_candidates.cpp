@@ -192,6 +192,11 @@ ensemble::HandleVeto dataset_geometry_veto(const std::filesystem::path& dataset)
   return handle_geometry_veto(dataset_detector_params(dataset));
 }
 
+perception::DetectorParams detector_params_for(const ensemble::StackedEnsemble& model, perception::DetectorParams params) {
+  params.height_image = params.height_image || model.needs_height();
+  return params;
+}
+
 std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsemble& model,
                                                     const perception::Detection& detection,
                                                     const perception::DetectorParams& params,
@@ -203,13 +208,14 @@ std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsem
   // answer "unsure".
   std::vector<cv::Mat> images;
   std::vector<std::size_t> classified;
+  const bool height = model.needs_height();
   for (std::size_t i = 0; i < detection.candidates.size(); ++i) {
     const auto& c = detection.candidates[i];
     if (!c.out_of_envelope.empty() || !c.implausible.empty() || c.shadow_image.empty()) continue;
-    if (model.needs_height() && c.height_image.empty()) {
-      throw std::invalid_argument("this ensemble's members read the height image: the detector must make it (height_image: true)");
+    if (height && c.height_image.empty()) {
+      throw std::invalid_argument("this ensemble's members read the height image: detect with detector_params_for(model, …)");
     }
-    images.push_back(model.needs_height() ? ensemble::candidate_channels(c.shadow_image, c.height_image) : c.shadow_image);
+    images.push_back(height ? ensemble::candidate_channels(c.shadow_image, c.height_image) : c.shadow_image);
     classified.push_back(i);
   }
   std::vector<ensemble::Decision> decisions(detection.candidates.size());

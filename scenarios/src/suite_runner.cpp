@@ -158,10 +158,7 @@ ShardOutput run_suite(const SuiteSpec& suite, const ensemble::StackedEnsemble& m
   const int total = static_cast<int>(views.size());
   if (progress) progress(done, total);
   auto robot = std::make_shared<robot_model::ReemModel>(robot_model::ReemModel::load_default());
-  // An ensemble whose members read the height image needs the detector to make it.
-  perception::DetectorParams detector_params = suite.detector;
-  detector_params.height_image = detector_params.height_image || model.needs_height();
-  const perception::HandleDetector detector(detector_params);
+  const perception::HandleDetector detector(detector_params_for(model, suite.detector));
   std::map<int, std::shared_ptr<const sim::SceneModel>> models;
   std::map<int, scenes::SceneTruth> truths;
   std::mutex models_mutex;

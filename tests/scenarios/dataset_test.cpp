@@ -46,6 +46,17 @@ fs::path write_config(const std::string& name, const std::string& text) {
   return p;
 }
 
+// A dataset generated afresh from `text` into the temporary folder `name` (its config NAME.yaml
+// beside it); `config` gets the config it was made from.
+fs::path generated_afresh(const std::string& name, const std::string& text, DatasetConfig* config = nullptr) {
+  const fs::path dir = fs::temp_directory_path() / name;
+  fs::remove_all(dir);
+  const DatasetConfig c = load_dataset_config(write_config(name + ".yaml", text));
+  generate_dataset(c, dir, 2);
+  if (config) *config = c;
+  return dir;
+}
+
 // Three catalogue scenes, one family in each split: `val_scene` is of the hotel_room family.
 std::string small_config(const std::string& val_scene) {
   return R"(seed: 7
@@ -186,13 +197,10 @@ generated:
     }
     return plausible;
   };
-  const fs::path a = fs::temp_directory_path() / "doorsim_ds_random", b = fs::temp_directory_path() / "doorsim_ds_plausible";
-  fs::remove_all(a);
-  fs::remove_all(b);
-  generate_dataset(load_dataset_config(write_config("doorsim_ds_random.yaml", base)), a, 2);
-  const DatasetConfig first = load_dataset_config(write_config("doorsim_ds_plausible.yaml", base + "type0_plausible_first: true\n"));
+  DatasetConfig first;
+  const fs::path a = generated_afresh("doorsim_ds_random", base),
+                 b = generated_afresh("doorsim_ds_plausible", base + "type0_plausible_first: true\n", &first);
   EXPECT_TRUE(first.type0_plausible_first);
-  generate_dataset(first, b, 2);
   int type0_random = 0, type0_first = 0;
   const int plausible_random = plausible_type0(a, &type0_random), plausible_first = plausible_type0(b, &type0_first);
   std::printf("Type 0 of a handle's size: %d of %d (random) against %d of %d (first)\n", plausible_random, type0_random,
@@ -311,13 +319,10 @@ generated:
 // its size, with the handle above its door; the shadow images and the manifest are those of the
 // same config without it, and the ensemble reads both as one two-channel image.
 TEST(Dataset, HeightImagesAreWrittenBesideTheShadowImages) {
-  const fs::path a = fs::temp_directory_path() / "doorsim_ds_shadow_only", b = fs::temp_directory_path() / "doorsim_ds_height";
-  fs::remove_all(a);
-  fs::remove_all(b);
-  generate_dataset(load_dataset_config(write_config("doorsim_ds_shadow_only.yaml", kSmall)), a, 2);
-  const DatasetConfig c = load_dataset_config(write_config("doorsim_ds_height.yaml", kSmall + "height_images: true\n"));
+  DatasetConfig c;
+  const fs::path a = generated_afresh("doorsim_ds_shadow_only", kSmall),
+                 b = generated_afresh("doorsim_ds_height", kSmall + "height_images: true\n", &c);
   EXPECT_TRUE(c.height_images);
-  generate_dataset(c, b, 2);
   EXPECT_EQ(read(a / "manifest.csv"), read(b / "manifest.csv"));
   EXPECT_FALSE(fs::exists(a / "height"));
   int raised = 0, handles = 0;

@@ -220,8 +220,7 @@ void add_detect_command(CLI::App& app, Runner& run) {
       params.extra_images = params.extra_images || a->extra_images;
       std::optional<ensemble::StackedEnsemble> model;
       if (!a->model.empty()) model = load_model_or_default(a->model == "default" ? "" : a->model, false, 2);
-      // A model whose members read the height image classifies on it: the detector makes it.
-      params.height_image = params.height_image || (model && model->needs_height());
+      if (model) params = scenarios::detector_params_for(*model, params);
       const perception::HandleDetector detector(params);
       std::optional<perception::DoorOpening> opening;
       if (!a->door_opening.empty()) {

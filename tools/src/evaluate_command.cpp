@@ -115,7 +115,7 @@ int run_evaluate(const EvaluateArgs& a) {
   perception::DetectorParams params;
   if (!a.params.empty()) params = perception::load_detector_params(a.params);
   const ensemble::StackedEnsemble model = load_model_or_default(a.model == "default" ? "" : a.model, false, 2);
-  params.height_image = params.height_image || model.needs_height();  // what its members read
+  params = scenarios::detector_params_for(model, params);
   const perception::HandleDetector detector(params);
 
   const fs::path out = a.out;

@@ -14,6 +14,10 @@
 
 namespace doorsim::scenarios {
 
+/// `params` with the images `model` classifies on made too: the height image for a model whose
+/// members read it (DetectorParams::height_image). What `run`, `detect` and `evaluate` detect with.
+perception::DetectorParams detector_params_for(const ensemble::StackedEnsemble& model, perception::DetectorParams params);
+
 /// Candidates outside the operating envelope are not classified: their decision is type 0, not
 /// accepted, with Decision::out_of_envelope set. With `opening` (the map's door opening), the
 /// door-opening check too.

@@ -1,5 +1,5 @@
 doorsim_module(perception
-  SOURCES src/detector_params.cpp src/height_band.cpp src/door_plane.cpp src/solid_handles.cpp src/reflective_patches.cpp src/no_returns.cpp
+  SOURCES src/detector_params.cpp src/height_band.cpp src/door_plane.cpp src/solid_handles.cpp src/solid_overlap.cpp src/reflective_patches.cpp src/no_returns.cpp
           src/image_view.cpp src/specular_handles.cpp src/handle_side.cpp src/candidate_images.cpp
           src/handle_detector.cpp src/cloud_io.cpp src/depth_image_io.cpp src/detection_io.cpp src/handle_geometry.cpp
           src/operating_envelope.cpp src/frame_folder.cpp src/door_opening.cpp src/top_layer.cpp

@@ -93,7 +93,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
       {"image_size_px", &p.image_size_px, 16, 1024},
   };
   std::vector<std::string> keys = {"border_gate", "detect_specular", "door_opening_gate", "extra_images", "geometry_gate", "height_image", "images_for_unclassified",
-                                   "one_handle_counts_unsure", "one_handle_per_door", "operating_envelope", "require_door_edge"};
+                                   "one_handle_counts_unsure", "one_handle_per_door", "operating_envelope", "require_door_edge", "solid_overlap_across_planes"};
   for (const auto& n : numbers) keys.push_back(n.key);
   for (const auto& n : integers) keys.push_back(n.key);
   root.allow_only(keys);
@@ -112,6 +112,7 @@ DetectorParams load_detector_params(const std::filesystem::path& file) {
   p.one_handle_per_door = root.boolean_or("one_handle_per_door", p.one_handle_per_door);
   p.one_handle_counts_unsure = root.boolean_or("one_handle_counts_unsure", p.one_handle_counts_unsure);
   p.door_opening_gate = root.boolean_or("door_opening_gate", p.door_opening_gate);
+  p.solid_overlap_across_planes = root.boolean_or("solid_overlap_across_planes", p.solid_overlap_across_planes);
   if (p.envelope_max_height_m <= p.envelope_min_height_m) root.fail_key("envelope_max_height_m", "must exceed envelope_min_height_m");
   if (p.hole_glint_max_height_m <= p.hole_glint_min_height_m) {
     root.fail_key("hole_glint_max_height_m", "must exceed hole_glint_min_height_m");

@@ -29,13 +29,6 @@ class Stopwatch {
   std::chrono::steady_clock::time_point last_ = start_;
 };
 
-// A cluster's box on a plane, in the plane's frame F (x, y in the plane).
-Eigen::AlignedBox2d footprint_F(const SolidCluster& c, const Eigen::Isometry3d& X_FB) {
-  Eigen::AlignedBox2d box;
-  for (const auto& q : *c.points_B) box.extend((X_FB * q.getVector3fMap().cast<double>()).head<2>());
-  return box;
-}
-
 // The pixels a cluster covers, as a box inside the image.
 cv::Rect pixel_box_of(const ImageView& view, const CloudB& points_B) {
   cv::Rect box;
@@ -129,27 +122,7 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
   // one is the handle as the hand meets it, the other a grasp point 5–7 cm behind it (dev2: 4 of
   // 25 false-positive views, session 18).
   if (p.solid_overlap_fraction > 0.0 && solids.size() > 1) {
-    // Each cluster's footprint on each plane a cluster stands on, once (where in the plane its
-    // frame starts shifts every box alike, so one frame per plane serves every pair).
-    std::vector<std::vector<Eigen::AlignedBox2d>> footprints(det.planes.size());
-    for (const auto& sp : solids) {
-      auto& on_plane = footprints[static_cast<std::size_t>(sp.second)];
-      if (!on_plane.empty()) continue;
-      const Eigen::Isometry3d X_FB = plane_frame(det.planes[sp.second], sp.first.p_BG).inverse();
-      for (const auto& other : solids) on_plane.push_back(footprint_F(other.first, X_FB));
-    }
-    std::vector<bool> behind(solids.size(), false);
-    for (std::size_t a = 0; a < solids.size(); ++a) {
-      for (std::size_t b = 0; b < solids.size(); ++b) {
-        const SolidCluster &lower = solids[a].first, &upper = solids[b].first;
-        if (a == b || lower.top_m > upper.top_m || (lower.top_m == upper.top_m && a < b)) continue;
-        const auto& on_plane = footprints[static_cast<std::size_t>(solids[b].second)];
-        const Eigen::AlignedBox2d &fa = on_plane[a], &fb = on_plane[b];
-        const Eigen::AlignedBox2d shared = fa.intersection(fb);  // empty: volume() is not 0
-        const double smaller = std::min(fa.volume(), fb.volume());
-        if (smaller > 0.0 && !shared.isEmpty() && shared.volume() >= p.solid_overlap_fraction * smaller) behind[a] = true;
-      }
-    }
+    const std::vector<bool> behind = clusters_behind_others(solids, det.planes, p);
     std::vector<std::pair<SolidCluster, int>> front;
     for (std::size_t a = 0; a < solids.size(); ++a)
       if (!behind[a]) front.push_back(std::move(solids[a]));

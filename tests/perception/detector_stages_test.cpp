@@ -158,6 +158,44 @@ TEST(SolidHandles, AKnobsBallAndTheNeckItHidesAreOneCandidate) {
   EXPECT_NEAR(std::max(both.candidates[0].p_BG.x(), both.candidates[1].p_BG.x()), 0.97, 0.01);
 }
 
+// A knob beside an ajar door's latch edge (dev3's `gen_0300538`, session 31): its rose stands over
+// the door, but its ball, 10 cm off the door, is taken over the jamb plane beside it, 12 cm off
+// that. Off its own plane the rose stands lower; on the jamb's plane the two footprints do not
+// meet, so the old test kept both, and the rose, a knob's size, was answered as the knob with a
+// grasp point 5 cm behind it. On the door's plane the ball stands farther off than the rose and
+// covers it: with solid_overlap_across_planes the rose is the hidden part, and only it.
+TEST(SolidHandles, AKnobsRoseIsBehindItsBallOverAnotherPlane) {
+  const auto cluster = [](Eigen::Vector3d lo, Eigen::Vector3d hi, double top_m) {
+    SolidCluster c;
+    c.points_B = std::make_shared<CloudB>();
+    for (double x = lo.x(); x <= hi.x() + 1e-9; x += 0.01)
+      for (double y = lo.y(); y <= hi.y() + 1e-9; y += 0.01)
+        for (double z = lo.z(); z <= hi.z() + 1e-9; z += 0.01) c.points_B->push_back(PointB(x, y, z));
+    c.p_BG = 0.5 * (lo + hi);
+    c.top_m = top_m;
+    return c;
+  };
+  std::vector<DoorPlane> planes(2);
+  planes[0].found = planes[1].found = true;
+  planes[0].coefficients_B = Eigen::Vector4d(-1, 0, 0, 1.0);  // the door, x = 1 m, facing the robot
+  planes[1].coefficients_B = Eigen::Vector4d(0, -1, 0, 0.5);  // the jamb, y = 0.5 m, facing the door's middle
+  std::vector<std::pair<SolidCluster, int>> solids;
+  solids.emplace_back(cluster({0.96, 0.36, 0.96}, {0.98, 0.44, 1.04}, 0.04), 0);  // the rose, over the door
+  solids.emplace_back(cluster({0.90, 0.38, 0.98}, {0.93, 0.42, 1.02}, 0.12), 1);  // the ball, over the jamb
+  solids.emplace_back(cluster({0.96, -0.30, 0.96}, {0.98, -0.22, 1.04}, 0.04), 0);  // another rose, alone
+  DetectorParams p;
+  EXPECT_FALSE(p.solid_overlap_across_planes);
+  EXPECT_EQ(clusters_behind_others(solids, planes, p), (std::vector<bool>{false, false, false}));
+  p.solid_overlap_across_planes = true;
+  EXPECT_EQ(clusters_behind_others(solids, planes, p), (std::vector<bool>{true, false, false}));
+  // Over one plane the rule is the old one: the rose under a ball over the door is behind either way.
+  solids[1].second = 0;
+  solids[1].first.top_m = 0.10;
+  EXPECT_EQ(clusters_behind_others(solids, planes, p), (std::vector<bool>{true, false, false}));
+  p.solid_overlap_across_planes = false;
+  EXPECT_EQ(clusters_behind_others(solids, planes, p), (std::vector<bool>{true, false, false}));
+}
+
 // A deadbolt thumbturn has a knob's size (a 6 cm rose, its blade 4.4 cm off the door), but its
 // outermost part is the blade, 1.5 cm across; a knob's is its grip (dev2's `gen_0300457`: a
 // thumbturn answered Type 1 in 6 of 10 views). The outermost 1.5 cm, measured at the image's

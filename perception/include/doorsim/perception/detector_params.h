@@ -44,6 +44,11 @@ struct DetectorParams {
   /// fraction of the smaller are one object (a knob's ball and the neck it hides, or one knob over
   /// two planes): only the one standing farther off its plane is kept. 0: off (before session 18).
   double solid_overlap_fraction = 0.3;
+  /// The same test for two clusters over different planes, on the plane of the one that may be
+  /// behind, with both clusters' heights off that plane (a knob's ball over a jamb beside an ajar
+  /// door, its rose over the door; session 31). Off: only on the plane of the one standing
+  /// farther off its own plane, heights each off its own (sessions 18–30).
+  bool solid_overlap_across_planes = false;
 
   // Specular handles (thesis 5.2.5): holes in the door plane's image.
   bool detect_specular = true;

@@ -8,6 +8,7 @@
 #include <limits>
 #include <opencv2/core.hpp>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "doorsim/perception/candidate.h"
@@ -55,6 +56,14 @@ struct SolidCluster {
 std::vector<SolidCluster> find_solid_handles(const CloudB& voxels, const std::vector<int>& plane_inliers,
                                              const DoorPlane& plane, const Eigen::Vector3d& p_B_viewpoint,
                                              const DetectorParams& params);
+
+/// One object in two clusters: per cluster of `solids` (a cluster and the index of its plane in
+/// `planes`), whether it is the hidden part of another — their footprints on the plane share
+/// solid_overlap_fraction of the smaller, and the other stands farther off that plane. The plane
+/// is the other's (and each top off its own plane), and with solid_overlap_across_planes also
+/// the cluster's own, both tops measured off it.
+std::vector<bool> clusters_behind_others(const std::vector<std::pair<SolidCluster, int>>& solids,
+                                         const std::vector<DoorPlane>& planes, const DetectorParams& params);
 
 /// How many of a plane's inlier voxels lie within `radius_m` (along the plane) of the foot of p_B:
 /// a handle stands on the plane that is actually behind it.

@@ -47,11 +47,16 @@ MemberBank MemberBank::train(const std::vector<MemberSpec>& specs, const Labelle
     }
     bank.reduction_of_.push_back(reduction_index[key]);
   }
-  for (const auto& [key, index] : reduction_index) {
-    bank.reductions_[index] = FeatureReduction::fit(features.at(key.first), key.second, pca_solver);
-  }
+  // One PCA per feature and variance, each on its own core: a fit runs on one thread (Eigen's
+  // products without OpenMP, OpenBLAS set to one thread), so two 8,100-value fits (HOG and HOGH)
+  // otherwise take turns. Each fit's arithmetic is the same on any thread: the file is too.
+  const std::vector<std::pair<std::pair<FeatureKind, double>, int>> fits(reduction_index.begin(), reduction_index.end());
   std::vector<cv::Mat> reduced(bank.reductions_.size());
-  for (const auto& [key, index] : reduction_index) reduced[index] = bank.reductions_[index].apply(features.at(key.first));
+  tbb::parallel_for(std::size_t{0}, fits.size(), [&](std::size_t i) {
+    const auto& [key, index] = fits[i];
+    bank.reductions_[index] = FeatureReduction::fit(features.at(key.first), key.second, pca_solver);
+    reduced[index] = bank.reductions_[index].apply(features.at(key.first));
+  });
   bank.models_.resize(specs.size());
   bank.training_rows_.assign(specs.size(), static_cast<int>(train.images.size()));
   tbb::parallel_for(std::size_t{0}, specs.size(), [&](std::size_t m) {

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 #include <sstream>
+#include <tbb/global_control.h>
 
 #include "doorsim/core/input_error.h"
 #include "doorsim/ensemble/ensemble_protocol.h"
@@ -363,6 +364,25 @@ TEST(StackedEnsemble, HeightMembersSeparateWhatTheShadowImagesCannot) {
   EXPECT_EQ(back.members().specs()[1].id(), "T1-HOGH-85-SVM-LIN");
   EXPECT_EQ(correct(back), correct(height));
   fs::remove(file);
+}
+
+// The bank fits its PCAs (one per feature and retained variance) side by side, one per core: the
+// members score every image the same as a bank fitted on one thread.
+TEST(MemberBank, TheSameMembersOnOneThreadOrMany) {
+  LabelledSet train = testing::synthetic_images(60, 11);
+  for (cv::Mat& m : train.images) m = candidate_channels(m, 255 - m);
+  const std::vector<MemberSpec> specs = {{0, FeatureKind::kHog, 0.85, *classifier_from_name("SVM-LIN")},
+                                         {1, FeatureKind::kHeightHog, 0.85, *classifier_from_name("SVM-LIN")},
+                                         {2, FeatureKind::kCovariance, 0.75, *classifier_from_name("SVM-LIN")},
+                                         {1, FeatureKind::kHog, 0.75, *classifier_from_name("SVM-LIN")}};
+  cv::Mat alone;
+  {
+    tbb::global_control only(tbb::global_control::max_allowed_parallelism, 1);
+    alone = MemberBank::train(specs, train, 5).scores(train.images);
+  }
+  const cv::Mat many = MemberBank::train(specs, train, 5).scores(train.images);
+  ASSERT_EQ(alone.size(), many.size());
+  EXPECT_EQ(cv::norm(alone, many, cv::NORM_INF), 0.0);
 }
 
 // The evaluation says what holds each margin up: the wrong answers ranked highest, with the right

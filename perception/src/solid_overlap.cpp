@@ -34,11 +34,12 @@ std::vector<bool> clusters_behind_others(const std::vector<std::pair<SolidCluste
       tops_m[k].push_back(top);
     }
   }
-  const auto overlap = [&](std::size_t plane, std::size_t a, std::size_t b) {
+  // The footprints share solid_overlap_fraction of the smaller, or (`of_b`) of b's own.
+  const auto overlap = [&](std::size_t plane, std::size_t a, std::size_t b, bool of_b) {
     const Eigen::AlignedBox2d &fa = footprints[plane][a], &fb = footprints[plane][b];
     const Eigen::AlignedBox2d shared = fa.intersection(fb);  // empty: volume() is not 0
-    const double smaller = std::min(fa.volume(), fb.volume());
-    return smaller > 0.0 && !shared.isEmpty() && shared.volume() >= p.solid_overlap_fraction * smaller;
+    const double reference = of_b ? fb.volume() : std::min(fa.volume(), fb.volume());
+    return reference > 0.0 && !shared.isEmpty() && shared.volume() >= p.solid_overlap_fraction * reference;
   };
   std::vector<bool> behind(solids.size(), false);
   for (std::size_t a = 0; a < solids.size(); ++a) {
@@ -49,12 +50,16 @@ std::vector<bool> clusters_behind_others(const std::vector<std::pair<SolidCluste
       const auto plane_b = static_cast<std::size_t>(solids[b].second);
       // On the plane of the one standing farther off its own plane (sessions 18–30).
       const bool a_stands_farther = lower.top_m > upper.top_m || (lower.top_m == upper.top_m && a < b);
-      if (!a_stands_farther && overlap(plane_b, a, b)) behind[a] = true;
+      if (!a_stands_farther && overlap(plane_b, a, b, false)) behind[a] = true;
       // Over two planes (a knob's ball taken over a jamb beside an ajar door, its rose over the
       // door) the tops, each off its own plane, do not compare: on a's plane, from which a's
-      // grasp point is measured, b stands farther off.
+      // grasp point is measured, b stands farther off, but not beyond what a handle on that
+      // plane reaches (prism_max_height_m), and b's footprint lies over a's. A frame's or a wall's
+      // cluster over a wall nearer than the door stands farther off the door than a knob on it:
+      // its footprint can hold the knob's (it is not over the knob but in front of the wall), or
+      // it stands farther than any handle (dev's `gen_0300155`: 45 cm off, along the normal).
       if (p.solid_overlap_across_planes && plane_a != plane_b && tops_m[plane_a][b] > tops_m[plane_a][a] &&
-          overlap(plane_a, a, b)) {
+          tops_m[plane_a][b] <= p.prism_max_height_m && overlap(plane_a, a, b, true)) {
         behind[a] = true;
       }
     }

@@ -182,18 +182,25 @@ TEST(SolidHandles, AKnobsRoseIsBehindItsBallOverAnotherPlane) {
   std::vector<std::pair<SolidCluster, int>> solids;
   solids.emplace_back(cluster({0.96, 0.36, 0.96}, {0.98, 0.44, 1.04}, 0.04), 0);  // the rose, over the door
   solids.emplace_back(cluster({0.90, 0.38, 0.98}, {0.93, 0.42, 1.02}, 0.12), 1);  // the ball, over the jamb
-  solids.emplace_back(cluster({0.96, -0.30, 0.96}, {0.98, -0.22, 1.04}, 0.04), 0);  // another rose, alone
+  solids.emplace_back(cluster({0.96, -0.30, 0.96}, {0.98, -0.22, 1.04}, 0.04), 0);  // a knob's grip, alone
+  // A wall 45 cm nearer than the door (dev's `gen_0300155`), and a speck on it that lies over that
+  // knob along the door's normal: farther off the door than any handle, so the knob is not behind it.
+  planes.emplace_back();
+  planes[2].found = true;
+  planes[2].coefficients_B = Eigen::Vector4d(-1, 0, 0, 0.57);
+  solids.emplace_back(cluster({0.53, -0.28, 0.98}, {0.55, -0.24, 1.02}, 0.04), 2);
   DetectorParams p;
   EXPECT_FALSE(p.solid_overlap_across_planes);
-  EXPECT_EQ(clusters_behind_others(solids, planes, p), (std::vector<bool>{false, false, false}));
+  // (The speck is behind the knob by the old test: lower off its own plane, inside the knob's box.)
+  EXPECT_EQ(clusters_behind_others(solids, planes, p), (std::vector<bool>{false, false, false, true}));
   p.solid_overlap_across_planes = true;
-  EXPECT_EQ(clusters_behind_others(solids, planes, p), (std::vector<bool>{true, false, false}));
+  EXPECT_EQ(clusters_behind_others(solids, planes, p), (std::vector<bool>{true, false, false, true}));
   // Over one plane the rule is the old one: the rose under a ball over the door is behind either way.
   solids[1].second = 0;
   solids[1].first.top_m = 0.10;
-  EXPECT_EQ(clusters_behind_others(solids, planes, p), (std::vector<bool>{true, false, false}));
+  EXPECT_EQ(clusters_behind_others(solids, planes, p), (std::vector<bool>{true, false, false, true}));
   p.solid_overlap_across_planes = false;
-  EXPECT_EQ(clusters_behind_others(solids, planes, p), (std::vector<bool>{true, false, false}));
+  EXPECT_EQ(clusters_behind_others(solids, planes, p), (std::vector<bool>{true, false, false, true}));
 }
 
 // A deadbolt thumbturn has a knob's size (a 6 cm rose, its blade 4.4 cm off the door), but its

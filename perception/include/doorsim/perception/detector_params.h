@@ -46,7 +46,8 @@ struct DetectorParams {
   double solid_overlap_fraction = 0.3;
   /// The same test for two clusters over different planes, on the plane of the one that may be
   /// behind, with both clusters' heights off that plane (a knob's ball over a jamb beside an ajar
-  /// door, its rose over the door; session 31). Off: only on the plane of the one standing
+  /// door, its rose over the door; session 31): the other within prism_max_height_m of it, its
+  /// footprint that fraction over the first's. Off: only on the plane of the one standing
   /// farther off its own plane, heights each off its own (sessions 18–30).
   bool solid_overlap_across_planes = false;
 

@@ -60,8 +60,9 @@ std::vector<SolidCluster> find_solid_handles(const CloudB& voxels, const std::ve
 /// One object in two clusters: per cluster of `solids` (a cluster and the index of its plane in
 /// `planes`), whether it is the hidden part of another — their footprints on the plane share
 /// solid_overlap_fraction of the smaller, and the other stands farther off that plane. The plane
-/// is the other's (and each top off its own plane), and with solid_overlap_across_planes also
-/// the cluster's own, both tops measured off it.
+/// is the other's (and each top off its own plane). With solid_overlap_across_planes, for a
+/// cluster over another plane than the other's, also the cluster's own: both tops off it, the
+/// other's within prism_max_height_m, and the fraction of the other's footprint.
 std::vector<bool> clusters_behind_others(const std::vector<std::pair<SolidCluster, int>>& solids,
                                          const std::vector<DoorPlane>& planes, const DetectorParams& params);
 

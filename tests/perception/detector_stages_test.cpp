@@ -163,7 +163,8 @@ TEST(SolidHandles, AKnobsBallAndTheNeckItHidesAreOneCandidate) {
 // that. Off its own plane the rose stands lower; on the jamb's plane the two footprints do not
 // meet, so the old test kept both, and the rose, a knob's size, was answered as the knob with a
 // grasp point 5 cm behind it. On the door's plane the ball stands farther off than the rose and
-// covers it: with solid_overlap_across_planes the rose is the hidden part, and only it.
+// covers it: with solid_overlap_across_planes (the default since session 31) the rose is the
+// hidden part, and only it.
 TEST(SolidHandles, AKnobsRoseIsBehindItsBallOverAnotherPlane) {
   const auto cluster = [](Eigen::Vector3d lo, Eigen::Vector3d hi, double top_m) {
     SolidCluster c;
@@ -190,7 +191,8 @@ TEST(SolidHandles, AKnobsRoseIsBehindItsBallOverAnotherPlane) {
   planes[2].coefficients_B = Eigen::Vector4d(-1, 0, 0, 0.57);
   solids.emplace_back(cluster({0.53, -0.28, 0.98}, {0.55, -0.24, 1.02}, 0.04), 2);
   DetectorParams p;
-  EXPECT_FALSE(p.solid_overlap_across_planes);
+  EXPECT_TRUE(p.solid_overlap_across_planes);  // the default since session 31
+  p.solid_overlap_across_planes = false;
   // (The speck is behind the knob by the old test: lower off its own plane, inside the knob's box.)
   EXPECT_EQ(clusters_behind_others(solids, planes, p), (std::vector<bool>{false, false, false, true}));
   p.solid_overlap_across_planes = true;

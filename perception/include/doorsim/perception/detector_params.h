@@ -48,8 +48,9 @@ struct DetectorParams {
   /// behind, with both clusters' heights off that plane (a knob's ball over a jamb beside an ajar
   /// door, its rose over the door; session 31): the other within prism_max_height_m of it, its
   /// footprint that fraction over the first's. Off: only on the plane of the one standing
-  /// farther off its own plane, heights each off its own (sessions 18–30).
-  bool solid_overlap_across_planes = false;
+  /// farther off its own plane, heights each off its own (sessions 18–30). On since session 31
+  /// (dev, dev2, dev3 over two seeds: 2 false-positive views fewer a seed, no handle lost).
+  bool solid_overlap_across_planes = true;
 
   // Specular handles (thesis 5.2.5): holes in the door plane's image.
   bool detect_specular = true;

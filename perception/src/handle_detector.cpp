@@ -120,7 +120,8 @@ Detection HandleDetector::detect(const CloudC& cloud_C, const Eigen::Isometry3d&
   // and rose (the ball hides what joins them), or one knob over two planes. Their footprints on
   // the door (the clusters projected onto the plane of the one standing farther off) overlap; that
   // one is the handle as the hand meets it, the other a grasp point 5–7 cm behind it (dev2: 4 of
-  // 25 false-positive views, session 18).
+  // 25 false-positive views, session 18; over two planes, dev3's ajar door, session 31:
+  // clusters_behind_others in solid_overlap.cpp).
   if (p.solid_overlap_fraction > 0.0 && solids.size() > 1) {
     const std::vector<bool> behind = clusters_behind_others(solids, det.planes, p);
     std::vector<std::pair<SolidCluster, int>> front;

@@ -15,6 +15,7 @@
 
 #include "doorsim/core/atomic_write.h"
 #include "doorsim/core/data_dir.h"
+#include "doorsim/core/fingerprint.h"
 #include "doorsim/core/hash.h"
 #include "doorsim/core/input_error.h"
 #include "doorsim/core/yaml_node.h"
@@ -105,6 +106,12 @@ std::string ensemble_config_yaml(const EnsembleConfig& config) {
   if (config.pca_solver == PcaSolver::kLeading) y << YAML::Key << "pca_solver" << YAML::Value << to_string(config.pca_solver);
   y << YAML::EndMap;
   return std::string(y.c_str()) + "\n";
+}
+
+std::string ensemble_config_hash(const EnsembleConfig& config) {
+  EnsembleConfig settings = config;
+  settings.note.clear();  // words about the configuration, not part of it
+  return Fingerprint().text("ensemble configuration", ensemble_config_yaml(settings)).hex();
 }
 
 DatasetSplits load_splits(const fs::path& dataset, const HandleVeto& veto, bool height) {
@@ -352,6 +359,7 @@ StackedEnsemble build_ensemble(const DatasetSplits& splits, const EnsembleConfig
   o.repeats = config.repeats;
   StackedEnsemble::MarginBasis basis;
   StackedEnsemble e = StackedEnsemble::assemble(std::move(bank), splits.stack, stack_scores, o, splits.manifest_hash, &basis);
+  e.set_config_hash(ensemble_config_hash(config));
   if (evaluation) {
     *evaluation = evaluate_ensemble(e, e.members().scores(splits.test.images), splits.test,
                                     fmt::format("ANN-{}", config.hidden_layers), config.one_handle_margins);
@@ -456,7 +464,8 @@ ProtocolResult run_ensemble_protocol(const DatasetSplits& splits, const std::vec
   cv::Mat chosen_scores(stack_scores.rows, static_cast<int>(set_columns[chosen.set_size - 1].size()), CV_32F);
   for (std::size_t j = 0; j < set_columns[chosen.set_size - 1].size(); ++j)
     stack_scores.col(set_columns[chosen.set_size - 1][j]).copyTo(chosen_scores.col(static_cast<int>(j)));
-  const StackedEnsemble ensemble = StackedEnsemble::assemble(members, splits.stack, chosen_scores, o, splits.manifest_hash);
+  StackedEnsemble ensemble = StackedEnsemble::assemble(members, splits.stack, chosen_scores, o, splits.manifest_hash);
+  ensemble.set_config_hash(ensemble_config_hash(r.config));  // the file ensemble.yaml rebuilds
   r.evaluation = evaluate_ensemble(ensemble, ensemble.members().scores(splits.test.images), splits.test, chosen.id());
 
   // Reports.

@@ -356,6 +356,7 @@ void StackedEnsemble::save(const std::filesystem::path& file) const {
     fs << "format" << "doorsim.ensemble" << "format_version" << (by_kind ? kEnsembleFormatVersion : 2) << "manifest_hash"
        << manifest_hash_ << "seed" << static_cast<double>(seed_) << "min_precision" << min_precision_ << "margins"
        << std::vector<float>(margins_.begin(), margins_.end()) << "size_inputs" << (size_inputs_ ? 1 : 0);
+    if (!config_hash_.empty()) fs << "config_hash" << config_hash_;  // files before session 32: none
     if (by_kind) {
       std::vector<float> k(kind_margins_[0].begin(), kind_margins_[0].end());
       k.insert(k.end(), kind_margins_[1].begin(), kind_margins_[1].end());
@@ -396,6 +397,11 @@ StackedEnsemble StackedEnsemble::load(const std::filesystem::path& file, const s
                        "not readable by this doorsim (it reads 1 to " + std::to_string(kEnsembleFormatVersion) + ")");
     }
     e.manifest_hash_ = static_cast<std::string>(fs["manifest_hash"]);
+    if (!fs["config_hash"].empty()) {
+      part = "config_hash";
+      if (!fs["config_hash"].isString()) throw InputError(name, part, "", "expected the configuration's hash as text");
+      e.config_hash_ = static_cast<std::string>(fs["config_hash"]);
+    }
     // Stored as a real (FileStorage has no 64-bit integers); a value no uint64 holds is damage, and
     // converting it would be undefined behaviour.
     const double seed = static_cast<double>(fs["seed"]);

@@ -556,6 +556,28 @@ TEST(EnsembleFile, VerifiesTheDatasetItWasBuiltFrom) {
   fs::remove(manifest);
 }
 
+// The configuration's hash travels with the file; a file without one (before session 32) reads
+// as before, with none; one that is not text is damage, named by its key.
+TEST(EnsembleFile, KeepsTheHashOfItsConfiguration) {
+  const fs::path file = fs::temp_directory_path() / "doorsim_ens_config_hash.yml.gz";
+  StackedEnsemble e = testing::synthetic_ensemble("cafe");
+  e.save(file);
+  EXPECT_EQ(StackedEnsemble::load(file).config_hash(), "");
+  e.set_config_hash("5c801cd68e7f389e");
+  e.save(file);
+  EXPECT_EQ(StackedEnsemble::load(file).config_hash(), "5c801cd68e7f389e");
+  const fs::path corpus = fs::path(DOORSIM_TEST_DATA_DIR) / ".." / "fuzz" / "corpus" / "ensemble_file";
+  EXPECT_EQ(StackedEnsemble::load(corpus / "config-hash.yml").config_hash(), "5c801cd68e7f389e");
+  std::string message;
+  try {
+    StackedEnsemble::load(corpus / "config-hash-not-text.yml");
+  } catch (const InputError& x) {
+    message = x.what();
+  }
+  EXPECT_NE(message.find("config-hash-not-text.yml: config_hash"), std::string::npos) << message;
+  fs::remove(file);
+}
+
 TEST(EnsembleFile, BadFilesAreRejectedWithTheirReason) {
   const StackedEnsemble e = small_ensemble();
   const fs::path plain = fs::temp_directory_path() / "doorsim_ensemble_plain.yml";

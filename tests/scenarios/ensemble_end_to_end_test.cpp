@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "doorsim/core/input_error.h"
@@ -141,6 +142,27 @@ TEST(EnsembleConfig, BadConfigsNameTheKey) {
   EXPECT_NE(error_of("members: [T1-HOG-75-SVM-RBF, T0-HOG-75-KNN-3, T2-COV-85-KNN-3]\nmirror_shift_px: 2\n").find("mirror_shift_px"),
             std::string::npos);  // shifts only the mirrored copies
   fs::remove(p);
+}
+
+// What an ensemble file records of its configuration: the settings, not the note.
+TEST(EnsembleConfig, ItsHashIsItsSettingsNotItsNote) {
+  const fs::path p = fs::temp_directory_path() / "doorsim_config_hash.yaml";
+  std::ofstream(p) << "note: the words\nmembers: [T1-HOG-75-SVM-RBF, T0-HOG-75-KNN-3, T2-COV-85-KNN-3]\nseed: 7\n";
+  const ensemble::EnsembleConfig c = ensemble::load_ensemble_config(p);
+  fs::remove(p);
+  const std::string h = ensemble::ensemble_config_hash(c);
+  EXPECT_EQ(h.size(), 16u);
+  ensemble::EnsembleConfig other = c;
+  other.note = "other words";
+  EXPECT_EQ(ensemble::ensemble_config_hash(other), h);
+  for (const auto& change : std::vector<std::function<void(ensemble::EnsembleConfig&)>>{
+           [](ensemble::EnsembleConfig& x) { x.size_inputs = true; }, [](ensemble::EnsembleConfig& x) { x.repeats = 5; },
+           [](ensemble::EnsembleConfig& x) { x.seed = 8; }, [](ensemble::EnsembleConfig& x) { x.members.pop_back(); },
+           [](ensemble::EnsembleConfig& x) { x.min_precision = 0.998; }}) {
+    other = c;
+    change(other);
+    EXPECT_NE(ensemble::ensemble_config_hash(other), h);
+  }
 }
 
 // mirror_handles: every Type 1/2 image gains its left-right mirror image, with its type and

@@ -351,6 +351,73 @@ TEST(Cli, EnsembleMembersFromAnotherSeedAreRefused) {
   fs::remove(config);
 }
 
+// An ensemble file records the configuration it was built from (its settings, not its note):
+// `ensemble --if-missing` keeps a file only when both the dataset and the configuration are the
+// ones asked for, and the default ensemble built before its configuration changed is refused (here
+// by `classify`, which does not rebuild) instead of being used as if it were the default.
+TEST(Cli, EnsembleRecordsTheConfigurationItWasBuiltFrom) {
+  const fs::path dir = temp_dir("ensemble_config");
+  const fs::path home = dir / "data_dir";  // a DOORSIM_DATA_DIR of the default's two files
+  fs::create_directories(home / "ensemble" / "configs");
+  fs::create_directories(home / "out" / "models");
+  std::ofstream(dir / "ds.yaml") << "seed: 3\nvariants_per_scene: 1\nviews_per_variant: {train: 4, val: 4, test: 2}\n"
+                                    "splits: {train: [oak_panel, apartment], val: [hotel_room, utility], test: [dark_walnut]}\n";
+  const std::string members = "members: [T0-COV-85-KNN-3, T1-COV-85-KNN-3, T2-COV-85-KNN-3]\nfolds: 2\nseed: 1\n";
+  std::ofstream(dir / "a.yaml") << "note: first words\n" << members << "hidden_layers: 1\n";
+  std::ofstream(dir / "a_note.yaml") << "note: other words, the same settings\n" << members << "hidden_layers: 1\n";
+  std::ofstream(dir / "b.yaml") << members << "hidden_layers: 2\n";
+  const Result d = run("dataset --config " + (dir / "ds.yaml").string() + " --out " + (dir / "data").string());
+  ASSERT_EQ(d.status, 0) << d.out;
+  const fs::path model = home / "out" / "models" / "default.ensemble.yml.gz";
+  const auto ensemble = [&](const std::string& config, const std::string& flags) {
+    return run("ensemble --config " + (dir / config).string() + " --data " + (dir / "data").string() + " --out " +
+               model.string() + " " + flags);
+  };
+  const Result a = ensemble("a.yaml", "");
+  ASSERT_EQ(a.status, 0) << a.out;
+  const std::string built_a = doorsim::testing::file_bytes(model);
+
+  for (const char* same : {"a.yaml", "a_note.yaml"}) {
+    const Result kept = ensemble(same, "--if-missing");
+    EXPECT_EQ(kept.status, 0) << kept.out;
+    EXPECT_NE(kept.out.find("kept"), std::string::npos) << same << ": " << kept.out;
+    EXPECT_EQ(doorsim::testing::file_bytes(model), built_a) << same;
+  }
+  const Result other = ensemble("b.yaml", "--if-missing");
+  ASSERT_EQ(other.status, 0) << other.out;
+  EXPECT_NE(other.out.find("another configuration"), std::string::npos) << other.out;
+  EXPECT_NE(other.out.find("ensemble written"), std::string::npos) << other.out;
+  EXPECT_NE(doorsim::testing::file_bytes(model), built_a);
+
+  // The default built from b, its configuration now a: refused in one line naming the key.
+  fs::copy_file(dir / "a.yaml", home / "ensemble" / "configs" / "default.yaml");
+  std::string image;
+  {
+    std::ifstream manifest(dir / "data" / "manifest.csv");
+    std::string line;
+    std::getline(manifest, line);
+    std::getline(manifest, line);
+    image = (dir / "data" / line.substr(0, line.find(','))).string();
+  }
+  const std::string env = "DOORSIM_ENSEMBLE= DOORSIM_DATA_DIR=" + home.string() + " ";
+  const Result stale = run("classify " + image, env);
+  EXPECT_EQ(stale.status, 2) << stale.out;
+  EXPECT_EQ(line_count(stale.out), 1) << stale.out;
+  EXPECT_NE(stale.out.find("config_hash"), std::string::npos) << stale.out;
+  EXPECT_NE(stale.out.find("default.yaml"), std::string::npos) << stale.out;
+  // Its own configuration: the default again.
+  fs::copy_file(dir / "b.yaml", home / "ensemble" / "configs" / "default.yaml", fs::copy_options::overwrite_existing);
+  const Result current = run("classify " + image, env);
+  EXPECT_EQ(current.status, 0) << current.out;
+  // A bad configuration is bad input, whatever the file holds.
+  std::ofstream(dir / "bad.yaml") << members << "hidden_layers: lots\n";
+  const Result bad = ensemble("bad.yaml", "--if-missing");
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_EQ(line_count(bad.out), 1) << bad.out;
+  EXPECT_NE(bad.out.find("hidden_layers"), std::string::npos) << bad.out;
+  fs::remove_all(dir);
+}
+
 TEST(Cli, DefaultEnsembleClassifiesCandidatesInDetect) {
   // The default ensemble is built by the ctest fixture `default_ensemble` (doorsim ensemble).
   const fs::path out = temp_dir("detect_model");

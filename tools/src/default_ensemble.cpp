@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <optional>
 
@@ -80,7 +81,26 @@ ensemble::StackedEnsemble load_model_or_default(const std::string& model, bool b
     }
     spdlog::info("no default ensemble at {}: building it (a few minutes, once)", file.string());
     build_ensemble_file(ensemble::default_ensemble_config(), default_dataset_dir(), file, jobs);
+    return ensemble::StackedEnsemble::load(file);
   }
+  ensemble::StackedEnsemble e = ensemble::StackedEnsemble::load(file);
+  // DOORSIM_ENSEMBLE names a file of the user's own: whatever configuration it was built from.
+  if (const char* env = std::getenv("DOORSIM_ENSEMBLE"); env && *env) return e;
+  // A default built before its configuration changed is not the default: never run it silently.
+  const fs::path config = ensemble::default_ensemble_config();
+  const std::string want = ensemble::ensemble_config_hash(ensemble::load_ensemble_config(config));
+  if (e.config_hash() == want) return e;
+  const std::string was = e.config_hash().empty() ? "none" : e.config_hash();
+  if (!build_missing) {
+    throw InputError(file.string(), "config_hash", was,
+                     fmt::format("the default ensemble was built from another configuration than {} (which hashes to {}): "
+                                 "rebuild it with `doorsim ensemble`, or give --model",
+                                 config.string(), want));
+  }
+  spdlog::info("the default ensemble {} was built from another configuration than {} (config_hash {}, now {}): "
+               "rebuilding it (a few minutes, once)",
+               file.string(), config.string(), was, want);
+  build_ensemble_file(config, default_dataset_dir(), file, jobs);
   return ensemble::StackedEnsemble::load(file);
 }
 

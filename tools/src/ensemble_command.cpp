@@ -26,7 +26,7 @@ void add_ensemble_command(CLI::App& app, Runner& run) {
       ->capture_default_str();
   cmd->add_option("--out", *out, "Ensemble file to write")->capture_default_str();
   cmd->add_option("--jobs", *jobs, "Worker threads (the result does not depend on it)")->capture_default_str()->check(CLI::Range(1, 64));
-  cmd->add_flag("--if-missing", *if_missing, "Do nothing when the output file exists and was built from this dataset (the manifest hash it stores); rebuild it when it was not");
+  cmd->add_flag("--if-missing", *if_missing, "Do nothing when the output file exists and was built from this dataset and this configuration (the manifest and configuration hashes it stores); rebuild it when it was not");
   cmd->add_option("--members-from", *members_from,
                   "An ensemble file built from this dataset with the configuration's members and seed: take its trained "
                   "members instead of training them again (the same file, bit for bit, in a fraction of the time; for "
@@ -40,11 +40,20 @@ void add_ensemble_command(CLI::App& app, Runner& run) {
                     << " is not there to verify it against; run without --if-missing to rebuild it)\n";
           return 0;
         }
+        // A bad configuration is bad input (exit 2) whatever the file holds.
+        const std::string want = ensemble::ensemble_config_hash(ensemble::load_ensemble_config(*config));
         try {
-          ensemble::StackedEnsemble::load(*out, manifest);
-          std::cout << "ensemble " << *out << " exists, built from " << manifest.string()
-                    << ": kept (run without --if-missing to rebuild it)\n";
-          return 0;
+          const auto kept = ensemble::StackedEnsemble::load(*out, manifest);
+          if (kept.config_hash() == want) {
+            std::cout << "ensemble " << *out << " exists, built from " << manifest.string() << " and " << *config
+                      << ": kept (run without --if-missing to rebuild it)\n";
+            return 0;
+          }
+          // Built before the configuration changed (or before files recorded it): not this one.
+          std::cout << fmt::format("ensemble {} was built from another configuration than {} ({}; it hashes to {}): "
+                                   "rebuilding it\n",
+                                   *out, *config, kept.config_hash().empty() ? "the file records none" : "stored " + kept.config_hash(),
+                                   want);
         } catch (const InputError& e) {
           // Another dataset (or an unreadable, older or corrupted file): not the ensemble asked for.
           std::cout << "ensemble " << *out << " is not this dataset's: " << e.what() << "; rebuilding it\n";

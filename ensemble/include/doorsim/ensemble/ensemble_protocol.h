@@ -60,6 +60,9 @@ EnsembleConfig load_ensemble_config(const std::filesystem::path& file);
 /// `shift_px` > 0: each copy also shifted as `mirror_shift_px` says, offsets from `seed`.
 LabelledSet with_mirrored_handles(const LabelledSet& set, int shift_px = 0, std::uint64_t seed = 1);
 std::string ensemble_config_yaml(const EnsembleConfig& config);
+/// The configuration's settings hashed (ensemble_config_yaml without the note; 16 hex digits):
+/// what an ensemble file records of the configuration it was built from (config_hash).
+std::string ensemble_config_hash(const EnsembleConfig& config);
 
 /// The three splits of a `doorsim dataset` folder, images loaded.
 struct DatasetSplits {

@@ -253,6 +253,11 @@ class StackedEnsemble {
   double min_precision() const { return min_precision_; }
   const std::string& manifest_hash() const { return manifest_hash_; }
   std::uint64_t seed() const { return seed_; }
+  /// The hash of the configuration it was built from (ensemble_config_hash; "" in files written
+  /// before session 32, which did not record it). `doorsim ensemble --if-missing` and the default
+  /// ensemble's loader compare it with the configuration's.
+  const std::string& config_hash() const { return config_hash_; }
+  void set_config_hash(std::string hash) { config_hash_ = std::move(hash); }
   std::size_t memory_bytes() const;
 
  private:
@@ -265,6 +270,7 @@ class StackedEnsemble {
   double min_precision_ = 0.995;
   std::string manifest_hash_;
   std::uint64_t seed_ = 1;
+  std::string config_hash_;
   bool size_inputs_ = false;
   cv::Mat stacking_inputs(const cv::Mat& member_scores, const cv::Mat& sizes) const;
 };

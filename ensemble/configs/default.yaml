@@ -38,6 +38,13 @@
 # the only configuration measured whose accepted answers keep precision 0.995 on doors val never saw
 # (0.9953 / 0.9954, against the session-27 default's 0.9886 / 0.9855): 19 false-positive views of
 # 16,800 against 79, 4,052 handles against 5,978 (docs/ENSEMBLE.md, "Session 28").
+# Since session 32 the stacking MLP also takes each candidate's kind and size (`size_inputs`: hole
+# or solid, width, height and depth in tenths of a metre), and its cross-fitting is repeated on five
+# partitions of val (`repeats: 5`; 50 MLPs shipped, their outputs averaged). With one partition the
+# sizes make the argmax better but the margins fall with one fold draw (session 20); five partitions
+# hold them. Chosen on dev, dev2 and dev3 over seeds 2014 and 2015, stacking only (the members are
+# the same): 16 false-positive views of 16,800 against 15, 4,635 handles against 4,052, precision
+# 0.9963 / 0.9969 (docs/ENSEMBLE.md, "Session 32").
 note: "HOG-75-SVM-LIN + COV-75-SVM-RBF per type, among the protocol's equivalent configurations (docs/ENSEMBLE.md)"
 members:
   - T0-HOG-75-SVM-LIN
@@ -53,3 +60,5 @@ seed: 2014
 kind_margins: significant
 one_handle_margins: true
 mirror_handles: true
+size_inputs: true
+repeats: 5

@@ -15,6 +15,7 @@
 #include "doorsim/ensemble/cross_validation.h"
 #include "doorsim/ensemble/model_file.h"
 #include "doorsim/ensemble/stacked_ensemble.h"
+#include "file_bytes.h"
 #include "fuzz_findings.h"
 #include "synthetic_ensemble.h"
 
@@ -566,15 +567,22 @@ TEST(EnsembleFile, KeepsTheHashOfItsConfiguration) {
   e.set_config_hash("5c801cd68e7f389e");
   e.save(file);
   EXPECT_EQ(StackedEnsemble::load(file).config_hash(), "5c801cd68e7f389e");
-  const fs::path corpus = fs::path(DOORSIM_TEST_DATA_DIR) / ".." / "fuzz" / "corpus" / "ensemble_file";
-  EXPECT_EQ(StackedEnsemble::load(corpus / "config-hash.yml").config_hash(), "5c801cd68e7f389e");
+  // The same file as text, its hash a list.
+  const fs::path text = fs::temp_directory_path() / "doorsim_ens_config_hash_not_text.yml";
+  e.save(text);
+  std::string yaml = testing::file_bytes(text);
+  const std::string key = "config_hash: \"5c801cd68e7f389e\"";
+  ASSERT_NE(yaml.find(key), std::string::npos);
+  yaml.replace(yaml.find(key), key.size(), "config_hash: [ 1, 2 ]");
+  std::ofstream(text, std::ios::trunc) << yaml;
   std::string message;
   try {
-    StackedEnsemble::load(corpus / "config-hash-not-text.yml");
+    StackedEnsemble::load(text);
   } catch (const InputError& x) {
     message = x.what();
   }
-  EXPECT_NE(message.find("config-hash-not-text.yml: config_hash"), std::string::npos) << message;
+  EXPECT_NE(message.find(text.string() + ": config_hash"), std::string::npos) << message;
+  fs::remove(text);
   fs::remove(file);
 }
 

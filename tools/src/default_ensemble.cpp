@@ -72,34 +72,37 @@ ensemble::EnsembleEvaluation build_ensemble_file(const fs::path& config, const f
   return ev;
 }
 
+std::string config_file_hash(const fs::path& config) {
+  return ensemble::ensemble_config_hash(ensemble::load_ensemble_config(config));
+}
+
+std::string configuration_mismatch(const ensemble::StackedEnsemble& e, const fs::path& config, const std::string& config_hash) {
+  if (e.config_hash() == config_hash) return {};
+  return fmt::format("built from another configuration than {} ({}; it hashes to {})", config.string(),
+                     e.config_hash().empty() ? "the file records none" : "stored " + e.config_hash(), config_hash);
+}
+
 ensemble::StackedEnsemble load_model_or_default(const std::string& model, bool build_missing, int jobs) {
   if (!model.empty()) return ensemble::StackedEnsemble::load(model);
-  const fs::path file = ensemble::default_ensemble_path();
+  const fs::path file = ensemble::default_ensemble_path(), config = ensemble::default_ensemble_config();
   if (!fs::exists(file)) {
     if (!build_missing) {
       throw InputError(file.string(), "--model", "", "no default ensemble yet: build it with `doorsim ensemble` or give --model");
     }
     spdlog::info("no default ensemble at {}: building it (a few minutes, once)", file.string());
-    build_ensemble_file(ensemble::default_ensemble_config(), default_dataset_dir(), file, jobs);
-    return ensemble::StackedEnsemble::load(file);
+  } else {
+    ensemble::StackedEnsemble e = ensemble::StackedEnsemble::load(file);
+    // DOORSIM_ENSEMBLE names a file of the user's own: whatever configuration it was built from.
+    if (const char* env = std::getenv("DOORSIM_ENSEMBLE"); env && *env) return e;
+    // A default built before its configuration changed is not the default: never run it silently.
+    const std::string mismatch = configuration_mismatch(e, config, config_file_hash(config));
+    if (mismatch.empty()) return e;
+    if (!build_missing) {
+      throw InputError(file.string(), "config_hash", e.config_hash().empty() ? "none" : e.config_hash(),
+                       "the default ensemble was " + mismatch + ": rebuild it with `doorsim ensemble`, or give --model");
+    }
+    spdlog::info("the default ensemble {} was {}: rebuilding it (a few minutes, once)", file.string(), mismatch);
   }
-  ensemble::StackedEnsemble e = ensemble::StackedEnsemble::load(file);
-  // DOORSIM_ENSEMBLE names a file of the user's own: whatever configuration it was built from.
-  if (const char* env = std::getenv("DOORSIM_ENSEMBLE"); env && *env) return e;
-  // A default built before its configuration changed is not the default: never run it silently.
-  const fs::path config = ensemble::default_ensemble_config();
-  const std::string want = ensemble::ensemble_config_hash(ensemble::load_ensemble_config(config));
-  if (e.config_hash() == want) return e;
-  const std::string was = e.config_hash().empty() ? "none" : e.config_hash();
-  if (!build_missing) {
-    throw InputError(file.string(), "config_hash", was,
-                     fmt::format("the default ensemble was built from another configuration than {} (which hashes to {}): "
-                                 "rebuild it with `doorsim ensemble`, or give --model",
-                                 config.string(), want));
-  }
-  spdlog::info("the default ensemble {} was built from another configuration than {} (config_hash {}, now {}): "
-               "rebuilding it (a few minutes, once)",
-               file.string(), config.string(), was, want);
   build_ensemble_file(config, default_dataset_dir(), file, jobs);
   return ensemble::StackedEnsemble::load(file);
 }

@@ -18,6 +18,14 @@ ensemble::EnsembleEvaluation build_ensemble_file(const std::filesystem::path& co
                                                  const std::filesystem::path& out, int jobs,
                                                  const std::filesystem::path& members_from = {});
 
+/// The hash of the settings of the ensemble configuration in `config` (an InputError when it is bad).
+std::string config_file_hash(const std::filesystem::path& config);
+/// Why `e` is not what `config` builds, `config_hash` being config_file_hash(config): empty when
+/// the hash `e` stores is that one, otherwise "built from another configuration than CONFIG
+/// (stored H | the file records none; it hashes to H')".
+std::string configuration_mismatch(const ensemble::StackedEnsemble& e, const std::filesystem::path& config,
+                                   const std::string& config_hash);
+
 /// The default dataset folder the default ensemble is built from.
 std::filesystem::path default_dataset_dir();
 

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <optional>
 
 #include "commands.h"
 #include "doorsim/core/input_error.h"
@@ -40,23 +41,23 @@ void add_ensemble_command(CLI::App& app, Runner& run) {
                     << " is not there to verify it against; run without --if-missing to rebuild it)\n";
           return 0;
         }
-        // A bad configuration is bad input (exit 2) whatever the file holds.
-        const std::string want = ensemble::ensemble_config_hash(ensemble::load_ensemble_config(*config));
+        const std::string want = config_file_hash(*config);  // a bad configuration: exit 2, whatever the file holds
+        std::optional<ensemble::StackedEnsemble> kept;
         try {
-          const auto kept = ensemble::StackedEnsemble::load(*out, manifest);
-          if (kept.config_hash() == want) {
+          kept = ensemble::StackedEnsemble::load(*out, manifest);
+        } catch (const InputError& e) {
+          // Another dataset (or an unreadable, older or corrupted file): not the ensemble asked for.
+          std::cout << "ensemble " << *out << " is not this dataset's: " << e.what() << "; rebuilding it\n";
+        }
+        if (kept) {
+          const std::string mismatch = configuration_mismatch(*kept, *config, want);
+          if (mismatch.empty()) {
             std::cout << "ensemble " << *out << " exists, built from " << manifest.string() << " and " << *config
                       << ": kept (run without --if-missing to rebuild it)\n";
             return 0;
           }
           // Built before the configuration changed (or before files recorded it): not this one.
-          std::cout << fmt::format("ensemble {} was built from another configuration than {} ({}; it hashes to {}): "
-                                   "rebuilding it\n",
-                                   *out, *config, kept.config_hash().empty() ? "the file records none" : "stored " + kept.config_hash(),
-                                   want);
-        } catch (const InputError& e) {
-          // Another dataset (or an unreadable, older or corrupted file): not the ensemble asked for.
-          std::cout << "ensemble " << *out << " is not this dataset's: " << e.what() << "; rebuilding it\n";
+          std::cout << "ensemble " << *out << " was " << mismatch << ": rebuilding it\n";
         }
       }
       const auto ev = build_ensemble_file(*config, *data, *out, *jobs, *members_from);

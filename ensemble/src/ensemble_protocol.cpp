@@ -53,7 +53,7 @@ std::optional<MemberSpec> member_from_id(const std::string& id) {
 
 EnsembleConfig load_ensemble_config(const fs::path& file) {
   const YamlNode root = YamlNode::load_file(file);
-  root.allow_only({"members", "hidden_layers", "folds", "min_precision", "seed", "size_inputs", "nested_margins", "kind_margins",
+  root.allow_only({"members", "hidden_layers", "folds", "min_precision", "seed", "size_inputs", "edge_input", "nested_margins", "kind_margins",
                    "one_handle_margins", "repeats", "pca_solver", "mirror_handles", "mirror_shift_px", "note"});
   EnsembleConfig c;
   const YamlNode members = root["members"];
@@ -73,6 +73,8 @@ EnsembleConfig load_ensemble_config(const fs::path& file) {
   c.min_precision = root.number_or("min_precision", c.min_precision, 0.5, 1.0);
   c.seed = static_cast<std::uint64_t>(root.number_or("seed", 1, 0, 9e15));
   c.size_inputs = root.boolean_or("size_inputs", c.size_inputs);
+  c.edge_input = root.boolean_or("edge_input", c.edge_input);
+  if (c.edge_input && !c.size_inputs) root.fail_key("edge_input", "an input beside the sizes: needs size_inputs: true");
   c.nested_margins = root.boolean_or("nested_margins", c.nested_margins);
   c.one_handle_margins = root.boolean_or("one_handle_margins", c.one_handle_margins);
   c.kind_margins = *kind_margins_from_string(root.choice_or("kind_margins", to_string(c.kind_margins), {"none", "separate", "shared", "stricter", "significant"}));
@@ -97,6 +99,7 @@ std::string ensemble_config_yaml(const EnsembleConfig& config) {
   y << YAML::Key << "min_precision" << YAML::Value << config.min_precision;
   y << YAML::Key << "seed" << YAML::Value << config.seed;
   if (config.size_inputs) y << YAML::Key << "size_inputs" << YAML::Value << true;
+  if (config.edge_input) y << YAML::Key << "edge_input" << YAML::Value << true;
   if (config.nested_margins) y << YAML::Key << "nested_margins" << YAML::Value << true;
   if (config.one_handle_margins) y << YAML::Key << "one_handle_margins" << YAML::Value << true;
   if (config.kind_margins != KindMargins::kNone) y << YAML::Key << "kind_margins" << YAML::Value << to_string(config.kind_margins);
@@ -136,7 +139,7 @@ DatasetSplits load_splits(const fs::path& dataset, const HandleVeto& veto, bool 
       set.sizes = cv::Mat(static_cast<int>(li.files.size()), kSizeInputs, CV_32F);
       for (std::size_t i = 0; i < li.files.size(); ++i) {
         const CandidateGeometry& g = li.geometry[i];
-        size_inputs_row(g.specular, g.extent_x_m, g.extent_y_m, g.extent_z_m, set.sizes.ptr<float>(static_cast<int>(i)));
+        size_inputs_row(g.specular, g.extent_x_m, g.extent_y_m, g.extent_z_m, g.edge_distance_m, set.sizes.ptr<float>(static_cast<int>(i)));
       }
     }
     set.images = height ? read_images_with_height(dataset, li.files) : read_images(dataset, li.files);
@@ -353,6 +356,7 @@ StackedEnsemble build_ensemble(const DatasetSplits& splits, const EnsembleConfig
   o.min_precision = config.min_precision;
   o.seed = config.seed;
   o.size_inputs = config.size_inputs;
+  o.edge_input = config.edge_input;
   o.nested_margins = config.nested_margins;
   o.one_handle_margins = config.one_handle_margins;
   o.kind_margins = config.kind_margins;

@@ -190,12 +190,13 @@ MemberBank MemberBank::read(const cv::FileNode& root) {
   return b;
 }
 
-void size_inputs_row(bool specular, double width_m, double height_m, double depth_m, float* row) {
-  const auto tenths = [](double m) { return static_cast<float>(std::clamp(m / 0.1, 0.0, 5.0)); };
+void size_inputs_row(bool specular, double width_m, double height_m, double depth_m, double edge_m, float* row) {
+  const auto tenths = [](double m) { return std::isnan(m) ? 5.0f : static_cast<float>(std::clamp(m / 0.1, 0.0, 5.0)); };
   row[0] = specular ? 1.0f : -1.0f;
   row[1] = tenths(width_m);
   row[2] = tenths(height_m);
   row[3] = tenths(depth_m);
+  row[4] = tenths(edge_m);  // NaN (no edge found): 5, farther than any edge is looked for
 }
 
 std::string Decision::label() const {
@@ -220,6 +221,8 @@ StackedEnsemble StackedEnsemble::assemble(MemberBank members, const LabelledSet&
   e.manifest_hash_ = manifest_hash;
   e.seed_ = options.seed;
   e.size_inputs_ = options.size_inputs;
+  e.edge_input_ = options.edge_input;
+  if (options.edge_input && !options.size_inputs) throw std::invalid_argument("edge_input: needs size_inputs");
   if (options.size_inputs && (stack.sizes.rows != stack_scores.rows || stack.sizes.cols != kSizeInputs)) {
     throw std::invalid_argument("size_inputs: the ensemble-training split has no candidate sizes (a manifest without extents?)");
   }
@@ -296,7 +299,7 @@ cv::Mat StackedEnsemble::stacking_inputs(const cv::Mat& member_scores, const cv:
                                             member_scores.rows, kSizeInputs, sizes.rows, sizes.cols));
   }
   cv::Mat inputs;
-  cv::hconcat(member_scores, sizes, inputs);
+  cv::hconcat(member_scores, sizes.colRange(0, stacking_size_columns(edge_input_)), inputs);
   return inputs;
 }
 
@@ -355,7 +358,7 @@ void StackedEnsemble::save(const std::filesystem::path& file) const {
     const bool by_kind = kind_rule_ != KindMargins::kNone;
     fs << "format" << "doorsim.ensemble" << "format_version" << (by_kind ? kEnsembleFormatVersion : 2) << "manifest_hash"
        << manifest_hash_ << "seed" << static_cast<double>(seed_) << "min_precision" << min_precision_ << "margins"
-       << std::vector<float>(margins_.begin(), margins_.end()) << "size_inputs" << (size_inputs_ ? 1 : 0);
+       << std::vector<float>(margins_.begin(), margins_.end()) << "size_inputs" << (size_inputs_ ? (edge_input_ ? 2 : 1) : 0);
     if (!config_hash_.empty()) fs << "config_hash" << config_hash_;  // files before session 32: none
     if (by_kind) {
       std::vector<float> k(kind_margins_[0].begin(), kind_margins_[0].end());
@@ -431,8 +434,11 @@ StackedEnsemble StackedEnsemble::load(const std::filesystem::path& file, const s
     part = "size_inputs";
     if (!fs["size_inputs"].empty()) {  // absent in files from before session 10: no sizes
       const int size_inputs = static_cast<int>(fs["size_inputs"]);
-      if (size_inputs != 0 && size_inputs != 1) throw InputError(name, part, std::to_string(size_inputs), "expected 0 or 1");
-      e.size_inputs_ = size_inputs == 1;
+      if (size_inputs < 0 || size_inputs > 2) {
+        throw InputError(name, part, std::to_string(size_inputs), "expected 0, 1 (sizes) or 2 (sizes and the door-edge distance)");
+      }
+      e.size_inputs_ = size_inputs >= 1;
+      e.edge_input_ = size_inputs == 2;
     }
     part = "members";
     e.members_ = MemberBank::read(fs.root());
@@ -449,12 +455,12 @@ StackedEnsemble StackedEnsemble::load(const std::filesystem::path& file, const s
         e.mlps_.push_back(StackingMlp::read(n["stacking"]));
       }
     }
-    const int inputs = static_cast<int>(e.members_.specs().size()) + (e.size_inputs_ ? kSizeInputs : 0);
+    const int inputs = static_cast<int>(e.members_.specs().size()) + (e.size_inputs_ ? stacking_size_columns(e.edge_input_) : 0);
     for (const StackingMlp& m : e.mlps_) {
       if (m.inputs() != inputs) {
         throw InputError(name, part + ".inputs", std::to_string(m.inputs()),
                          fmt::format("the MLP takes another number of inputs than the file's {} members{} give ({})",
-                                     e.members_.specs().size(), e.size_inputs_ ? " and the candidate's size" : "", inputs));
+                                     e.members_.specs().size(), e.size_inputs_ ? (e.edge_input_ ? " and the candidate's size and edge distance" : " and the candidate's size") : "", inputs));
       }
     }
   } catch (const InputError&) {

@@ -36,6 +36,11 @@ std::optional<Size> from_candidates_json(const fs::path& image) {
     s.extent_x_m = e[0].get<double>();
     s.extent_y_m = e[1].get<double>();
     s.extent_z_m = e[2].get<double>();
+    const auto& edge = c.value("edge_distance_m", nlohmann::json());  // null: no door edge found
+    if (!edge.is_null() && !edge.is_number()) {
+      throw InputError(json_file.string(), "edge_distance_m", edge.dump(), "expected a number or null (for " + image.string() + ")");
+    }
+    if (edge.is_number()) s.edge_distance_m = edge.get<double>();
     return s;
   }
   return std::nullopt;
@@ -75,7 +80,7 @@ cv::Mat candidate_sizes(const std::vector<std::string>& images) {
                        "this ensemble also takes the candidate's size: classify images in a `doorsim detect` output folder "
                        "(candidates.json) or a `doorsim dataset` folder (manifest.csv)");
     }
-    ensemble::size_inputs_row(s->specular, s->extent_x_m, s->extent_y_m, s->extent_z_m, sizes.ptr<float>(static_cast<int>(i)));
+    ensemble::size_inputs_row(s->specular, s->extent_x_m, s->extent_y_m, s->extent_z_m, s->edge_distance_m, sizes.ptr<float>(static_cast<int>(i)));
   }
   return sizes;
 }

@@ -229,7 +229,7 @@ std::vector<ensemble::Decision> classify_candidates(const ensemble::StackedEnsem
   for (std::size_t k = 0; k < static_cast<std::size_t>(sizes.rows); ++k) {
     const auto& c = detection.candidates[classified[k]];
     ensemble::size_inputs_row(c.kind == perception::CandidateKind::kSpecular, c.extent_m.x(), c.extent_m.y(), c.extent_m.z(),
-                              sizes.ptr<float>(static_cast<int>(k)));
+                              c.edge_distance_m, sizes.ptr<float>(static_cast<int>(k)));
   }
   std::vector<ensemble::Decision> answered = images.empty() ? std::vector<ensemble::Decision>{} : model.classify(images, sizes);
   for (std::size_t k = 0; k < classified.size(); ++k) decisions[classified[k]] = std::move(answered[k]);

@@ -36,7 +36,7 @@ const Candidates& candidate_images() {
       out.with_height.push_back(ensemble::candidate_channels(c.shadow_image, c.height_image));
       cv::Mat size(1, ensemble::kSizeInputs, CV_32F);
       ensemble::size_inputs_row(c.kind == perception::CandidateKind::kSpecular, c.extent_m.x(), c.extent_m.y(), c.extent_m.z(),
-                                size.ptr<float>(0));
+                                c.edge_distance_m, size.ptr<float>(0));
       out.sizes.push_back(size);
     }
     return out;

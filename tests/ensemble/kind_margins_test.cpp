@@ -145,7 +145,7 @@ TEST(KindMargins, TheFileKeepsThemAndAnEnsembleWithThemNeedsTheKinds) {
   LabelledSet stack = testing::synthetic_images(60, 2), test = testing::synthetic_images(30, 3);
   for (LabelledSet* s : {&stack, &test}) {
     s->sizes = cv::Mat(static_cast<int>(s->types.size()), kSizeInputs, CV_32F);
-    for (int i = 0; i < s->sizes.rows; ++i) size_inputs_row(i % 2 == 1, 0.05, 0.05, 0.05, s->sizes.ptr<float>(i));
+    for (int i = 0; i < s->sizes.rows; ++i) size_inputs_row(i % 2 == 1, 0.05, 0.05, 0.05, 0.07, s->sizes.ptr<float>(i));
   }
   std::vector<MemberSpec> specs;
   for (int t = 0; t < 3; ++t) specs.push_back({t, FeatureKind::kCovariance, 0.85, *classifier_from_name("KNN-3")});

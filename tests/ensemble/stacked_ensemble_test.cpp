@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <opencv2/imgproc.hpp>
@@ -268,7 +269,7 @@ TEST(StackedEnsemble, SizeInputsSeparateWhatTheImagesCannot) {
       cv::randu(s.images[i], cv::Scalar(0), cv::Scalar(256));  // cv::theRNG: the same on every run of the test
       const int t = s.types[i];  // casing strips 30 cm tall; knobs 6 cm round; levers 14 cm wide
       const double w = (t == 0 ? 0.02 : t == 1 ? 0.06 : 0.14) * jitter(rng), h = (t == 0 ? 0.30 : t == 1 ? 0.06 : 0.02) * jitter(rng);
-      size_inputs_row(false, w, h, 0.06 * jitter(rng), s.sizes.ptr<float>(i));
+      size_inputs_row(false, w, h, 0.06 * jitter(rng), 0.1, s.sizes.ptr<float>(i));
     }
     return s;
   };
@@ -302,13 +303,71 @@ TEST(StackedEnsemble, SizeInputsSeparateWhatTheImagesCannot) {
   EXPECT_TRUE(back.size_inputs());
   EXPECT_EQ(correct(back), correct(with));
   fs::remove(file);
-  // Sizes are clamped to 50 cm, in tenths of a metre; a hole is +1.
+  // Sizes are clamped to 50 cm, in tenths of a metre; a hole is +1; no door edge found is 5.
   float row[kSizeInputs];
-  size_inputs_row(true, 0.05, 2.0, 0.0, row);
+  size_inputs_row(true, 0.05, 2.0, 0.0, std::numeric_limits<double>::quiet_NaN(), row);
   EXPECT_FLOAT_EQ(row[0], 1.0f);
   EXPECT_FLOAT_EQ(row[1], 0.5f);
   EXPECT_FLOAT_EQ(row[2], 5.0f);
   EXPECT_FLOAT_EQ(row[3], 0.0f);
+  EXPECT_FLOAT_EQ(row[4], 5.0f);
+  size_inputs_row(false, 0.05, 0.05, 0.05, 0.07, row);
+  EXPECT_FLOAT_EQ(row[4], 0.7f);
+}
+
+// With `edge_input` the MLPs also read the sizes' fifth column, the door-edge distance: here the
+// images are noise and the sizes the same for every type, and only the distance to the door's
+// edge tells a knob at its backset (7 cm) from a lever's grip (13 cm) and a fitting mid-leaf
+// (30 cm). Without it the sizes say nothing; the file keeps it (size_inputs: 2), and a value the
+// format does not know is refused.
+TEST(StackedEnsemble, TheEdgeInputSeparatesWhatTheSizesCannot) {
+  const auto same_sizes = [](int n, std::uint64_t seed) {
+    LabelledSet s = testing::synthetic_images(n, seed);
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> jitter(0.85, 1.15);
+    s.sizes = cv::Mat(n, kSizeInputs, CV_32F);
+    for (int i = 0; i < n; ++i) {
+      cv::randu(s.images[i], cv::Scalar(0), cv::Scalar(256));
+      const int t = s.types[i];
+      const double edge_m = (t == 0 ? 0.30 : t == 1 ? 0.07 : 0.13) * jitter(rng);
+      size_inputs_row(false, 0.06 * jitter(rng), 0.04 * jitter(rng), 0.06 * jitter(rng), edge_m, s.sizes.ptr<float>(i));
+    }
+    return s;
+  };
+  cv::theRNG().state = 2026;
+  const LabelledSet train = same_sizes(90, 1), stack = same_sizes(90, 2), test = same_sizes(60, 3);
+  std::vector<MemberSpec> specs;
+  for (int t = 0; t < 3; ++t) specs.push_back({t, FeatureKind::kCovariance, 0.85, *classifier_from_name("KNN-3")});
+  const MemberBank bank = MemberBank::train(specs, train, 7);
+  const cv::Mat scores = bank.scores(stack.images);
+  StackedEnsemble::Options o;
+  o.hidden_layers = 1;
+  o.folds = 3;
+  o.min_precision = 0.95;
+  o.size_inputs = true;
+  const auto correct = [&](const StackedEnsemble& e) {
+    const auto d = e.classify(test.images, test.sizes);
+    int n = 0;
+    for (std::size_t i = 0; i < d.size(); ++i) n += d[i].type == test.types[i];
+    return n;
+  };
+  const StackedEnsemble sizes_only = StackedEnsemble::assemble(bank, stack, scores, o, "cafe");
+  o.edge_input = true;
+  const StackedEnsemble with = StackedEnsemble::assemble(bank, stack, scores, o, "cafe");
+  EXPECT_FALSE(sizes_only.edge_input());
+  EXPECT_TRUE(with.edge_input());
+  EXPECT_LE(correct(sizes_only), 35);  // noise: about a third right
+  EXPECT_GE(correct(with), 54);  // nine in ten
+  const fs::path file = fs::temp_directory_path() / "doorsim_ensemble_edge.yml.gz";
+  with.save(file);
+  const StackedEnsemble back = StackedEnsemble::load(file);
+  EXPECT_TRUE(back.size_inputs());
+  EXPECT_TRUE(back.edge_input());
+  EXPECT_EQ(correct(back), correct(with));
+  // An edge input without the sizes is not an ensemble the options describe.
+  o.size_inputs = false;
+  EXPECT_THROW(StackedEnsemble::assemble(bank, stack, scores, o, "cafe"), std::invalid_argument);
+  fs::remove(file);
 }
 
 // Members of the height image (HOGH) see what the shadow image cannot: here every shadow image is

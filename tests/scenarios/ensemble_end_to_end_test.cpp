@@ -141,6 +141,14 @@ TEST(EnsembleConfig, BadConfigsNameTheKey) {
             std::string::npos);
   EXPECT_NE(error_of("members: [T1-HOG-75-SVM-RBF, T0-HOG-75-KNN-3, T2-COV-85-KNN-3]\nmirror_shift_px: 2\n").find("mirror_shift_px"),
             std::string::npos);  // shifts only the mirrored copies
+  {
+    std::ofstream(p) << "members: [T1-HOG-75-SVM-RBF, T0-HOG-75-KNN-3, T2-COV-85-KNN-3]\nsize_inputs: true\nedge_input: true\n";
+    const ensemble::EnsembleConfig c = ensemble::load_ensemble_config(p);
+    EXPECT_TRUE(c.edge_input);
+    EXPECT_NE(ensemble::ensemble_config_yaml(c).find("edge_input: true"), std::string::npos);
+  }
+  EXPECT_NE(error_of("members: [T1-HOG-75-SVM-RBF, T0-HOG-75-KNN-3, T2-COV-85-KNN-3]\nedge_input: true\n").find("edge_input"),
+            std::string::npos);  // an input beside the sizes: not without them
   fs::remove(p);
 }
 

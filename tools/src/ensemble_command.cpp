@@ -31,7 +31,7 @@ void add_ensemble_command(CLI::App& app, Runner& run) {
   cmd->add_option("--members-from", *members_from,
                   "An ensemble file built from this dataset with the configuration's members and seed: take its trained "
                   "members instead of training them again (the same file, bit for bit, in a fraction of the time; for "
-                  "trying stacking options: hidden_layers, min_precision, folds, repeats, nested_margins, size_inputs)");
+                  "trying stacking options: hidden_layers, min_precision, folds, repeats, nested_margins, size_inputs, edge_input, kind_margins)");
   cmd->callback([&run, config, data, out, jobs, if_missing, members_from] {
     run = [config, data, out, jobs, if_missing, members_from] {
       if (*if_missing && std::filesystem::exists(*out)) {

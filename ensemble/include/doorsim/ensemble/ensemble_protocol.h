@@ -34,6 +34,7 @@ struct EnsembleConfig {
   double min_precision = 0.995;
   std::uint64_t seed = 1;
   bool size_inputs = false;  ///< the stacking MLPs also take the candidates' sizes (size_inputs_row)
+  bool edge_input = false;   ///< … and their door-edge distance (`edge_input: true`; needs size_inputs)
   bool nested_margins = false;  ///< StackedEnsemble::Options::nested_margins
   bool one_handle_margins = false;  ///< StackedEnsemble::Options::one_handle_margins (and the test split's operating point)
   KindMargins kind_margins = KindMargins::kNone;  ///< `kind_margins: none | separate | shared`

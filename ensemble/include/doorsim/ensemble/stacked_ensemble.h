@@ -90,8 +90,14 @@ std::vector<std::array<bool, 3>> with_one_handle_vetoes(const cv::Mat& outputs, 
 /// `size_inputs`): its kind (+1 a hole, specular; −1 solid) and its extents along the door plane
 /// (width, height) and off it (depth), in tenths of a metre, at most 5 (50 cm). The images alone
 /// do not say how large a thing is; a towel bar's shadow image looks like a pull bar's.
-constexpr int kSizeInputs = 4;
-void size_inputs_row(bool specular, double width_m, double height_m, double depth_m, float* row);
+/// The fifth column, which only an ensemble built with `edge_input` reads: the grasp point's
+/// distance to its door's edge (Candidate::edge_distance_m), in tenths of a metre, 5 when no edge
+/// was found (NaN). A lever's grip starts at its backset; a towel bar's or handrail's fragment is
+/// anywhere along the leaf.
+constexpr int kSizeInputs = 5;
+/// The columns the stacking MLPs read: the first four, or all five with `edge_input`.
+constexpr int stacking_size_columns(bool edge_input) { return edge_input ? kSizeInputs : kSizeInputs - 1; }
+void size_inputs_row(bool specular, double width_m, double height_m, double depth_m, double edge_m, float* row);
 
 /// Trained binary members with their shared reductions.
 class MemberBank {
@@ -175,6 +181,7 @@ class StackedEnsemble {
  public:
   struct Options {
     bool size_inputs = false;  ///< the MLPs also take the candidates' sizes (LabelledSet::sizes)
+    bool edge_input = false;   ///< … and the door-edge distance (the sizes' fifth column; needs size_inputs)
     /// Margins per candidate kind (KindMargins); the kind from LabelledSet::sizes' first column.
     KindMargins kind_margins = KindMargins::kNone;
     /// Margins chosen on what the shipped model does, an average of fold MLPs: each image's
@@ -228,6 +235,8 @@ class StackedEnsemble {
   bool needs_height() const { return members_.needs_height(); }
   /// Whether the MLPs take the candidates' sizes besides the member scores.
   bool size_inputs() const { return size_inputs_; }
+  /// Whether they also take the candidate's distance to its door edge (the sizes' fifth column).
+  bool edge_input() const { return edge_input_; }
   /// Whether classify needs the candidates' sizes: for the MLPs' inputs, or the kind for margins.
   bool needs_sizes() const { return size_inputs_ || kind_rule_ != KindMargins::kNone; }
 
@@ -272,6 +281,7 @@ class StackedEnsemble {
   std::uint64_t seed_ = 1;
   std::string config_hash_;
   bool size_inputs_ = false;
+  bool edge_input_ = false;
   cv::Mat stacking_inputs(const cv::Mat& member_scores, const cv::Mat& sizes) const;
 };
 

@@ -679,6 +679,11 @@ TEST(EnsembleFile, BadFilesAreRejectedWithTheirReason) {
             PcaSolver::kLeading);
   EXPECT_EQ(e.members().pca_solver(), PcaSolver::kExact);
   EXPECT_EQ(text.find("pca_solver"), std::string::npos);  // exact fits: the file as before the key
+  // size_inputs: 0, 1 or 2 (with the door-edge distance); the MLPs' input count must be what it says.
+  EXPECT_NE(error_of(variant("doorsim_ens_sizes3.yml", "size_inputs: 0", "size_inputs: 3")).find("size_inputs = 3"),
+            std::string::npos);
+  EXPECT_NE(error_of(variant("doorsim_ens_sizes2.yml", "size_inputs: 0", "size_inputs: 2")).find("size and edge distance"),
+            std::string::npos);
   {
     const fs::path p = fs::temp_directory_path() / "doorsim_ens_truncated.yml";
     std::ofstream(p) << text.substr(0, text.size() / 2);

@@ -256,6 +256,34 @@ TEST(EnsembleFile, RoundTripClassifiesIdentically) {
   fs::remove(file);
 }
 
+namespace {
+// The size- and edge-input tests' stacking: three COV KNN-3 members trained on `train`, their
+// scores on `stack`, and small options (one hidden layer, 3 folds, precision 0.95).
+struct NoiseStacking {
+  MemberBank bank;
+  cv::Mat scores;
+  StackedEnsemble::Options options;
+};
+NoiseStacking noise_stacking(const LabelledSet& train, const LabelledSet& stack) {
+  std::vector<MemberSpec> specs;
+  for (int t = 0; t < 3; ++t) specs.push_back({t, FeatureKind::kCovariance, 0.85, *classifier_from_name("KNN-3")});
+  NoiseStacking n{MemberBank::train(specs, train, 7), {}, {}};
+  n.scores = n.bank.scores(stack.images);
+  n.options.hidden_layers = 1;
+  n.options.folds = 3;
+  n.options.min_precision = 0.95;
+  return n;
+}
+
+// How many of `test`'s images the ensemble answers with their true type.
+int correct_answers(const StackedEnsemble& e, const LabelledSet& test) {
+  const auto d = e.classify(test.images, test.sizes);
+  int n = 0;
+  for (std::size_t i = 0; i < d.size(); ++i) n += d[i].type == test.types[i];
+  return n;
+}
+}  // namespace
+
 // Where the images cannot tell the types apart (here: noise, alike for every type), the candidates'
 // sizes can: an ensemble with size_inputs separates them, one without cannot. The file keeps the
 // setting, and an ensemble with it refuses to classify without sizes.
@@ -275,20 +303,11 @@ TEST(StackedEnsemble, SizeInputsSeparateWhatTheImagesCannot) {
   };
   cv::theRNG().state = 2026;
   const LabelledSet train = same_images(90, 1), stack = same_images(90, 2), test = same_images(60, 3);
-  std::vector<MemberSpec> specs;
-  for (int t = 0; t < 3; ++t) specs.push_back({t, FeatureKind::kCovariance, 0.85, *classifier_from_name("KNN-3")});
-  const MemberBank bank = MemberBank::train(specs, train, 7);
-  const cv::Mat scores = bank.scores(stack.images);
-  StackedEnsemble::Options o;
-  o.hidden_layers = 1;
-  o.folds = 3;
-  o.min_precision = 0.95;
-  const auto correct = [&](const StackedEnsemble& e) {
-    const auto d = e.classify(test.images, test.sizes);
-    int n = 0;
-    for (std::size_t i = 0; i < d.size(); ++i) n += d[i].type == test.types[i];
-    return n;
-  };
+  const NoiseStacking n = noise_stacking(train, stack);
+  const MemberBank& bank = n.bank;
+  const cv::Mat& scores = n.scores;
+  StackedEnsemble::Options o = n.options;
+  const auto correct = [&](const StackedEnsemble& e) { return correct_answers(e, test); };
   const StackedEnsemble without = StackedEnsemble::assemble(bank, stack, scores, o, "cafe");
   o.size_inputs = true;
   const StackedEnsemble with = StackedEnsemble::assemble(bank, stack, scores, o, "cafe");
@@ -336,21 +355,12 @@ TEST(StackedEnsemble, TheEdgeInputSeparatesWhatTheSizesCannot) {
   };
   cv::theRNG().state = 2026;
   const LabelledSet train = same_sizes(90, 1), stack = same_sizes(90, 2), test = same_sizes(60, 3);
-  std::vector<MemberSpec> specs;
-  for (int t = 0; t < 3; ++t) specs.push_back({t, FeatureKind::kCovariance, 0.85, *classifier_from_name("KNN-3")});
-  const MemberBank bank = MemberBank::train(specs, train, 7);
-  const cv::Mat scores = bank.scores(stack.images);
-  StackedEnsemble::Options o;
-  o.hidden_layers = 1;
-  o.folds = 3;
-  o.min_precision = 0.95;
+  const NoiseStacking n = noise_stacking(train, stack);
+  const MemberBank& bank = n.bank;
+  const cv::Mat& scores = n.scores;
+  StackedEnsemble::Options o = n.options;
   o.size_inputs = true;
-  const auto correct = [&](const StackedEnsemble& e) {
-    const auto d = e.classify(test.images, test.sizes);
-    int n = 0;
-    for (std::size_t i = 0; i < d.size(); ++i) n += d[i].type == test.types[i];
-    return n;
-  };
+  const auto correct = [&](const StackedEnsemble& e) { return correct_answers(e, test); };
   const StackedEnsemble sizes_only = StackedEnsemble::assemble(bank, stack, scores, o, "cafe");
   o.edge_input = true;
   const StackedEnsemble with = StackedEnsemble::assemble(bank, stack, scores, o, "cafe");
